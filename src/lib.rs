@@ -1,0 +1,25 @@
+//! # omega-cable — the SSPS-OMEGA parallel cable mechanism
+//!
+//! Reference open implementation of the eight-cable mechanism that ties the spherical
+//! concentrator (frame 1) and the PV array (frame 2) of the OMEGA space solar power station to
+//! its Earth-pointing transmitting antenna (body frame b). Conventions and corrected equations:
+//! `SPEC.md` (shared with the paper); equation numbers in doc comments are the paper's.
+//!
+//! Layering (dependencies point down only):
+//! - [`model`] — pure physics: attitude, cable geometry and kinematics, required wrench,
+//!   tension distribution, design criteria. No FFI, no `unsafe`.
+//! - [`report`] — day/sweep records, the SPEC §8 figure table, CSV and plots (uses `model`).
+//! - [`fmi`] — the FMI 2.0 co-simulation C ABI; only translates between C and [`model`].
+//! - [`cli`] — the `omega-cable` command line (uses `model` and `report`).
+#![deny(unsafe_op_in_unsafe_fn)]
+
+#[forbid(unsafe_code)]
+pub mod model;
+
+#[forbid(unsafe_code)]
+pub mod report;
+
+pub mod fmi;
+
+#[forbid(unsafe_code)]
+pub mod cli;

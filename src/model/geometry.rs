@@ -1,0 +1,3 @@
+//! Cable attachment layout (Sec. 4.3, Fig. 6; SPEC §3).
+//!
+//! CONTRACT (skeleton): implementation by the physics-core owner.
