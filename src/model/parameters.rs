@@ -86,8 +86,14 @@ impl Default for Parameters {
             latitude: 60.0 * deg,
             concentrator_radius: 1500.0,
             antenna_radius: 500.0,
-            concentrator: RigidBody { mass: 3.53e6, inertia: [1.68e13, 1.96e13, 1.68e13] },
-            pv: RigidBody { mass: 2.01e6, inertia: [8.61e6, 2.73e4, 8.61e6] },
+            concentrator: RigidBody {
+                mass: 3.53e6,
+                inertia: [1.68e13, 1.96e13, 1.68e13],
+            },
+            pv: RigidBody {
+                mass: 2.01e6,
+                inertia: [8.61e6, 2.73e4, 8.61e6],
+            },
             pv_offset: 0.0,
             orbit_rate: 2.0 * std::f64::consts::PI / 86400.0,
             obliquity: (23.0 + 26.0 / 60.0) * deg,
@@ -112,9 +118,15 @@ pub enum ParameterError {
     NonFinite { name: &'static str, value: f64 },
     /// A value lies outside its admissible range.
     #[error("parameter {name} must be {expected} but was {value}")]
-    OutOfRange { name: &'static str, value: f64, expected: &'static str },
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        expected: &'static str,
+    },
     /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max).
-    #[error("tension bounds must satisfy 0 < tensionMin <= tensionTarget <= tensionMax but were {min} <= {target} <= {max}")]
+    #[error(
+        "tension bounds must satisfy 0 < tensionMin <= tensionTarget <= tensionMax but were {min} <= {target} <= {max}"
+    )]
     InconsistentTensionBounds { min: f64, target: f64, max: f64 },
 }
 
