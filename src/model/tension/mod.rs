@@ -61,3 +61,16 @@ pub trait TensionAllocator {
         bounds: &TensionBounds,
     ) -> TensionSolution<M>;
 }
+
+/// The default allocator: exact closest point of the 2-D feasible polygon in null-space
+/// coordinates (SPEC §6), general dense active set when the null space is not 2-D.
+#[derive(Debug, Clone, Default)]
+pub struct ExactAllocator {
+    _private: (),
+}
+
+/// The same QP solved by Clarabel (interior point), the independent reference.
+#[derive(Debug, Clone, Default)]
+pub struct ClarabelAllocator {
+    _private: (),
+}
