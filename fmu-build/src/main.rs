@@ -1,6 +1,696 @@
 //! `cargo run --release -p fmu-build`: builds the cdylib and writes `target/fmu/OmegaCable.fmu`.
 //!
-//! CONTRACT (skeleton): the packaging owner implements.
-fn main() {
-    println!("{}", omega_cable::fmi::model_description::MODEL_IDENTIFIER);
+//! Steps (each one fails loudly, telling what to do):
+//! 1. `cargo build --release --lib -p omega-cable` (xtask pattern) → `target/release/libomega_cable.so`.
+//! 2. `modelDescription.xml` = [`omega_cable::fmi::model_description::render`]; it must equal the
+//!    checked-in `modelDescription/modelDescription.xml` byte for byte (run with
+//!    `--update-model-description` to accept a change) and carry the binary's GUID and
+//!    `modelIdentifier`.
+//! 3. Binary checks: exported dynamic symbols are exactly FMI 2 functions (all 25 common + 9
+//!    co-simulation required; model-exchange stubs reported), `NEEDED` only glibc/libgcc_s, the
+//!    GUID string is embedded in the binary, maximum `GLIBC_x.y` symbol version reported.
+//! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
+//!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
+//! 5. ZIP (deflate, forward slashes, no prefix, no symlinks, no ZIP64), then re-read and lint it.
+//!
+//! Options: `--update-model-description` (write render() to the checked-in file first),
+//! `--skip-build` (package the existing `target/release/libomega_cable.so`).
+
+#[allow(dead_code)] // shared with the importer of tests and examples
+mod model_description;
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt::Write as _;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+use model_description::ModelDescription;
+use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
+use quick_xml::escape::escape;
+use zip::CompressionMethod;
+use zip::write::SimpleFileOptions;
+
+type Error = Box<dyn std::error::Error>;
+
+/// The 25 common FMI 2.0 functions (fmi2Functions.h).
+pub const COMMON_FUNCTIONS: [&str; 25] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+];
+
+/// The 9 co-simulation functions.
+pub const CS_FUNCTIONS: [&str; 9] = [
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+/// The 10 model-exchange functions (recommended as stubs returning fmi2Error).
+pub const ME_FUNCTIONS: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
+/// Shared libraries the FMU may depend on: glibc's own libraries and libgcc_s.
+const ALLOWED_NEEDED: [&str; 7] = [
+    "libc.so.6",
+    "libm.so.6",
+    "libgcc_s.so.1",
+    "ld-linux-x86-64.so.2",
+    "libpthread.so.0",
+    "libdl.so.2",
+    "librt.so.1",
+];
+
+const INDEX_TEMPLATE: &str = include_str!("../assets/index.html");
+
+struct Paths {
+    root: PathBuf,
+    target: PathBuf,
+}
+
+fn main() -> ExitCode {
+    match run() {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("fmu-build: error: {err}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), Error> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let update = args.iter().any(|a| a == "--update-model-description");
+    let skip_build = args.iter().any(|a| a == "--skip-build");
+    if let Some(bad) = args
+        .iter()
+        .find(|a| !matches!(a.as_str(), "--update-model-description" | "--skip-build"))
+    {
+        return Err(format!(
+            "unknown argument {bad:?} (expected --update-model-description or --skip-build)"
+        )
+        .into());
+    }
+    let metadata = cargo_metadata()?;
+    let paths = Paths {
+        root: PathBuf::from(json_str(&metadata, "workspace_root")?),
+        target: PathBuf::from(json_str(&metadata, "target_directory")?),
+    };
+
+    // 1. Build the cdylib.
+    if !skip_build {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        println!("fmu-build: cargo build --release --lib -p omega-cable");
+        let status = Command::new(&cargo)
+            .args(["build", "--release", "--lib", "-p", "omega-cable"])
+            .current_dir(&paths.root)
+            .status()
+            .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+        if !status.success() {
+            return Err(
+                format!("cargo build --release --lib -p omega-cable failed ({status})").into(),
+            );
+        }
+    }
+    let so_path = paths.target.join("release").join("libomega_cable.so");
+    let binary = std::fs::read(&so_path).map_err(|e| {
+        format!(
+            "cannot read {} ({e}); build it with `cargo build --release --lib -p omega-cable`",
+            so_path.display()
+        )
+    })?;
+
+    // 2. modelDescription.xml.
+    let xml = render();
+    let checked_in_path = paths
+        .root
+        .join("modelDescription")
+        .join("modelDescription.xml");
+    if update {
+        std::fs::create_dir_all(checked_in_path.parent().ok_or("no parent")?)?;
+        std::fs::write(&checked_in_path, &xml)?;
+        println!("fmu-build: updated {}", checked_in_path.display());
+    }
+    let md = check_model_description(&xml, &checked_in_path, &paths.target)?;
+
+    // 3. Binary checks.
+    let binary_report = check_binary(&so_path, &binary)?;
+
+    // 4. Documentation and licenses.
+    let index_html = documentation_index(&md, &binary_report);
+    let licenses = license_files(&metadata)?;
+
+    // 5. The archive.
+    let fmu_dir = paths.target.join("fmu");
+    std::fs::create_dir_all(&fmu_dir)?;
+    let fmu_path = fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
+        (
+            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+            binary,
+            0o755,
+        ),
+        (
+            "documentation/index.html".into(),
+            index_html.into_bytes(),
+            0o644,
+        ),
+    ];
+    for (name, bytes) in licenses {
+        entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
+    }
+    write_zip(&fmu_path, &entries)?;
+    lint_zip(&fmu_path)?;
+
+    println!("fmu-build: wrote {}", fmu_path.display());
+    for (name, bytes, _) in &entries {
+        println!("  {:>10} B  {name}", bytes.len());
+    }
+    println!("fmu-build: GUID {}", md.root_attr("guid"));
+    print!("{}", binary_report.summary());
+    Ok(())
+}
+
+fn cargo_metadata() -> Result<serde_json::Value, Error> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("Cargo.toml");
+    let out = Command::new(&cargo)
+        .args(["metadata", "--format-version", "1", "--manifest-path"])
+        .arg(&manifest)
+        .output()
+        .map_err(|e| format!("cannot run {cargo} metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+        .into());
+    }
+    Ok(serde_json::from_slice(&out.stdout)?)
+}
+
+fn json_str<'a>(v: &'a serde_json::Value, key: &str) -> Result<&'a str, Error> {
+    v.get(key)
+        .and_then(|x| x.as_str())
+        .ok_or_else(|| format!("cargo metadata: missing string field {key:?}").into())
+}
+
+/// Compare render() with the checked-in file, parse it and check its key attributes.
+fn check_model_description(
+    xml: &str,
+    checked_in_path: &Path,
+    target: &Path,
+) -> Result<ModelDescription, Error> {
+    if xml.trim().is_empty() {
+        return Err(
+            "omega_cable::fmi::model_description::render() returned an empty string \
+                    (the FMI layer has not generated the XML yet)"
+                .into(),
+        );
+    }
+    let checked_in = std::fs::read_to_string(checked_in_path).unwrap_or_default();
+    if checked_in != xml {
+        let generated = target.join("fmu").join("modelDescription.generated.xml");
+        std::fs::create_dir_all(generated.parent().ok_or("no parent")?)?;
+        std::fs::write(&generated, xml)?;
+        let first_diff = checked_in
+            .lines()
+            .zip(xml.lines())
+            .position(|(a, b)| a != b)
+            .map_or_else(
+                || "lengths differ".to_string(),
+                |i| format!("first difference at line {}", i + 1),
+            );
+        return Err(format!(
+            "modelDescription: render() differs from the checked-in {} ({first_diff}); \
+             the generated text is in {}. If the change is intended, run \
+             `cargo run --release -p fmu-build -- --update-model-description` and commit the file",
+            checked_in_path.display(),
+            generated.display()
+        )
+        .into());
+    }
+    let md = ModelDescription::parse(xml)?;
+    let expect = |what: &str, expected: &str, actual: &str| -> Result<(), Error> {
+        if expected == actual {
+            Ok(())
+        } else {
+            Err(
+                format!("modelDescription: expected {what} = {expected:?} but was {actual:?}")
+                    .into(),
+            )
+        }
+    };
+    expect("fmiVersion", "2.0", md.root_attr("fmiVersion"))?;
+    expect("guid", guid(), md.root_attr("guid"))?;
+    expect(
+        "variableNamingConvention",
+        "structured",
+        md.root_attr("variableNamingConvention"),
+    )?;
+    let cs = md
+        .co_simulation
+        .as_ref()
+        .ok_or("modelDescription: no <CoSimulation> element")?;
+    expect(
+        "CoSimulation/@modelIdentifier",
+        MODEL_IDENTIFIER,
+        cs.get("modelIdentifier").map_or("", String::as_str),
+    )?;
+    let mut seen = BTreeSet::new();
+    for v in &md.variables {
+        if !seen.insert((v.var_type, v.value_reference)) {
+            return Err(format!(
+                "modelDescription: value reference {} used twice for type {}",
+                v.value_reference,
+                v.var_type.as_str()
+            )
+            .into());
+        }
+    }
+    println!(
+        "fmu-build: modelDescription.xml matches {} ({} variables)",
+        checked_in_path.display(),
+        md.variables.len()
+    );
+    Ok(md)
+}
+
+/// What the binary checks found.
+struct BinaryReport {
+    exported: Vec<String>,
+    me_stubs_missing: Vec<String>,
+    needed: Vec<String>,
+    max_glibc: String,
+}
+
+impl BinaryReport {
+    fn summary(&self) -> String {
+        format!(
+            "fmu-build: binary exports {} dynamic symbols, all fmi2* ({} model-exchange stubs missing{})\n\
+             fmu-build: NEEDED {}\nfmu-build: highest GLIBC symbol version required: {}\n",
+            self.exported.len(),
+            self.me_stubs_missing.len(),
+            if self.me_stubs_missing.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", self.me_stubs_missing.join(", "))
+            },
+            self.needed.join(", "),
+            self.max_glibc
+        )
+    }
+}
+
+fn tool_output(tool: &str, args: &[&str], file: &Path) -> Result<String, Error> {
+    let out = Command::new(tool)
+        .args(args)
+        .arg(file)
+        .output()
+        .map_err(|e| {
+            format!("cannot run {tool} ({e}); install binutils: `apt-get install binutils`")
+        })?;
+    if !out.status.success() {
+        return Err(format!(
+            "{tool} {args:?} failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        )
+        .into());
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+fn check_binary(so_path: &Path, binary: &[u8]) -> Result<BinaryReport, Error> {
+    // Exported symbols.
+    let defined = tool_output("nm", &["-D", "--defined-only", "--format=posix"], so_path)?;
+    let exported: Vec<String> = defined
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .map(|s| s.split('@').next().unwrap_or(s).to_string())
+        .collect();
+    let unexpected: Vec<&String> = exported.iter().filter(|s| !s.starts_with("fmi2")).collect();
+    if !unexpected.is_empty() {
+        return Err(format!(
+            "binary: exports non-FMI symbols (expected only fmi2*): {unexpected:?}"
+        )
+        .into());
+    }
+    let set: BTreeSet<&str> = exported.iter().map(String::as_str).collect();
+    let missing: Vec<&str> = COMMON_FUNCTIONS
+        .iter()
+        .chain(CS_FUNCTIONS.iter())
+        .copied()
+        .filter(|f| !set.contains(f))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
+            missing.len()
+        )
+        .into());
+    }
+    let me_stubs_missing = ME_FUNCTIONS
+        .iter()
+        .filter(|f| !set.contains(**f))
+        .map(|f| f.to_string())
+        .collect();
+
+    // Dynamic dependencies.
+    let dynamic = tool_output("readelf", &["-d", "-W"], so_path)?;
+    let needed: Vec<String> = dynamic
+        .lines()
+        .filter(|l| l.contains("(NEEDED)"))
+        .filter_map(|l| l.split('[').nth(1).and_then(|s| s.split(']').next()))
+        .map(str::to_string)
+        .collect();
+    let extra: Vec<&String> = needed
+        .iter()
+        .filter(|n| !ALLOWED_NEEDED.contains(&n.as_str()))
+        .collect();
+    if !extra.is_empty() {
+        return Err(format!(
+            "binary: depends on {extra:?}; expected only glibc and libgcc_s ({ALLOWED_NEEDED:?})"
+        )
+        .into());
+    }
+
+    // GLIBC versions of the undefined symbols.
+    let undefined = tool_output("nm", &["-D", "--undefined-only", "--format=posix"], so_path)?;
+    let mut versions: Vec<(Vec<u32>, String)> = undefined
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .filter_map(|s| s.split("@GLIBC_").nth(1))
+        .filter_map(|v| {
+            let parts: Option<Vec<u32>> = v.split('.').map(|p| p.parse().ok()).collect();
+            parts.map(|p| (p, format!("GLIBC_{v}")))
+        })
+        .collect();
+    versions.sort();
+    let max_glibc = versions
+        .last()
+        .map_or_else(|| "none".to_string(), |(_, s)| s.clone());
+
+    // GUID embedded (ties binary and XML, fmi2Instantiate checks it).
+    let g = guid().as_bytes();
+    if !binary.windows(g.len()).any(|w| w == g) {
+        return Err(format!(
+            "binary: the GUID {} of render() is not embedded in {}; was it built from the same sources?",
+            guid(),
+            so_path.display()
+        )
+        .into());
+    }
+    Ok(BinaryReport {
+        exported,
+        me_stubs_missing,
+        needed,
+        max_glibc,
+    })
+}
+
+fn esc(s: &str) -> String {
+    escape(s).into_owned()
+}
+
+/// `documentation/index.html`: the template with the variable table generated from the XML.
+fn documentation_index(md: &ModelDescription, binary: &BinaryReport) -> String {
+    let mut vars = String::new();
+    let _ = writeln!(
+        vars,
+        "<table>\n<tr><th>name</th><th>VR</th><th>type</th><th>causality</th><th>variability</th>\
+         <th>start</th><th>unit</th><th>display unit</th><th>min</th><th>max</th><th>description</th></tr>"
+    );
+    for v in &md.variables {
+        let _ = writeln!(
+            vars,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            esc(&v.name),
+            v.value_reference,
+            v.var_type.as_str(),
+            esc(&v.causality),
+            esc(&v.variability),
+            esc(&v.start),
+            esc(&v.unit),
+            esc(&v.display_unit),
+            esc(&v.min),
+            esc(&v.max),
+            esc(&v.description)
+        );
+    }
+    vars.push_str("</table>\n");
+    let mut units =
+        String::from("<table>\n<tr><th>unit</th><th>SI base</th><th>display units</th></tr>\n");
+    for u in &md.units {
+        let _ = writeln!(
+            units,
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td></tr>",
+            esc(&u.name),
+            esc(&u.base_unit),
+            esc(&u.display_units.join("; "))
+        );
+    }
+    units.push_str("</table>\n");
+    let cs: BTreeMap<String, String> = md.co_simulation.clone().unwrap_or_default();
+    let caps = cs
+        .iter()
+        .map(|(k, v)| format!("<li><code>{}</code> = {}</li>", esc(k), esc(v)))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let experiment = md
+        .default_experiment
+        .iter()
+        .map(|(k, v)| format!("{}={}", esc(k), esc(v)))
+        .collect::<Vec<_>>()
+        .join(", ");
+    INDEX_TEMPLATE
+        .replace("{{MODEL_NAME}}", &esc(md.root_attr("modelName")))
+        .replace("{{DESCRIPTION}}", &esc(md.root_attr("description")))
+        .replace("{{GUID}}", &esc(md.root_attr("guid")))
+        .replace("{{VERSION}}", &esc(md.root_attr("version")))
+        .replace("{{GENERATION_TOOL}}", &esc(md.root_attr("generationTool")))
+        .replace("{{MODEL_IDENTIFIER}}", MODEL_IDENTIFIER)
+        .replace("{{CAPABILITIES}}", &caps)
+        .replace("{{DEFAULT_EXPERIMENT}}", &experiment)
+        .replace("{{LOG_CATEGORIES}}", &esc(&md.log_categories.join(", ")))
+        .replace("{{UNITS}}", &units)
+        .replace("{{VARIABLES}}", &vars)
+        .replace("{{NEEDED}}", &esc(&binary.needed.join(", ")))
+        .replace("{{MAX_GLIBC}}", &esc(&binary.max_glibc))
+}
+
+/// `documentation/licenses/`: `crates.txt` (every crate linked into the binary with its license,
+/// from `cargo metadata`: normal dependencies reachable from omega-cable) and each crate's
+/// license files as shipped in its package.
+fn license_files(metadata: &serde_json::Value) -> Result<Vec<(String, Vec<u8>)>, Error> {
+    let packages = metadata
+        .get("packages")
+        .and_then(|p| p.as_array())
+        .ok_or("cargo metadata: no packages")?;
+    let by_id: BTreeMap<&str, &serde_json::Value> = packages
+        .iter()
+        .filter_map(|p| p.get("id").and_then(|i| i.as_str()).map(|i| (i, p)))
+        .collect();
+    let nodes = metadata
+        .pointer("/resolve/nodes")
+        .and_then(|n| n.as_array())
+        .ok_or("cargo metadata: no resolve graph")?;
+    let node_by_id: BTreeMap<&str, &serde_json::Value> = nodes
+        .iter()
+        .filter_map(|n| n.get("id").and_then(|i| i.as_str()).map(|i| (i, n)))
+        .collect();
+    let root_id = packages
+        .iter()
+        .find(|p| p.get("name").and_then(|n| n.as_str()) == Some("omega-cable"))
+        .and_then(|p| p.get("id").and_then(|i| i.as_str()))
+        .ok_or("cargo metadata: package omega-cable not found")?;
+    // Walk normal (non-dev, non-build) dependencies from omega-cable.
+    let mut linked = BTreeSet::new();
+    let mut todo = vec![root_id];
+    while let Some(id) = todo.pop() {
+        if !linked.insert(id) {
+            continue;
+        }
+        let Some(node) = node_by_id.get(id) else {
+            continue;
+        };
+        for dep in node
+            .get("deps")
+            .and_then(|d| d.as_array())
+            .into_iter()
+            .flatten()
+        {
+            let normal = dep
+                .get("dep_kinds")
+                .and_then(|k| k.as_array())
+                .into_iter()
+                .flatten()
+                .any(|k| k.get("kind").is_none_or(|x| x.is_null()));
+            if normal {
+                if let Some(pkg) = dep.get("pkg").and_then(|p| p.as_str()) {
+                    todo.push(pkg);
+                }
+            }
+        }
+    }
+    let mut list = String::from(
+        "Crates statically linked into binaries/linux64/OmegaCable.so (cargo metadata, normal \
+         dependencies of omega-cable; the resolve graph is the union over target platforms):\n\n",
+    );
+    let mut files = Vec::new();
+    let mut rows = Vec::new();
+    for id in &linked {
+        let Some(p) = by_id.get(id) else { continue };
+        let field = |k: &str| p.get(k).and_then(|x| x.as_str()).unwrap_or("").to_string();
+        let (name, version) = (field("name"), field("version"));
+        let license = p
+            .get("license")
+            .and_then(|x| x.as_str())
+            .map(str::to_string)
+            .unwrap_or_else(|| format!("see license file {}", field("license_file")));
+        rows.push(format!(
+            "{name} {version}\t{license}\t{}",
+            field("repository")
+        ));
+        let dir = Path::new(&field("manifest_path"))
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default();
+        if let Ok(read_dir) = std::fs::read_dir(&dir) {
+            let mut names: Vec<PathBuf> =
+                read_dir.filter_map(|e| e.ok().map(|e| e.path())).collect();
+            names.sort();
+            for path in names {
+                let file_name = path
+                    .file_name()
+                    .map(|f| f.to_string_lossy().into_owned())
+                    .unwrap_or_default();
+                let upper = file_name.to_uppercase();
+                if path.is_file()
+                    && (upper.starts_with("LICENSE")
+                        || upper.starts_with("LICENCE")
+                        || upper.starts_with("COPYING")
+                        || upper.starts_with("NOTICE"))
+                {
+                    let mut bytes = Vec::new();
+                    std::fs::File::open(&path)?.read_to_end(&mut bytes)?;
+                    files.push((format!("{name}-{version}/{file_name}"), bytes));
+                }
+            }
+        }
+    }
+    rows.sort();
+    list.push_str(&rows.join("\n"));
+    list.push('\n');
+    println!(
+        "fmu-build: licenses of {} linked crates, {} license files",
+        rows.len(),
+        files.len()
+    );
+    files.insert(0, ("crates.txt".to_string(), list.into_bytes()));
+    Ok(files)
+}
+
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Error> {
+    let file = std::fs::File::create(path)?;
+    let mut zip = zip::ZipWriter::new(file);
+    for (name, bytes, mode) in entries {
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .unix_permissions(*mode)
+            .large_file(false);
+        zip.start_file(name.as_str(), options)?;
+        zip.write_all(bytes)?;
+    }
+    zip.finish()?;
+    Ok(())
+}
+
+/// Re-read the archive and check FMI 2.0.4 §2.3 rules (fmi2-rules Z1–Z4).
+fn lint_zip(path: &Path) -> Result<(), Error> {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(path)?)?;
+    let mut names = BTreeSet::new();
+    for i in 0..archive.len() {
+        let entry = archive.by_index(i)?;
+        let name = entry.name()?.into_owned();
+        let fail = |why: &str| -> Error { format!("archive entry {name:?}: {why}").into() };
+        if name.starts_with('/') || name.starts_with("./") || name.starts_with('.') {
+            return Err(fail("must not start with '/', './' or '.'"));
+        }
+        if name.contains('\\') {
+            return Err(fail("backslash in name"));
+        }
+        if !matches!(
+            entry.compression(),
+            CompressionMethod::Deflated | CompressionMethod::Stored
+        ) {
+            return Err(fail("compression must be deflate or store"));
+        }
+        if entry.version_needed() > 20 {
+            return Err(fail(&format!(
+                "version needed to extract {} > 2.0 (ZIP64?)",
+                entry.version_needed()
+            )));
+        }
+        if entry.is_symlink() {
+            return Err(fail("symlinks are forbidden"));
+        }
+        if entry.encrypted() {
+            return Err(fail("encrypted"));
+        }
+        names.insert(name);
+    }
+    for required in [
+        "modelDescription.xml".to_string(),
+        format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+        "documentation/index.html".to_string(),
+        "documentation/licenses/crates.txt".to_string(),
+    ] {
+        if !names.contains(&required) {
+            return Err(format!("archive: missing {required}").into());
+        }
+    }
+    Ok(())
 }
