@@ -568,10 +568,8 @@ fn license_files(metadata: &serde_json::Value) -> Result<Vec<(String, Vec<u8>)>,
                 .into_iter()
                 .flatten()
                 .any(|k| k.get("kind").is_none_or(|x| x.is_null()));
-            if normal {
-                if let Some(pkg) = dep.get("pkg").and_then(|p| p.as_str()) {
-                    todo.push(pkg);
-                }
+            if let (true, Some(pkg)) = (normal, dep.get("pkg").and_then(|p| p.as_str())) {
+                todo.push(pkg);
             }
         }
     }

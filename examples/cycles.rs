@@ -1,0 +1,48 @@
+//! `cycles <fmu> <n>`: n instantiate → initialise → step (with inputs) → state get/serialize/
+//! free → terminate → free cycles on the packaged FMU. Run under
+//! `valgrind --error-exitcode=1 --leak-check=full` by `tests/fmu_valgrind.rs`.
+
+#[path = "common/fmi2_importer.rs"]
+mod importer;
+
+use importer::{Fmu, OutputReader};
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [fmu_path, n] = args.as_slice() else {
+        return Err("usage: cycles <fmu> <n>".into());
+    };
+    let n: usize = n.parse().map_err(|e| format!("{n:?}: {e}"))?;
+    let fmu = Fmu::load(std::path::Path::new(fmu_path))?;
+    let reader = OutputReader::new(&fmu);
+    let mut checksum = 0.0;
+    for cycle in 0..n {
+        let inst = fmu.instantiate(&format!("cycle{cycle}"))?;
+        inst.initialize(0.0, Some(86_400.0))?;
+        for k in 0..3 {
+            let f = 0.01 * (cycle % 7) as f64;
+            inst.set_reals(&["externalForce[2]"], &[f])?;
+            inst.do_step(k as f64 * 360.0, 360.0)?;
+        }
+        let state = inst.get_state()?;
+        let bytes = inst.serialize(state)?;
+        inst.free_state(state)?;
+        let restored = inst.deserialize(&bytes)?;
+        inst.set_state(restored)?;
+        inst.free_state(restored)?;
+        checksum += reader.read(&inst, 1080.0)?.tension(1);
+        inst.terminate()?;
+    }
+    println!("cycles: {n} instantiate/step/free cycles done, checksum {checksum:.6}");
+    Ok(())
+}
+
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("cycles: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
