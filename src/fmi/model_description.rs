@@ -1,14 +1,388 @@
-//! modelDescription.xml generated from the variable table.
+//! modelDescription.xml generated from the variable table ([`super::variables::VARIABLES`]).
+//!
+//! Written with quick-xml's `Writer` (no string concatenation of markup). The GUID is derived
+//! from the content: SHA-256 of the canonical XML rendered with an empty `guid`, formatted as a
+//! UUID (version nibble 8, "custom"), so it changes whenever the interface changes. The output
+//! is deterministic (no generation date) so the checked-in `modelDescription/modelDescription.xml`
+//! can be compared byte for byte; regenerate it with
+//! `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi_model_description`.
+
+use std::io;
+use std::sync::OnceLock;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+use sha2::{Digest, Sha256};
+
+use super::instance::InstanceData;
+use super::variables::{
+    Causality, VARIABLES, Variable, format_real, index_of, initial_dependencies,
+    output_dependencies, start_value_text,
+};
 
 /// The model identifier (binary base name, `CoSimulation/@modelIdentifier`).
 pub const MODEL_IDENTIFIER: &str = "OmegaCable";
 
-/// The GUID, derived from the variable table.
+/// The model name.
+pub const MODEL_NAME: &str = "OmegaCable";
+
+/// Degrees per radian (display unit factor).
+pub const DEG_PER_RAD: f64 = 57.29577951308232;
+
+/// One unit of `UnitDefinitions`: name, SI base-unit exponents (kg, m, s, rad), display units
+/// (name, factor).
+pub struct UnitDef {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+    pub display: &'static [(&'static str, f64)],
+}
+
+/// Every unit used by a variable.
+pub const UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "s",
+        kg: 0,
+        m: 0,
+        s: 1,
+        rad: 0,
+        display: &[("h", 1.0 / 3600.0)],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[("m/h", 3600.0)],
+    },
+    UnitDef {
+        name: "kg",
+        kg: 1,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m2",
+        kg: 1,
+        m: 2,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m",
+        kg: 1,
+        m: 2,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m3/s2",
+        kg: 0,
+        m: 3,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+        display: &[("deg", DEG_PER_RAD)],
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display: &[("deg/h", DEG_PER_RAD * 3600.0)],
+    },
+    UnitDef {
+        name: "rad/s2",
+        kg: 0,
+        m: 0,
+        s: -2,
+        rad: 1,
+        display: &[("deg/h2", DEG_PER_RAD * 3600.0 * 3600.0)],
+    },
+];
+
+/// Log categories (standard names first, then project ones) with descriptions.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    (
+        "logStatusWarning",
+        "Messages of calls returning fmi2Warning",
+    ),
+    (
+        "logStatusDiscard",
+        "Messages of calls returning fmi2Discard",
+    ),
+    (
+        "logStatusError",
+        "Messages of calls returning fmi2Error (always reported)",
+    ),
+    (
+        "logStatusFatal",
+        "Messages of calls returning fmi2Fatal (always reported)",
+    ),
+    ("logAll", "Enables every category"),
+    ("logFmiCalls", "Trace of FMI function calls"),
+    (
+        "logTension",
+        "Tension allocation diagnostics (degenerate or infeasible problems)",
+    ),
+];
+
+/// DefaultExperiment: start, stop, step (SPEC §9).
+pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 86400.0, 360.0);
+
+/// The GUID, derived from the variable table (content hash of the XML without the GUID).
 pub fn guid() -> &'static str {
-    "{00000000-0000-0000-0000-000000000000}"
+    static GUID: OnceLock<String> = OnceLock::new();
+    GUID.get_or_init(|| {
+        let canonical = render_with_guid("").unwrap_or_default();
+        let digest = Sha256::digest(canonical.as_bytes());
+        let mut b = [0u8; 16];
+        b.copy_from_slice(&digest[..16]);
+        b[6] = (b[6] & 0x0f) | 0x80; // version 8 (custom)
+        b[8] = (b[8] & 0x3f) | 0x80; // RFC 4122 variant
+        let h = |r: std::ops::Range<usize>| -> String {
+            b[r].iter().map(|x| format!("{x:02x}")).collect()
+        };
+        format!(
+            "{{{}-{}-{}-{}-{}}}",
+            h(0..4),
+            h(4..6),
+            h(6..8),
+            h(8..10),
+            h(10..16)
+        )
+    })
 }
 
 /// The complete modelDescription.xml text.
 pub fn render() -> String {
-    String::new()
+    render_with_guid(guid()).unwrap_or_default()
+}
+
+fn attr_dependencies(deps: &[usize]) -> String {
+    deps.iter()
+        .map(|d| d.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn write_variable(
+    w: &mut Writer<Vec<u8>>,
+    v: &Variable,
+    defaults: &InstanceData,
+) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut sv = w
+        .create_element("ScalarVariable")
+        .with_attribute(("name", v.name))
+        .with_attribute(("valueReference", vr.as_str()));
+    if !v.description.is_empty() {
+        sv = sv.with_attribute(("description", v.description));
+    }
+    sv = sv.with_attribute(("causality", v.causality.xml_name()));
+    // explicit variability everywhere (M7); the independent variable is continuous
+    sv = sv.with_attribute(("variability", v.variability.xml_name()));
+    if let Some(initial) = v.initial {
+        sv = sv.with_attribute(("initial", initial.xml_name()));
+    }
+    sv.write_inner_content(|w| {
+        let start = start_value_text(v, defaults);
+        let min = v.min.map(format_real);
+        let max = v.max.map(format_real);
+        let mut t = w.create_element(v.var_type.xml_name());
+        if let Some(u) = v.unit {
+            t = t.with_attribute(("unit", u));
+        }
+        if let Some(d) = v.display_unit {
+            t = t.with_attribute(("displayUnit", d));
+        }
+        if let Some(min) = min.as_deref() {
+            t = t.with_attribute(("min", min));
+        }
+        if let Some(max) = max.as_deref() {
+            t = t.with_attribute(("max", max));
+        }
+        if let Some(s) = start.as_deref() {
+            t = t.with_attribute(("start", s));
+        }
+        t.write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn render_with_guid(guid: &str) -> io::Result<String> {
+    let defaults = InstanceData::instantiated();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let root = w
+        .create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "2.0"))
+        .with_attribute(("modelName", MODEL_NAME))
+        .with_attribute(("guid", guid))
+        .with_attribute((
+            "description",
+            "SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)",
+        ))
+        .with_attribute(("author", "omega-cable contributors"))
+        .with_attribute(("version", env!("CARGO_PKG_VERSION")))
+        .with_attribute(("copyright", "omega-cable contributors"))
+        .with_attribute(("license", "MIT OR Apache-2.0"))
+        .with_attribute((
+            "generationTool",
+            concat!("omega-cable ", env!("CARGO_PKG_VERSION")),
+        ))
+        .with_attribute(("variableNamingConvention", "structured"))
+        .with_attribute(("numberOfEventIndicators", "0"));
+    root.write_inner_content(|w| {
+        w.create_element("CoSimulation")
+            .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+            .with_attribute(("needsExecutionTool", "false"))
+            .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+            .with_attribute(("canInterpolateInputs", "false"))
+            .with_attribute(("maxOutputDerivativeOrder", "0"))
+            .with_attribute(("canRunAsynchronuously", "false"))
+            .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+            .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
+            .with_attribute(("canGetAndSetFMUstate", "true"))
+            .with_attribute(("canSerializeFMUstate", "true"))
+            .with_attribute(("providesDirectionalDerivative", "false"))
+            .write_empty()?;
+        w.create_element("UnitDefinitions")
+            .write_inner_content(|w| {
+                for u in UNITS {
+                    w.create_element("Unit")
+                        .with_attribute(("name", u.name))
+                        .write_inner_content(|w| {
+                            let kg = u.kg.to_string();
+                            let m = u.m.to_string();
+                            let s = u.s.to_string();
+                            let rad = u.rad.to_string();
+                            let mut b = w.create_element("BaseUnit");
+                            for (k, val, raw) in [
+                                ("kg", &kg, u.kg),
+                                ("m", &m, u.m),
+                                ("s", &s, u.s),
+                                ("rad", &rad, u.rad),
+                            ] {
+                                if raw != 0 {
+                                    b = b.with_attribute((k, val.as_str()));
+                                }
+                            }
+                            b.write_empty()?;
+                            for (name, factor) in u.display {
+                                let f = format_real(*factor);
+                                w.create_element("DisplayUnit")
+                                    .with_attribute(("name", *name))
+                                    .with_attribute(("factor", f.as_str()))
+                                    .write_empty()?;
+                            }
+                            Ok(())
+                        })?;
+                }
+                Ok(())
+            })?;
+        w.create_element("LogCategories").write_inner_content(|w| {
+            for (name, description) in LOG_CATEGORIES {
+                w.create_element("Category")
+                    .with_attribute(("name", *name))
+                    .with_attribute(("description", *description))
+                    .write_empty()?;
+            }
+            Ok(())
+        })?;
+        let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
+        w.create_element("DefaultExperiment")
+            .with_attribute(("startTime", s0.as_str()))
+            .with_attribute(("stopTime", s1.as_str()))
+            .with_attribute(("tolerance", "1E-6"))
+            .with_attribute(("stepSize", s2.as_str()))
+            .write_empty()?;
+        w.create_element("ModelVariables")
+            .write_inner_content(|w| {
+                for v in VARIABLES.iter() {
+                    let index = index_of(v).to_string();
+                    w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+                        " index {index} "
+                    ))))?;
+                    write_variable(w, v, &defaults)?;
+                }
+                Ok(())
+            })?;
+        w.create_element("ModelStructure")
+            .write_inner_content(|w| {
+                let outputs: Vec<&Variable> = VARIABLES
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output)
+                    .collect();
+                w.create_element("Outputs").write_inner_content(|w| {
+                    for v in &outputs {
+                        let index = index_of(v).to_string();
+                        let deps = attr_dependencies(&output_dependencies(v));
+                        w.create_element("Unknown")
+                            .with_attribute(("index", index.as_str()))
+                            .with_attribute(("dependencies", deps.as_str()))
+                            .write_empty()?;
+                    }
+                    Ok(())
+                })?;
+                // InitialUnknowns = outputs with initial calculated (no calculatedParameters, no
+                // Derivatives), ascending by index (M12)
+                let mut initial: Vec<&Variable> = outputs
+                    .iter()
+                    .copied()
+                    .filter(|v| v.initial == Some(super::variables::Initial::Calculated))
+                    .collect();
+                initial.sort_by_key(|v| index_of(v));
+                w.create_element("InitialUnknowns")
+                    .write_inner_content(|w| {
+                        for v in &initial {
+                            let index = index_of(v).to_string();
+                            let deps = attr_dependencies(&initial_dependencies(v));
+                            w.create_element("Unknown")
+                                .with_attribute(("index", index.as_str()))
+                                .with_attribute(("dependencies", deps.as_str()))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                Ok(())
+            })?;
+        Ok(())
+    })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
 }
