@@ -203,9 +203,18 @@ fn run() -> Result<(), Error> {
     lint_zip(&fmu_path)?;
 
     println!("fmu-build: wrote {}", fmu_path.display());
+    let mut license_bytes = (0usize, 0usize);
     for (name, bytes, _) in &entries {
-        println!("  {:>10} B  {name}", bytes.len());
+        if name.starts_with("documentation/licenses/") {
+            license_bytes = (license_bytes.0 + 1, license_bytes.1 + bytes.len());
+        } else {
+            println!("  {:>10} B  {name}", bytes.len());
+        }
     }
+    println!(
+        "  {:>10} B  documentation/licenses/ ({} files: crates.txt + license texts)",
+        license_bytes.1, license_bytes.0
+    );
     println!("fmu-build: GUID {}", md.root_attr("guid"));
     print!("{}", binary_report.summary());
     Ok(())
@@ -216,8 +225,25 @@ fn cargo_metadata() -> Result<serde_json::Value, Error> {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join("Cargo.toml");
+    // Only the packages built for this (the FMU's linux64) platform.
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let version = Command::new(&rustc)
+        .arg("-vV")
+        .output()
+        .map_err(|e| format!("cannot run {rustc} -vV: {e}"))?;
+    let host = String::from_utf8_lossy(&version.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: ").map(str::to_string))
+        .ok_or("rustc -vV: no host line")?;
     let out = Command::new(&cargo)
-        .args(["metadata", "--format-version", "1", "--manifest-path"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--filter-platform",
+            &host,
+        ])
+        .arg("--manifest-path")
         .arg(&manifest)
         .output()
         .map_err(|e| format!("cannot run {cargo} metadata: {e}"))?;
@@ -556,6 +582,22 @@ fn license_files(metadata: &serde_json::Value) -> Result<Vec<(String, Vec<u8>)>,
         let Some(node) = node_by_id.get(id) else {
             continue;
         };
+        // Proc-macro crates run in the compiler and are not linked into the binary.
+        let proc_macro = by_id.get(id).is_some_and(|p| {
+            p.get("targets")
+                .and_then(|t| t.as_array())
+                .into_iter()
+                .flatten()
+                .any(|t| {
+                    t.get("kind")
+                        .and_then(|k| k.as_array())
+                        .is_some_and(|k| k.iter().any(|x| x.as_str() == Some("proc-macro")))
+                })
+        });
+        if proc_macro {
+            linked.remove(id);
+            continue;
+        }
         for dep in node
             .get("deps")
             .and_then(|d| d.as_array())
@@ -575,7 +617,7 @@ fn license_files(metadata: &serde_json::Value) -> Result<Vec<(String, Vec<u8>)>,
     }
     let mut list = String::from(
         "Crates statically linked into binaries/linux64/OmegaCable.so (cargo metadata, normal \
-         dependencies of omega-cable; the resolve graph is the union over target platforms):\n\n",
+         dependencies of omega-cable for this platform, proc-macros excluded):\n\n",
     );
     let mut files = Vec::new();
     let mut rows = Vec::new();
