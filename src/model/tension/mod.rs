@@ -1,11 +1,31 @@
 //! Tension distribution for the redundant cables (Eqs. 27–29, SPEC §6).
 //!
-//! CONTRACT (skeleton): the tension owner implements; keep these public names and meanings.
+//! Eq. 27: `J_b F = W` (statics, body frame, moments about O_b); Eq. 28:
+//! `F_min ≤ F_j ≤ F_max`; Eq. 29: `min (1/m) Σ_j (F_j − F*)²`.
+//!
+//! - [`ExactAllocator`] (product default): null-space reduction to the 2-D polygon of SPEC §6
+//!   and its exact closest point to the origin by a finite dual active-set method; the same
+//!   method in the larger null space when `J_b` is rank deficient or M ≠ 8; exact bounded least
+//!   squares when infeasible. No heap allocation. See [`exact`].
+//! - [`ClarabelAllocator`]: the same QP by Clarabel (interior point), the independent reference.
+//!   See [`clarabel`](self::clarabel).
+//!
+//! Both allocators never return NaN, always respect the bounds exactly when `F_min ≤ F_max`, and
+//! report [`AllocationStatus`] and the residual `|J_b F − W|`.
 
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
 
-use super::Wrench;
+pub use super::Wrench;
+
+mod active_set;
+mod bvls;
+pub mod clarabel;
+pub mod exact;
+mod qr;
+
+pub use self::clarabel::solve_clarabel;
+pub use self::exact::solve_exact;
 
 /// Tension bounds and target of Eqs. 28–29 (N).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -62,15 +82,116 @@ pub trait TensionAllocator {
     ) -> TensionSolution<M>;
 }
 
+/// Which branch of the exact allocator produced a solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum SolvePath {
+    /// Rank-6 `J_b` with M = 8: exact closest point of the 2-D polygon.
+    #[default]
+    NullSpacePolygon,
+    /// Null space of dimension ≠ 2 (M ≠ 8 or rank-deficient `J_b`): same dual active set in
+    /// n dimensions.
+    NullSpaceGeneral,
+    /// Infeasible: bounded least squares, then closest-to-target minimiser.
+    BoundedLeastSquares,
+    /// `F_min > F_max`.
+    EmptyBox,
+    /// NaN or ∞ in the input.
+    NonFiniteInput,
+}
+
+/// Diagnostics of one exact allocation (the KKT certificate and the conditioning).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AllocationDiagnostics<const M: usize> {
+    /// Numerical rank of `J_b` (column-pivoted QR of `J_bᵀ`).
+    pub rank: usize,
+    /// Dimension of the null space searched, `M − rank`.
+    pub null_dim: usize,
+    /// `|R_{r−1,r−1}| / |R_00|` of the pivoted QR of `J_bᵀ`: ≈ σ_min/σ_max of `J_b` (0 = zero
+    /// matrix). Small values flag the near-singular layouts of SPEC §6.
+    pub pivot_ratio: f64,
+    /// Active-set (or BVLS) iterations.
+    pub iterations: usize,
+    /// Bound multipliers μ_j for the objective `½ Σ (F_j − F*)²` (multiply by 2/m for Eq. 29):
+    /// `> 0` lower bound active, `< 0` upper bound active, 0 free. Stationarity:
+    /// `F − F* = J_bᵀ ν + μ` for some ν.
+    pub bound_multipliers: [f64; M],
+    /// Branch taken.
+    pub path: SolvePath,
+}
+
+impl<const M: usize> AllocationDiagnostics<M> {
+    fn new() -> Self {
+        Self {
+            rank: 0,
+            null_dim: 0,
+            pivot_ratio: 0.0,
+            iterations: 0,
+            bound_multipliers: [0.0; M],
+            path: SolvePath::NullSpacePolygon,
+        }
+    }
+}
+
+/// Scalar diagnostics of the last exact allocation (kept by [`ExactAllocator`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LastSolve {
+    /// See [`AllocationDiagnostics::rank`].
+    pub rank: usize,
+    /// See [`AllocationDiagnostics::pivot_ratio`].
+    pub pivot_ratio: f64,
+    /// See [`AllocationDiagnostics::iterations`].
+    pub iterations: usize,
+    /// See [`AllocationDiagnostics::path`].
+    pub path: SolvePath,
+}
+
 /// The default allocator: exact closest point of the 2-D feasible polygon in null-space
 /// coordinates (SPEC §6), general dense active set when the null space is not 2-D.
+/// See [`exact`] for the algorithm, the certificate and continuity.
 #[derive(Debug, Clone, Default)]
 pub struct ExactAllocator {
-    _private: (),
+    last: LastSolve,
+}
+
+impl ExactAllocator {
+    /// Diagnostics of the last call to [`TensionAllocator::allocate`].
+    pub fn last_solve(&self) -> LastSolve {
+        self.last
+    }
+}
+
+impl TensionAllocator for ExactAllocator {
+    fn allocate<const M: usize>(
+        &mut self,
+        structure: &SMatrix<f64, 6, M>,
+        wrench: &Wrench,
+        bounds: &TensionBounds,
+    ) -> TensionSolution<M> {
+        let (sol, diag) = solve_exact(structure, wrench, bounds);
+        self.last = LastSolve {
+            rank: diag.rank,
+            pivot_ratio: diag.pivot_ratio,
+            iterations: diag.iterations,
+            path: diag.path,
+        };
+        sol
+    }
 }
 
 /// The same QP solved by Clarabel (interior point), the independent reference.
+/// See [`clarabel`](self::clarabel) for the formulation and the status mapping.
 #[derive(Debug, Clone, Default)]
 pub struct ClarabelAllocator {
     _private: (),
+}
+
+impl TensionAllocator for ClarabelAllocator {
+    fn allocate<const M: usize>(
+        &mut self,
+        structure: &SMatrix<f64, 6, M>,
+        wrench: &Wrench,
+        bounds: &TensionBounds,
+    ) -> TensionSolution<M> {
+        solve_clarabel(structure, wrench, bounds)
+    }
 }

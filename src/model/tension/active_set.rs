@@ -1,0 +1,268 @@
+//! Dual active-set QP (Goldfarb & Idnani 1983) in null-space coordinates.
+//!
+//! Solves `min ½|λ|²` subject to the box constraints of the cables written in the
+//! `n`-dimensional null space of `J_b` (`n = M − rank J_b`, `n = 2` for the OMEGA layout):
+//!
+//! ```text
+//!   lo_j ≤ N_j λ ≤ hi_j      (j = 1…M, N_j = row j of the null basis N, M × n)
+//! ```
+//!
+//! i.e. `2M` half-planes `a_iᵀ λ ≥ b_i` with `a_{2j} = N_jᵀ, b_{2j} = lo_j` and
+//! `a_{2j+1} = −N_jᵀ, b_{2j+1} = −hi_j`. With `n = 2` this is the exact closest point to the
+//! origin of the feasible polygon of SPEC §6.
+//!
+//! **Why it is exact and finite.** The Hessian is the identity, so Goldfarb–Idnani starts from
+//! the unconstrained optimum `λ = 0` and adds, one at a time, the most violated half-plane; each
+//! addition strictly increases the dual objective and every intermediate point is the exact
+//! optimum of the problem restricted to the current active set (the "S-pair" property), so no
+//! active set repeats and the method ends after finitely many steps with either
+//! - the optimum: primal feasible (no half-plane violated by more than a round-off threshold
+//!   `64 ε · scale`), dual feasible (multipliers `u ≥ 0`), stationary (`λ = Σ u_i a_i` by
+//!   construction) and complementary (only active half-planes carry multipliers); or
+//! - a certificate of infeasibility: a violated half-plane that is a non-negative combination of
+//!   active ones with the wrong sign (the polygon is empty).
+//!
+//! There is no convergence tolerance: the only threshold is the round-off guard on "violated",
+//! and on "parallel" (`|z| ≤ 1e-12 |a|`). Ties in "most violated" go to the lowest index, so the
+//! path is deterministic. The optimum itself is unique (strictly convex objective), hence the
+//! returned tensions are a Lipschitz function of `(J_b, W, bounds)` wherever the polygon has
+//! non-empty interior; the choice of path only affects round-off.
+//!
+//! All storage is fixed-size (`[f64; M]`, `[[f64; M]; M]`): no heap allocation.
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra
+
+/// Result class of the null-space QP.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum QpExit {
+    /// KKT point found.
+    Optimal,
+    /// The half-planes have empty intersection.
+    Infeasible,
+    /// Iteration cap reached (never observed; guards against round-off cycling).
+    IterationLimit,
+}
+
+/// The null-space QP data: `basis[k]` is the k-th null vector (length M, k < n).
+pub(crate) struct NullSpaceQp<'a, const M: usize> {
+    pub n: usize,
+    pub basis: &'a [[f64; M]; M],
+    pub lo: &'a [f64; M],
+    pub hi: &'a [f64; M],
+}
+
+/// Solution of the null-space QP.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct QpResult<const M: usize> {
+    pub exit: QpExit,
+    /// λ (first `n` entries).
+    pub x: [f64; M],
+    /// Active constraint indices (first `q`): `2j` = lower bound of cable j, `2j+1` = upper.
+    pub active: [usize; M],
+    /// Their multipliers (≥ 0).
+    pub u: [f64; M],
+    pub q: usize,
+    pub iterations: usize,
+}
+
+impl<const M: usize> NullSpaceQp<'_, M> {
+    /// Constraint `i` as (a_i, b_i).
+    #[inline]
+    fn constraint(&self, i: usize) -> ([f64; M], f64) {
+        let j = i >> 1;
+        let mut a = [0.0; M];
+        if i & 1 == 0 {
+            for (k, ak) in a.iter_mut().enumerate().take(self.n) {
+                *ak = self.basis[k][j];
+            }
+            (a, self.lo[j])
+        } else {
+            for (k, ak) in a.iter_mut().enumerate().take(self.n) {
+                *ak = -self.basis[k][j];
+            }
+            (a, -self.hi[j])
+        }
+    }
+
+    #[inline]
+    fn slack(&self, i: usize, x: &[f64; M]) -> f64 {
+        let j = i >> 1;
+        let mut s = 0.0;
+        for (k, xk) in x.iter().enumerate().take(self.n) {
+            s += self.basis[k][j] * xk;
+        }
+        if i & 1 == 0 {
+            s - self.lo[j]
+        } else {
+            self.hi[j] - s
+        }
+    }
+
+    /// Run Goldfarb–Idnani with identity Hessian from λ = 0.
+    pub fn solve(&self) -> QpResult<M> {
+        let n = self.n;
+        let mut scale = 0.0f64;
+        for j in 0..M {
+            scale = scale.max(self.lo[j].abs()).max(self.hi[j].abs());
+        }
+        let tol = 64.0 * f64::EPSILON * scale;
+        let cap = 10 * (2 * M + n) + 20;
+
+        let mut x = [0.0; M];
+        // Jm = Q (H = I ⇒ L = I); columns jm[c], each an n-vector.
+        let mut jm = [[0.0; M]; M];
+        for (k, col) in jm.iter_mut().enumerate().take(n) {
+            col[k] = 1.0;
+        }
+        let mut rm = [[0.0; M]; M]; // rm[col][row], upper triangular q × q
+        let mut active = [usize::MAX; M];
+        let mut u = [0.0; M];
+        let mut q = 0usize;
+        let mut iterations = 0usize;
+
+        let result = |exit, x, active, u, q, iterations| QpResult {
+            exit,
+            x,
+            active,
+            u,
+            q,
+            iterations,
+        };
+
+        loop {
+            // Most violated constraint (ties → lowest index).
+            let mut p = usize::MAX;
+            let mut sp = -tol;
+            for i in 0..2 * M {
+                let s = self.slack(i, &x);
+                if s < sp {
+                    sp = s;
+                    p = i;
+                }
+            }
+            if p == usize::MAX {
+                return result(QpExit::Optimal, x, active, u, q, iterations);
+            }
+            let (ap, _bp) = self.constraint(p);
+            let ap_norm2: f64 = ap.iter().take(n).map(|v| v * v).sum();
+            let mut up = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > cap {
+                    return result(QpExit::IterationLimit, x, active, u, q, iterations);
+                }
+                // d = Jᵀ a_p
+                let mut d = [0.0; M];
+                for (k, dk) in d.iter_mut().enumerate().take(n) {
+                    let mut s = 0.0;
+                    for r in 0..n {
+                        s += jm[k][r] * ap[r];
+                    }
+                    *dk = s;
+                }
+                // z = J2 d2 (primal step direction)
+                let mut z = [0.0; M];
+                for k in q..n {
+                    for r in 0..n {
+                        z[r] += d[k] * jm[k][r];
+                    }
+                }
+                // r = R⁻¹ d1 (dual step direction)
+                let mut rv = [0.0; M];
+                for i in (0..q).rev() {
+                    let mut s = d[i];
+                    for c in i + 1..q {
+                        s -= rm[c][i] * rv[c];
+                    }
+                    rv[i] = s / rm[i][i];
+                }
+                // Partial (dual) step length.
+                let mut t1 = f64::INFINITY;
+                let mut kdrop = usize::MAX;
+                for i in 0..q {
+                    if rv[i] > 0.0 {
+                        let ratio = u[i] / rv[i];
+                        if ratio < t1 {
+                            t1 = ratio;
+                            kdrop = i;
+                        }
+                    }
+                }
+                // Full (primal) step length.
+                let zz: f64 = z.iter().take(n).map(|v| v * v).sum();
+                let t2 = if zz > 1e-24 * ap_norm2 && ap_norm2 > 0.0 {
+                    let za: f64 = (0..n).map(|r| z[r] * ap[r]).sum();
+                    -sp / za
+                } else {
+                    f64::INFINITY
+                };
+                let t = t1.min(t2);
+                if !t.is_finite() {
+                    return result(QpExit::Infeasible, x, active, u, q, iterations);
+                }
+                for i in 0..q {
+                    u[i] -= t * rv[i];
+                }
+                up += t;
+                if t2.is_finite() {
+                    for r in 0..n {
+                        x[r] += t * z[r];
+                    }
+                    sp = self.slack(p, &x);
+                }
+                if t2 <= t1 {
+                    // Add p: rotate d so that its components q+1.. vanish.
+                    for k in (q + 1..n).rev() {
+                        let (a0, b0) = (d[k - 1], d[k]);
+                        if b0 == 0.0 {
+                            continue;
+                        }
+                        let h = a0.hypot(b0);
+                        let (c, s) = (a0 / h, b0 / h);
+                        d[k - 1] = h;
+                        d[k] = 0.0;
+                        for r in 0..n {
+                            let (x0, x1) = (jm[k - 1][r], jm[k][r]);
+                            jm[k - 1][r] = c * x0 + s * x1;
+                            jm[k][r] = -s * x0 + c * x1;
+                        }
+                    }
+                    rm[q][..=q].copy_from_slice(&d[..=q]);
+                    active[q] = p;
+                    u[q] = up;
+                    q += 1;
+                    break;
+                }
+                // Drop the blocking constraint kdrop and retriangularise.
+                for c in kdrop..q - 1 {
+                    rm[c] = rm[c + 1];
+                    active[c] = active[c + 1];
+                    u[c] = u[c + 1];
+                }
+                q -= 1;
+                rm[q] = [0.0; M];
+                active[q] = usize::MAX;
+                u[q] = 0.0;
+                for c in kdrop..q {
+                    let (a0, b0) = (rm[c][c], rm[c][c + 1]);
+                    if b0 == 0.0 {
+                        continue;
+                    }
+                    let h = a0.hypot(b0);
+                    let (cs, sn) = (a0 / h, b0 / h);
+                    for col in rm.iter_mut().take(q).skip(c) {
+                        let (x0, x1) = (col[c], col[c + 1]);
+                        col[c] = cs * x0 + sn * x1;
+                        col[c + 1] = -sn * x0 + cs * x1;
+                    }
+                    for r in 0..n {
+                        let (x0, x1) = (jm[c][r], jm[c + 1][r]);
+                        jm[c][r] = cs * x0 + sn * x1;
+                        jm[c + 1][r] = -sn * x0 + cs * x1;
+                    }
+                }
+                // After a pure dual step (t2 infinite) x is unchanged: keep trying to add p.
+            }
+        }
+    }
+}

@@ -1,0 +1,263 @@
+//! [`ClarabelAllocator`]: Eq. 29 solved by the Clarabel interior-point solver, the independent
+//! reference for [`super::ExactAllocator`] (it allocates; not for the hot path).
+//!
+//! Formulation (variables `F`, Clarabel's `min ½xᵀPx + qᵀx, Ax + s = b, s ∈ K`):
+//! scaled deviations `x = (F − F*)/s`, `s = max(|F_min|, |F_max|, |F*|, 1)`; `P = I`, `q = 0`,
+//! `A = [J_b; I; −I]`, `b = [(W − J_b F*·1)/s; (F_max − F*)/s·1; (F* − F_min)/s·1]`,
+//! `K = {0}⁶ × R₊^{2M}`; tolerances `1e-12` (absolute/relative gap, feasibility).
+//!
+//! Status mapping: `Solved`/`AlmostSolved` → `Optimal` (`Degenerate` when the SVD rank of
+//! `J_b` is below 6); `PrimalInfeasible`/`AlmostPrimalInfeasible` → `Infeasible`, and then the
+//! bounded least-squares problem `min ½|J_b F − W|² + ½δ|F − F*|²` over the box is solved
+//! (δ = 1e-9·|J_b|²_F, a small regularisation that picks — approximately — the minimiser closest
+//! to the target); anything else (iteration limit, numerical error) → `Degenerate` with the
+//! target clamped to the bounds. Tensions within `1e-7·max(1, F_max)` of a bound are snapped
+//! onto it, then all are clamped, so bounds hold exactly. Non-finite input is handled as in
+//! the exact allocator.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::SMatrix;
+
+use super::exact::sanitize;
+use super::{ActiveBound, AllocationStatus, TensionBounds, TensionSolution, Wrench};
+
+fn settings() -> DefaultSettings<f64> {
+    DefaultSettings {
+        verbose: false,
+        max_iter: 500,
+        tol_gap_abs: 1e-12,
+        tol_gap_rel: 1e-12,
+        tol_feas: 1e-12,
+        ..DefaultSettings::default()
+    }
+}
+
+/// Dense (column-major, upper triangle only when `upper`) to CSC, skipping exact zeros.
+fn csc(
+    rows: usize,
+    cols: usize,
+    entry: impl Fn(usize, usize) -> f64,
+    upper: bool,
+) -> CscMatrix<f64> {
+    let mut colptr = Vec::with_capacity(cols + 1);
+    let mut rowval = Vec::new();
+    let mut nzval = Vec::new();
+    colptr.push(0);
+    for c in 0..cols {
+        let last = if upper { (c + 1).min(rows) } else { rows };
+        for r in 0..last {
+            let v = entry(r, c);
+            if v != 0.0 {
+                rowval.push(r);
+                nzval.push(v);
+            }
+        }
+        colptr.push(rowval.len());
+    }
+    CscMatrix::new(rows, cols, colptr, rowval, nzval)
+}
+
+/// Run Clarabel; `None` if the setup itself failed.
+fn run(
+    p: &CscMatrix<f64>,
+    q: &[f64],
+    a: &CscMatrix<f64>,
+    b: &[f64],
+    cones: &[SupportedConeT<f64>],
+) -> Option<(SolverStatus, Vec<f64>)> {
+    let mut solver = DefaultSolver::new(p, q, a, b, cones, settings()).ok()?;
+    solver.solve();
+    Some((solver.solution.status, solver.solution.x.clone()))
+}
+
+/// Solve Eq. 29 with Clarabel; see the module documentation.
+pub fn solve_clarabel<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    bounds: &TensionBounds,
+) -> TensionSolution<M> {
+    let finite = structure.iter().all(|v| v.is_finite())
+        && wrench.iter().all(|v| v.is_finite())
+        && bounds.min.is_finite()
+        && bounds.max.is_finite()
+        && bounds.target.is_finite();
+    if !finite {
+        let (lo, hi, target) = sanitize(bounds);
+        return finish(
+            structure,
+            wrench,
+            vec![target; M],
+            lo,
+            hi,
+            AllocationStatus::Degenerate,
+        );
+    }
+    let (fmin, fmax, target) = (bounds.min, bounds.max, bounds.target);
+    if fmin > fmax {
+        return finish(
+            structure,
+            wrench,
+            vec![fmax; M],
+            fmax,
+            fmax,
+            AllocationStatus::Infeasible,
+        );
+    }
+    let rank = nalgebra::DMatrix::from_column_slice(6, M, structure.as_slice())
+        .svd(false, false)
+        .rank(1e-10 * structure.norm().max(f64::MIN_POSITIVE));
+
+    // Scaled deviations g = (F − F*)/s, s = max(|F_min|, |F_max|, |F*|, 1): O(1) data so that
+    // Clarabel's tolerances are relative to the tensions.
+    let s = fmin.abs().max(fmax.abs()).max(target.abs()).max(1.0);
+    let p = csc(M, M, |r, c| if r == c { 1.0 } else { 0.0 }, true);
+    let q = vec![0.0; M];
+    let a = csc(
+        6 + 2 * M,
+        M,
+        |r, c| {
+            if r < 6 {
+                structure[(r, c)]
+            } else if r < 6 + M && r - 6 == c {
+                1.0
+            } else if r >= 6 + M && r - 6 - M == c {
+                -1.0
+            } else {
+                0.0
+            }
+        },
+        false,
+    );
+    let mut b: Vec<f64> = (0..6)
+        .map(|i| (wrench[i] - (0..M).map(|j| structure[(i, j)]).sum::<f64>() * target) / s)
+        .collect();
+    b.extend(std::iter::repeat_n((fmax - target) / s, M));
+    b.extend(std::iter::repeat_n((target - fmin) / s, M));
+    let cones = [
+        SupportedConeT::ZeroConeT(6),
+        SupportedConeT::NonnegativeConeT(2 * M),
+    ];
+    let unscale = |g: Vec<f64>| -> Vec<f64> { g.iter().map(|v| target + s * v).collect() };
+    let fallback = vec![target.clamp(fmin, fmax); M];
+    match run(&p, &q, &a, &b, &cones) {
+        Some((SolverStatus::Solved | SolverStatus::AlmostSolved, x)) => {
+            let x = unscale(x);
+            let status = if rank == 6 {
+                AllocationStatus::Optimal
+            } else {
+                AllocationStatus::Degenerate
+            };
+            finish(structure, wrench, x, fmin, fmax, status)
+        }
+        Some((SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible, _)) => {
+            let x =
+                bounded_least_squares(structure, wrench, fmin, fmax, target).unwrap_or(fallback);
+            finish(
+                structure,
+                wrench,
+                x,
+                fmin,
+                fmax,
+                AllocationStatus::Infeasible,
+            )
+        }
+        _ => finish(
+            structure,
+            wrench,
+            fallback,
+            fmin,
+            fmax,
+            AllocationStatus::Degenerate,
+        ),
+    }
+}
+
+/// `min ½|J F − W|² + ½δ|F − F*|²` over the box, with Clarabel (same scaled deviations as
+/// the main problem).
+fn bounded_least_squares<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    fmin: f64,
+    fmax: f64,
+    target: f64,
+) -> Option<Vec<f64>> {
+    let s = fmin.abs().max(fmax.abs()).max(target.abs()).max(1.0);
+    let delta = 1e-9 * structure.norm_squared().max(f64::MIN_POSITIVE);
+    let jtj = structure.transpose() * structure;
+    let p = csc(
+        M,
+        M,
+        |r, c| jtj[(r, c)] + if r == c { delta } else { 0.0 },
+        true,
+    );
+    let ones = nalgebra::SVector::<f64, M>::repeat(target);
+    let w = (wrench - structure * ones) / s;
+    let jtw = structure.transpose() * w;
+    let q: Vec<f64> = (0..M).map(|j| -jtw[j]).collect();
+    let a = csc(
+        2 * M,
+        M,
+        |r, c| {
+            if r == c {
+                1.0
+            } else if r >= M && r - M == c {
+                -1.0
+            } else {
+                0.0
+            }
+        },
+        false,
+    );
+    let mut b = vec![(fmax - target) / s; M];
+    b.extend(std::iter::repeat_n((target - fmin) / s, M));
+    let cones = [SupportedConeT::NonnegativeConeT(2 * M)];
+    match run(&p, &q, &a, &b, &cones)? {
+        (SolverStatus::Solved | SolverStatus::AlmostSolved, x) => {
+            Some(x.iter().map(|v| target + s * v).collect())
+        }
+        _ => None,
+    }
+}
+
+fn finish<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    x: Vec<f64>,
+    fmin: f64,
+    fmax: f64,
+    status: AllocationStatus,
+) -> TensionSolution<M> {
+    let snap = 1e-7 * fmax.abs().max(1.0);
+    let mut tensions = [0.0; M];
+    let mut active = [ActiveBound::Free; M];
+    let mut status = status;
+    let ok = x.len() == M && x.iter().all(|v| v.is_finite());
+    if !ok {
+        status = AllocationStatus::Degenerate;
+    }
+    for j in 0..M {
+        let v = if ok { x[j] } else { fmin };
+        let (t, a) = if v <= fmin + snap {
+            (fmin, ActiveBound::Lower)
+        } else if v >= fmax - snap {
+            (fmax, ActiveBound::Upper)
+        } else {
+            (v, ActiveBound::Free)
+        };
+        tensions[j] = t;
+        active[j] = a;
+    }
+    let f = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
+    let residual = (structure * f - wrench).norm();
+    TensionSolution {
+        tensions,
+        status,
+        residual: if residual.is_finite() {
+            residual
+        } else {
+            f64::INFINITY
+        },
+        active,
+    }
+}

@@ -1,0 +1,367 @@
+//! [`ExactAllocator`]: null-space reduction + exact active-set QP (SPEC §6).
+//!
+//! # Problem (Eqs. 27–29)
+//!
+//! Eq. 27 (statics): `J_b F = W`, with `J_b` the 6 × M structure matrix of Eq. 26 (column j =
+//! `[l_j ; V_j^b × l_j]`, body frame, moments about O_b) and `W` the wrench the cables must supply
+//! (SPEC §5). Eq. 28: `F_min ≤ F_j ≤ F_max`. Eq. 29: minimise `(1/m) Σ (F_j − F*)²`.
+//!
+//! # Null-space construction
+//!
+//! With `g = F − F*·1` the problem is `min ½|g|²` s.t. `J_b g = w := W − J_b F*·1`,
+//! `F_min − F* ≤ g_j ≤ F_max − F*` (the factor 1/m only scales the multipliers).
+//! A column-pivoted Householder QR `J_bᵀ Π = Q R` (M × 6, rank r revealed by the pivots, see
+//! [`AllocationDiagnostics::pivot_ratio`]) gives
+//! - `N = Q[:, r..M]`, an orthonormal basis of `ker J_b` (n = M − r columns; n = 2 for the OMEGA
+//!   layout with rank 6);
+//! - `g_p = Q[:, ..r] y` with `R_{..r,..r}ᵀ y = (Πᵀ w)_{..r}`, the minimum-norm solution of
+//!   `J_b g = w`, i.e. the particular tension closest to the target.
+//!
+//! Every solution is `g = g_p + N λ`, and since `g_p ⟂ ker J_b`,
+//! `|g|² = |g_p|² + |λ|²`: the QP is exactly the closest point to the origin of the convex
+//! polygon (n = 2) / polytope `{λ : F_min − F* − g_p ≤ N λ ≤ F_max − F* − g_p}` (2M
+//! half-planes). It is solved by the finite dual active-set method of [`super::active_set`]
+//! (Goldfarb–Idnani with identity Hessian), which for n = 2 is an exact 2-D polygon method and
+//! for other n (M ≠ 8, or rank-deficient `J_b`) the general small dense fallback; both use
+//! stack arrays only.
+//!
+//! # Certificate
+//!
+//! On exit the KKT conditions hold: primal feasibility (all half-planes satisfied up to round-off,
+//! then the tensions are clamped to the bounds so the bounds hold *exactly*), dual feasibility
+//! (bound multipliers `μ ≥ 0`), stationarity `F − F* = J_bᵀ ν + Σ_lower μ_j e_j − Σ_upper μ_j e_j`
+//! (by construction of the dual method) and complementarity (only cables at a bound carry a
+//! multiplier). The multipliers are returned in [`AllocationDiagnostics::bound_multipliers`].
+//!
+//! # Continuity
+//!
+//! The optimum is unique (strictly convex objective) and, where the feasible polygon has a
+//! non-empty interior, a Lipschitz-continuous function of `W`, `J_b` and the bounds; it is
+//! piecewise smooth with kinks where a cable reaches or leaves a bound (active-set changes).
+//! It does not depend on the basis chosen for `ker J_b` or on the active-set path, so pivot
+//! order changes only affect round-off. Near the boundary of feasibility the optimum may move
+//! fast (large Lipschitz constant); at the boundary itself the polygon degenerates.
+//!
+//! # Rank deficiency, infeasibility, non-finite input
+//!
+//! - rank `J_b` < 6 (or M < 6): same method in the larger null space; if `w` is consistent
+//!   (`|J_b g_p − w| ≤ 1e-9 (|W| + |J_b|_F max(|F_min|,|F_max|))`) the status is
+//!   [`AllocationStatus::Degenerate`], otherwise the problem is infeasible (below).
+//! - Infeasible (empty polygon or inconsistent `w`): the bounded tension minimising
+//!   `|J_b F − W|` is computed exactly by bounded-variable least squares ([`super::bvls`]); its
+//!   image `v* = J_b F` is unique, and among all minimisers the one closest to the target is
+//!   then the exact null-space QP with `W` replaced by `v*`. If that second QP reports its
+//!   (degenerate) polygon empty by round-off, the BVLS minimiser itself is returned. Status
+//!   [`AllocationStatus::Infeasible`].
+//! - `F_min > F_max` (empty box): every tension is set to `F_max` (the hardware limit is kept),
+//!   status `Infeasible`.
+//! - NaN/∞ anywhere in `J_b`, `W` or the bounds: tensions = target clamped to the (sanitised)
+//!   bounds, status `Degenerate`, residual `+∞` when it cannot be computed. No NaN ever leaves.
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra
+
+use nalgebra::SMatrix;
+
+use super::active_set::{NullSpaceQp, QpExit};
+use super::bvls::bvls;
+use super::qr::ColPivQr;
+use super::{
+    ActiveBound, AllocationDiagnostics, AllocationStatus, SolvePath, TensionBounds,
+    TensionSolution, Wrench,
+};
+
+/// Relative tolerance of the consistency test for rank-deficient `J_b`.
+const CONSISTENCY_TOL: f64 = 1e-9;
+
+/// Solve Eq. 29 exactly; see the module documentation.
+pub fn solve_exact<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    bounds: &TensionBounds,
+) -> (TensionSolution<M>, AllocationDiagnostics<M>) {
+    let finite = structure.iter().all(|v| v.is_finite())
+        && wrench.iter().all(|v| v.is_finite())
+        && bounds.min.is_finite()
+        && bounds.max.is_finite()
+        && bounds.target.is_finite();
+    if !finite {
+        return non_finite_fallback(structure, wrench, bounds);
+    }
+    let (fmin, fmax, target) = (bounds.min, bounds.max, bounds.target);
+    let mut diag = AllocationDiagnostics::<M>::new();
+    if fmin > fmax {
+        diag.path = SolvePath::EmptyBox;
+        let tensions = [fmax; M];
+        let sol = finish(
+            structure,
+            wrench,
+            tensions,
+            fmax,
+            fmax,
+            AllocationStatus::Infeasible,
+        );
+        return (sol, diag);
+    }
+    let (l, u) = (fmin - target, fmax - target);
+
+    // w = W − J F*·1
+    let mut w = [0.0; 6];
+    for i in 0..6 {
+        let row_sum: f64 = (0..M).map(|j| structure[(i, j)]).sum();
+        w[i] = wrench[i] - row_sum * target;
+    }
+
+    // Column-pivoted QR of J_bᵀ (M × 6).
+    let mut jt = [[0.0; M]; 6];
+    for (i, col) in jt.iter_mut().enumerate() {
+        for (j, v) in col.iter_mut().enumerate() {
+            *v = structure[(i, j)];
+        }
+    }
+    let qr = ColPivQr::<M, 6>::factor(jt, 6);
+    let rank = qr.rank;
+    let n = M - rank;
+    diag.rank = rank;
+    diag.null_dim = n;
+    diag.pivot_ratio = qr.pivot_ratio;
+    diag.path = if n == 2 {
+        SolvePath::NullSpacePolygon
+    } else {
+        SolvePath::NullSpaceGeneral
+    };
+
+    // Orthonormal null basis N = Q[:, r..M].
+    let mut basis = [[0.0; M]; M];
+    for (k, b) in basis.iter_mut().enumerate().take(n) {
+        b[rank + k] = 1.0;
+        qr.apply_q(b);
+    }
+
+    let scale_j = structure.norm();
+    let w_norm = wrench.norm();
+    let consistency_scale = w_norm + scale_j * fmin.abs().max(fmax.abs());
+
+    let gp = particular(&qr, &w);
+    let consistent =
+        rank == 6 || residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * consistency_scale;
+
+    if consistent && let Some((g, iters, mult, certified)) = null_space_qp(&basis, n, &gp, l, u) {
+        diag.iterations = iters;
+        diag.bound_multipliers = mult;
+        let status = if rank == 6 && certified {
+            AllocationStatus::Optimal
+        } else {
+            AllocationStatus::Degenerate
+        };
+        let tensions = assemble(&g, target, fmin, fmax, &mult);
+        return (
+            finish(structure, wrench, tensions, fmin, fmax, status),
+            diag,
+        );
+    }
+
+    // Infeasible: bounded least squares, then the closest-to-target minimiser.
+    diag.path = SolvePath::BoundedLeastSquares;
+    let mut cols = [[0.0; 6]; M];
+    for (j, col) in cols.iter_mut().enumerate() {
+        for (i, v) in col.iter_mut().enumerate() {
+            *v = structure[(i, j)];
+        }
+    }
+    let ls = bvls(&cols, &w, &[l; M], &[u; M]);
+    diag.iterations = ls.iterations;
+    let mut v = [0.0; 6];
+    for (col, gj) in cols.iter().zip(&ls.x) {
+        for i in 0..6 {
+            v[i] += col[i] * gj;
+        }
+    }
+    let gp2 = particular(&qr, &v);
+    let tensions = match null_space_qp(&basis, n, &gp2, l, u) {
+        Some((g, iters, mult, _)) => {
+            diag.iterations += iters;
+            diag.bound_multipliers = mult;
+            assemble(&g, target, fmin, fmax, &mult)
+        }
+        None => assemble(&ls.x, target, fmin, fmax, &[0.0; M]),
+    };
+    let sol = finish(
+        structure,
+        wrench,
+        tensions,
+        fmin,
+        fmax,
+        AllocationStatus::Infeasible,
+    );
+    (sol, diag)
+}
+
+/// Minimum-norm solution of `J g = w` over the first `rank` pivoted rows.
+fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
+    let rank = qr.rank;
+    let mut y = [0.0; M];
+    for k in 0..rank {
+        let mut s = w[qr.perm[k]];
+        for i in 0..k {
+            s -= qr.r(i, k) * y[i];
+        }
+        y[k] = s / qr.r(k, k);
+    }
+    qr.apply_q(&mut y);
+    y
+}
+
+fn residual_of<const M: usize>(j: &SMatrix<f64, 6, M>, g: &[f64; M], w: &[f64; 6]) -> f64 {
+    let mut r2 = 0.0;
+    for i in 0..6 {
+        let mut s = -w[i];
+        for (k, gk) in g.iter().enumerate() {
+            s += j[(i, k)] * gk;
+        }
+        r2 += s * s;
+    }
+    r2.sqrt()
+}
+
+/// QP in null-space coordinates; returns `g = g_p + N λ`, iterations, signed multipliers
+/// (`> 0` lower bound, `< 0` upper bound) and whether the KKT point was certified (false only
+/// at the iteration cap, never observed; reported as `Degenerate`), or `None` if the polygon is
+/// empty.
+fn null_space_qp<const M: usize>(
+    basis: &[[f64; M]; M],
+    n: usize,
+    gp: &[f64; M],
+    l: f64,
+    u: f64,
+) -> Option<([f64; M], usize, [f64; M], bool)> {
+    let mut lo = [0.0; M];
+    let mut hi = [0.0; M];
+    for j in 0..M {
+        lo[j] = l - gp[j];
+        hi[j] = u - gp[j];
+    }
+    let qp = NullSpaceQp {
+        n,
+        basis,
+        lo: &lo,
+        hi: &hi,
+    };
+    let res = qp.solve();
+    if res.exit == QpExit::Infeasible {
+        return None;
+    }
+    let mut g = *gp;
+    for (k, b) in basis.iter().enumerate().take(n) {
+        for j in 0..M {
+            g[j] += b[j] * res.x[k];
+        }
+    }
+    let mut mult = [0.0; M];
+    for (&i, &ui) in res.active.iter().zip(&res.u).take(res.q) {
+        let j = i >> 1;
+        mult[j] = if i & 1 == 0 { ui } else { -ui };
+    }
+    Some((g, res.iterations, mult, res.exit == QpExit::Optimal))
+}
+
+/// Tensions from deviations: active cables snapped onto their bound, all clamped.
+fn assemble<const M: usize>(
+    g: &[f64; M],
+    target: f64,
+    fmin: f64,
+    fmax: f64,
+    mult: &[f64; M],
+) -> [f64; M] {
+    let mut f = [0.0; M];
+    for j in 0..M {
+        f[j] = if mult[j] > 0.0 {
+            fmin
+        } else if mult[j] < 0.0 {
+            fmax
+        } else {
+            (target + g[j]).clamp(fmin, fmax)
+        };
+    }
+    f
+}
+
+/// Residual, active flags and the final NaN guard.
+fn finish<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    tensions: [f64; M],
+    fmin: f64,
+    fmax: f64,
+    status: AllocationStatus,
+) -> TensionSolution<M> {
+    let mut tensions = tensions;
+    let mut status = status;
+    if tensions.iter().any(|v| !v.is_finite()) {
+        tensions = [fmin.max(0.0).min(fmax); M];
+        status = AllocationStatus::Degenerate;
+    }
+    let f = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
+    let residual = (structure * f - wrench).norm();
+    let residual = if residual.is_finite() {
+        residual
+    } else {
+        f64::INFINITY
+    };
+    let mut active = [ActiveBound::Free; M];
+    for (a, &t) in active.iter_mut().zip(&tensions) {
+        *a = if t <= fmin {
+            ActiveBound::Lower
+        } else if t >= fmax {
+            ActiveBound::Upper
+        } else {
+            ActiveBound::Free
+        };
+    }
+    TensionSolution {
+        tensions,
+        status,
+        residual,
+        active,
+    }
+}
+
+fn non_finite_fallback<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    bounds: &TensionBounds,
+) -> (TensionSolution<M>, AllocationDiagnostics<M>) {
+    let (lo, hi, target) = sanitize(bounds);
+    let mut diag = AllocationDiagnostics::<M>::new();
+    diag.path = SolvePath::NonFiniteInput;
+    let sol = finish(
+        structure,
+        wrench,
+        [target; M],
+        lo,
+        hi,
+        AllocationStatus::Degenerate,
+    );
+    (sol, diag)
+}
+
+/// Finite `(lo, hi, target)` with `lo ≤ target ≤ hi` from possibly non-finite bounds:
+/// a non-finite `F_min` becomes 0, a non-finite (or smaller) `F_max` becomes `F_min`, and a
+/// non-finite target becomes `F_min`.
+pub(crate) fn sanitize(bounds: &TensionBounds) -> (f64, f64, f64) {
+    let lo = if bounds.min.is_finite() {
+        bounds.min
+    } else {
+        0.0
+    };
+    let hi = if bounds.max.is_finite() && bounds.max >= lo {
+        bounds.max
+    } else {
+        lo
+    };
+    let target = if bounds.target.is_finite() {
+        bounds.target.clamp(lo, hi)
+    } else {
+        lo
+    };
+    (lo, hi, target)
+}

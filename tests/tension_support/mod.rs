@@ -1,0 +1,167 @@
+//! Shared helpers of the `tension_*` integration tests: a seeded RNG, random cable layouts,
+//! random problems and an independent KKT check.
+#![allow(dead_code)]
+
+use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector3};
+use omega_cable::model::Wrench;
+use omega_cable::model::tension::{ActiveBound, TensionBounds, TensionSolution};
+
+/// SplitMix64: a tiny, well-known, seeded generator (deterministic tests, no extra crate).
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Self {
+        Self(seed)
+    }
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.unit()
+    }
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+    pub fn vec3(&mut self, half: f64) -> Vector3<f64> {
+        Vector3::new(
+            self.range(-half, half),
+            self.range(-half, half),
+            self.range(-half, half),
+        )
+    }
+}
+
+/// Random 3-D layout of M cables: frame anchors in a ±2 m cube, platform anchors in a ±0.5 m
+/// cube; column j = [u_j ; b_j × u_j] (u_j from the platform anchor towards the frame anchor).
+pub fn random_structure<const M: usize>(rng: &mut Rng) -> SMatrix<f64, 6, M> {
+    let mut j = SMatrix::<f64, 6, M>::zeros();
+    for c in 0..M {
+        let a = rng.vec3(2.0);
+        let b = rng.vec3(0.5);
+        let u = (a - b).normalize();
+        let m = b.cross(&u);
+        for i in 0..3 {
+            j[(i, c)] = u[i];
+            j[(i + 3, c)] = m[i];
+        }
+    }
+    j
+}
+
+/// Random bounds: F_min ∈ [0, 50], F_max ∈ F_min + [100, 1000], target inside.
+pub fn random_bounds(rng: &mut Rng) -> TensionBounds {
+    let min = rng.range(0.0, 50.0);
+    let max = min + rng.range(100.0, 1000.0);
+    let target = rng.range(min, max);
+    TensionBounds { min, target, max }
+}
+
+/// A feasible wrench `W = J F0` with F0 in the box; `bias` ∈ [0, 1] is the probability that a
+/// cable of F0 is placed within 3 % of the box width from a bound (not on it, so the polygon
+/// keeps a non-empty interior), which makes active bounds at the optimum frequent.
+pub fn feasible_wrench<const M: usize>(
+    rng: &mut Rng,
+    j: &SMatrix<f64, 6, M>,
+    b: &TensionBounds,
+    bias: f64,
+) -> Wrench {
+    let mut f0 = SVector::<f64, M>::zeros();
+    for c in 0..M {
+        let v = rng.unit();
+        let width = b.max - b.min;
+        f0[c] = if rng.unit() < bias {
+            let off = 0.03 * width * rng.unit();
+            if v < 0.5 { b.min + off } else { b.max - off }
+        } else {
+            b.min + (b.max - b.min) * v
+        };
+    }
+    j * f0
+}
+
+/// `|W| + F_max |J|_F`: the scale of the relative equality residual used in the tests.
+pub fn residual_scale<const M: usize>(
+    j: &SMatrix<f64, 6, M>,
+    w: &Wrench,
+    b: &TensionBounds,
+) -> f64 {
+    w.norm() + b.max.abs().max(b.min.abs()) * j.norm()
+}
+
+/// Bounds hold exactly (no tolerance) and nothing is NaN.
+pub fn assert_bounded<const M: usize>(s: &TensionSolution<M>, b: &TensionBounds, what: &str) {
+    for (c, &f) in s.tensions.iter().enumerate() {
+        assert!(f.is_finite(), "{what}: cable {c} tension not finite: {f}");
+        assert!(
+            f >= b.min && f <= b.max,
+            "{what}: cable {c} tension {f} outside [{}, {}]",
+            b.min,
+            b.max
+        );
+    }
+    assert!(!s.residual.is_nan(), "{what}: residual NaN");
+}
+
+/// Independent KKT check of a claimed optimum `F` of `min ½|F − F*|²`, `J F = W`, box:
+/// least squares for `(ν, μ)` in `F − F* = Jᵀν + Σ_lower μ_j e_j − Σ_upper μ_j e_j`
+/// (cables *at* a bound only, so complementarity holds by construction), then stationarity
+/// residual and multiplier signs are checked. Returns the smallest multiplier found.
+pub fn assert_kkt<const M: usize>(
+    j: &SMatrix<f64, 6, M>,
+    b: &TensionBounds,
+    s: &TensionSolution<M>,
+    what: &str,
+) -> f64 {
+    let at: Vec<(usize, f64)> = (0..M)
+        .filter_map(|c| match s.active[c] {
+            ActiveBound::Lower => Some((c, 1.0)),
+            ActiveBound::Upper => Some((c, -1.0)),
+            ActiveBound::Free => None,
+        })
+        .collect();
+    for &(c, sign) in &at {
+        let bound = if sign > 0.0 { b.min } else { b.max };
+        assert_eq!(
+            s.tensions[c], bound,
+            "{what}: cable {c} flagged active but not at its bound"
+        );
+    }
+    let cols = 6 + at.len();
+    let mut a = DMatrix::<f64>::zeros(M, cols);
+    for c in 0..M {
+        for i in 0..6 {
+            a[(c, i)] = j[(i, c)];
+        }
+    }
+    for (k, &(c, sign)) in at.iter().enumerate() {
+        a[(c, 6 + k)] = sign;
+    }
+    let g = DVector::<f64>::from_iterator(M, s.tensions.iter().map(|f| f - b.target));
+    let svd = a.clone().svd(true, true);
+    let x = svd.solve(&g, 1e-12).expect("svd solve");
+    let stat = (&a * &x - &g).norm();
+    let scale = g.norm() + b.max;
+    assert!(
+        stat <= 1e-8 * scale,
+        "{what}: stationarity residual {stat:e} (scale {scale:e}), active {at:?}"
+    );
+    let mut min_mu = f64::INFINITY;
+    for k in 0..at.len() {
+        let mu = x[6 + k];
+        min_mu = min_mu.min(mu);
+        assert!(
+            mu >= -1e-7 * scale,
+            "{what}: negative multiplier {mu:e} on cable {} (dual infeasible)",
+            at[k].0
+        );
+    }
+    min_mu
+}
