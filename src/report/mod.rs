@@ -1,10 +1,31 @@
-//! Records of a simulated day, the SPEC §8 figure table, CSV and plots.
+//! Records of a simulated day, the SPEC §8 figure table, CSV, plots and design sweeps.
 //!
 //! Shared by the `omega-cable` CLI, the main-job example that runs the day through the FMU, and
-//! the tests. CONTRACT (skeleton): the CLI/report owner implements; keep these names/meanings.
+//! the tests. Everything in here is an *edge* of the crate: records are SI, but figures, CSV
+//! columns and plots use the paper's display units (°, °/h, °/h², m/h), always named in the
+//! field or column (`_deg`, `_deg_per_h`, `_m_per_h`, …).
+//!
+//! - [`DayRecord`]: one communication point of a day run ([`DayRecord::from_sample`]).
+//! - [`DayFigures`]: every SPEC §8 figure measured on a run, [`DayFigures::table`] prints them
+//!   next to the paper's and SPEC's values.
+//! - [`write_csv`] / [`csv_header`]: the day as CSV.
+//! - [`plot_day`]: PNGs reproducing the paper's Figs. 7–11.
+//! - [`sweep`]: evaluation and ranking of layouts over (φ, θ, λ) grids, heat maps.
+
+mod csv_out;
+mod figures;
+mod plot;
+pub mod sweep;
+
+pub use csv_out::{csv_header, write_csv};
+pub use figures::{DayFigures, FigureRow};
+pub use plot::{HeatCell, plot_day, plot_heat_map};
 
 use crate::model::CABLE_COUNT;
+use crate::model::Sample;
 use crate::model::attitude::EulerMotion;
+use crate::model::criteria::CriteriaMonitor;
+use crate::model::tension::AllocationStatus;
 
 /// One row of a day run: what the FMU outputs at a communication point (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -37,36 +58,43 @@ pub struct DayRecord {
     pub reserved_cable_length: f64,
 }
 
-/// The SPEC §8 figures measured on a day of records (max |α̇1| etc., lengths, tensions,
-/// continuity), printable next to the paper's and SPEC's values.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DayFigures {
-    _private: (),
-}
-
-impl DayFigures {
-    /// Measure the figures of a run (records in time order).
-    pub fn from_records(records: &[DayRecord]) -> Self {
-        let _ = records;
-        todo!()
+impl DayRecord {
+    /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
+    /// pushed into it (`monitor.push(&sample.tensions, &sample.lengths)`).
+    ///
+    /// `feasible` is false only for [`AllocationStatus::Infeasible`] (a degenerate structure
+    /// matrix still yields a valid, documented answer; its residual is reported).
+    pub fn from_sample(sample: &Sample, monitor: &CriteriaMonitor) -> Self {
+        let mut wrench = [0.0; 6];
+        wrench.copy_from_slice(sample.wrench.as_slice());
+        Self {
+            time: sample.time,
+            concentrator: sample.concentrator,
+            pv: sample.pv,
+            lengths: sample.lengths,
+            length_rates: sample.length_rates,
+            tensions: sample.tensions,
+            wrench,
+            feasible: is_feasible(sample.status),
+            residual: sample.residual,
+            max_tension_step: monitor.max_tension_step(),
+            max_tension_second_difference: monitor.max_tension_second_difference(),
+            tension_continuous: monitor.is_continuous(),
+            reserved_cable_length: monitor.reserved_cable_length(),
+        }
     }
-    /// A plain-text table: quantity | paper | SPEC exact | this run.
-    pub fn table(&self) -> String {
-        todo!()
-    }
 }
 
-/// Write the records as CSV (header with units; angles in deg, rates in deg/h, …).
-pub fn write_csv(path: &std::path::Path, records: &[DayRecord]) -> std::io::Result<()> {
-    let _ = (path, records);
-    todo!()
+/// Whether an allocation outcome counts as feasible in records, CSV and sweeps.
+pub fn is_feasible(status: AllocationStatus) -> bool {
+    !matches!(status, AllocationStatus::Infeasible)
 }
 
-/// Write PNG plots reproducing the paper's Figs. 7–11 into `dir`; returns the files written.
-pub fn plot_day(
-    dir: &std::path::Path,
-    records: &[DayRecord],
-) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
-    let _ = (dir, records);
-    todo!()
-}
+/// Degrees per radian.
+pub(crate) const DEG: f64 = 180.0 / std::f64::consts::PI;
+/// rad/s → °/h.
+pub(crate) const RATE_DEG_PER_H: f64 = DEG * 3600.0;
+/// rad/s² → °/h².
+pub(crate) const ACC_DEG_PER_H2: f64 = DEG * 3600.0 * 3600.0;
+/// m/s → m/h.
+pub(crate) const M_PER_H: f64 = 3600.0;
