@@ -193,9 +193,9 @@ impl ConfigFile {
             inertia: i2,
         } = p.pv;
         Self {
-            phi_deg: Some(p.phi.to_degrees()),
-            theta_deg: Some(p.theta.to_degrees()),
-            latitude_deg: Some(p.latitude.to_degrees()),
+            phi_deg: Some(tidy(p.phi.to_degrees())),
+            theta_deg: Some(tidy(p.theta.to_degrees())),
+            latitude_deg: Some(tidy(p.latitude.to_degrees())),
             concentrator_radius_m: Some(p.concentrator_radius),
             antenna_radius_m: Some(p.antenna_radius),
             concentrator_mass_kg: Some(m1),
@@ -204,7 +204,7 @@ impl ConfigFile {
             pv_inertia_kg_m2: Some(i2),
             pv_offset_m: Some(p.pv_offset),
             orbit_rate_rad_per_s: Some(p.orbit_rate),
-            obliquity_deg: Some(p.obliquity.to_degrees()),
+            obliquity_deg: Some(tidy(p.obliquity.to_degrees())),
             mu_m3_per_s2: Some(p.mu),
             gravity: Some(p.gravity),
             allocator: Some(p.allocator),
@@ -279,4 +279,9 @@ pub fn describe_parameter_error(e: &ParameterError) -> String {
             "invalid values for config keys `tension_min_n`, `tension_target_n`, `tension_max_n`: {e}"
         ),
     }
+}
+
+/// Round a degree value converted from radians to 12 decimals (60.0 rather than 59.999…).
+fn tidy(deg: f64) -> f64 {
+    format!("{deg:.12}").parse().unwrap_or(deg)
 }
