@@ -230,7 +230,7 @@ fn model_description_satisfies_static_rules() {
                     || (rest.ends_with(']')
                         && rest[..rest.len() - 1]
                             .parse::<usize>()
-                            .map_or(false, |i| i >= 1)))
+                            .is_ok_and(|i| i >= 1)))
         });
         assert!(ok, "{name}: structured name (M5)");
     }

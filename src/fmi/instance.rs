@@ -82,10 +82,15 @@ impl Outputs {
     fn from_sample(sample: &Sample, criteria: &CriteriaMonitor) -> Self {
         let mut euler = [[[0.0; 3]; 3]; 2];
         for (b, motion) in [&sample.concentrator, &sample.pv].into_iter().enumerate() {
-            for k in 0..3 {
-                euler[b][0][k] = motion.angles[k];
-                euler[b][1][k] = motion.rates[k];
-                euler[b][2][k] = motion.accelerations[k];
+            for (k, (a, (r, c))) in motion
+                .angles
+                .iter()
+                .zip(motion.rates.iter().zip(motion.accelerations.iter()))
+                .enumerate()
+            {
+                euler[b][0][k] = *a;
+                euler[b][1][k] = *r;
+                euler[b][2][k] = *c;
             }
         }
         let mut wrench = [0.0; 6];
@@ -459,14 +464,42 @@ impl InstanceData {
         }
     }
 
-    /// Store a Real (after [`Self::check_settable`]); rejects non-finite values.
-    pub fn set_real(&mut self, v: &Variable, value: f64) -> Result<(), String> {
+    /// Can `value` be stored into `v` now? (Settability, type, finiteness; nothing changes.)
+    pub fn check_real(&self, v: &Variable, value: f64) -> Result<(), String> {
+        if v.var_type != VarType::Real {
+            return Err(wrong_type(v, VarType::Real));
+        }
+        self.check_settable(v)?;
         if !value.is_finite() {
             return Err(format!(
                 "variable {} (vr = {}) must be finite but was {value}",
                 v.name, v.vr
             ));
         }
+        Ok(())
+    }
+
+    /// Can `value` be stored into `v` now?
+    pub fn check_integer(&self, v: &Variable, value: i32) -> Result<(), String> {
+        if v.var_type != VarType::Integer {
+            return Err(wrong_type(v, VarType::Integer));
+        }
+        self.check_settable(v)?;
+        let mut probe = self.parameters;
+        set_integer_parameter(&mut probe, v, value)
+    }
+
+    /// Can a Boolean be stored into `v` now?
+    pub fn check_boolean(&self, v: &Variable) -> Result<(), String> {
+        if v.var_type != VarType::Boolean {
+            return Err(wrong_type(v, VarType::Boolean));
+        }
+        self.check_settable(v)
+    }
+
+    /// Store a Real; checks like [`Self::check_real`].
+    pub fn set_real(&mut self, v: &Variable, value: f64) -> Result<(), String> {
+        self.check_real(v, value)?;
         match v.accessor {
             Accessor::ExternalWrench(i) if i < 6 => self.inputs[i] = value,
             Accessor::Parameter(id) => match self.parameter_real_mut(id) {
@@ -479,41 +512,17 @@ impl InstanceData {
         Ok(())
     }
 
-    /// Store an Integer.
+    /// Store an Integer; checks like [`Self::check_integer`].
     pub fn set_integer(&mut self, v: &Variable, value: i32) -> Result<(), String> {
-        match v.accessor {
-            Accessor::Parameter(ParameterId::GravityModel) => {
-                self.parameters.gravity = match value {
-                    1 => GravityModel::Uniform,
-                    2 => GravityModel::Gradient,
-                    _ => {
-                        return Err(format!(
-                            "gravityModel (vr = {}) must be 1 (uniform) or 2 (gradient) but was {value}",
-                            v.vr
-                        ));
-                    }
-                }
-            }
-            Accessor::Parameter(ParameterId::Allocator) => {
-                self.parameters.allocator = match value {
-                    1 => AllocatorKind::Exact,
-                    2 => AllocatorKind::Clarabel,
-                    _ => {
-                        return Err(format!(
-                            "allocator (vr = {}) must be 1 (exact) or 2 (clarabel) but was {value}",
-                            v.vr
-                        ));
-                    }
-                }
-            }
-            _ => return Err(wrong_type(v, VarType::Integer)),
-        }
+        self.check_integer(v, value)?;
+        set_integer_parameter(&mut self.parameters, v, value)?;
         self.after_set(v);
         Ok(())
     }
 
-    /// Store a Boolean.
+    /// Store a Boolean; checks like [`Self::check_boolean`].
     pub fn set_boolean(&mut self, v: &Variable, value: bool) -> Result<(), String> {
+        self.check_boolean(v)?;
         match v.accessor {
             Accessor::Parameter(ParameterId::FailOnInfeasible) => self.fail_on_infeasible = value,
             _ => return Err(wrong_type(v, VarType::Boolean)),
@@ -539,13 +548,48 @@ impl InstanceData {
     }
 }
 
+fn set_integer_parameter(p: &mut Parameters, v: &Variable, value: i32) -> Result<(), String> {
+    match v.accessor {
+        Accessor::Parameter(ParameterId::GravityModel) => {
+            p.gravity = match value {
+                1 => GravityModel::Uniform,
+                2 => GravityModel::Gradient,
+                _ => {
+                    return Err(format!(
+                        "gravityModel (vr = {}) must be 1 (uniform) or 2 (gradient) but was {value}",
+                        v.vr
+                    ));
+                }
+            }
+        }
+        Accessor::Parameter(ParameterId::Allocator) => {
+            p.allocator = match value {
+                1 => AllocatorKind::Exact,
+                2 => AllocatorKind::Clarabel,
+                _ => {
+                    return Err(format!(
+                        "allocator (vr = {}) must be 1 (exact) or 2 (clarabel) but was {value}",
+                        v.vr
+                    ));
+                }
+            }
+        }
+        _ => return Err(wrong_type(v, VarType::Integer)),
+    }
+    Ok(())
+}
+
 /// Error text for a type mismatch.
 pub fn wrong_type(v: &Variable, requested: VarType) -> String {
+    wrong_type_name(v, requested.xml_name())
+}
+
+/// Error text for a type mismatch (requested type by name, e.g. `String`).
+pub fn wrong_type_name(v: &Variable, requested: &str) -> String {
     format!(
-        "variable {} (vr = {}) is of type {} but was accessed as {}",
+        "variable {} (vr = {}) is of type {} but was accessed as {requested}",
         v.name,
         v.vr,
         v.var_type.xml_name(),
-        requested.xml_name()
     )
 }

@@ -6,6 +6,9 @@
 //! - [`model_description`]: `modelDescription.xml` and the GUID generated from the table.
 //! - [`state`]: the state machine and the one table of allowed calls.
 //! - [`instance`]: instance data (what an FMU state captures) and co-simulation semantics.
+//! - [`abi`]: the exported `fmi2*` functions and the one guard every call goes through.
+//! - [`fmu_state`]: FMU state snapshots and their versioned, checksummed serialization.
+//! - [`logging`]: the logger callback, categories and message escaping.
 #![deny(
     clippy::unwrap_used,
     clippy::expect_used,
@@ -14,7 +17,10 @@
     clippy::unimplemented
 )]
 
+pub mod abi;
+pub mod fmu_state;
 pub mod instance;
+pub mod logging;
 pub mod model_description;
 pub mod state;
 pub mod variables;

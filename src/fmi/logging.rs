@@ -1,0 +1,204 @@
+//! Logging through the importer's `fmi2CallbackLogger` (fmi2-rules §3.10).
+//!
+//! The callback is declared with its five fixed parameters and called without varargs: the
+//! message is fully formatted here, `%` doubled (it is a printf format for the importer) and
+//! `#` doubled (`#<type><vr>#` is the variable-reference syntax), no trailing newline.
+//!
+//! Policy: messages of `fmi2Error`/`fmi2Fatal` are always delivered (every non-OK status is
+//! preceded by a log call, L4); `logStatusWarning`/`logStatusDiscard` are on by default and can
+//! be switched off with `fmi2SetDebugLogging`; the debug categories `logFmiCalls` and
+//! `logTension` follow `loggingOn` of `fmi2Instantiate` and `fmi2SetDebugLogging`
+//! (`nCategories = 0` applies to every category, `logAll` to every category too).
+
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
+
+/// `fmi2CallbackLogger` without the trailing varargs (see the module docs).
+pub type LoggerFn = unsafe extern "C" fn(
+    component_environment: *mut c_void,
+    instance_name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+);
+
+/// `fmi2Status` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+/// Log categories, in the order of `LogCategories` in the XML.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    StatusWarning = 0,
+    StatusDiscard = 1,
+    StatusError = 2,
+    StatusFatal = 3,
+    All = 4,
+    FmiCalls = 5,
+    Tension = 6,
+}
+
+/// Number of categories.
+pub const CATEGORY_COUNT: usize = 7;
+
+const CATEGORY_NAMES: [&CStr; CATEGORY_COUNT] = [
+    c"logStatusWarning",
+    c"logStatusDiscard",
+    c"logStatusError",
+    c"logStatusFatal",
+    c"logAll",
+    c"logFmiCalls",
+    c"logTension",
+];
+
+impl Category {
+    /// The category for a status message.
+    pub fn for_status(status: Status) -> Category {
+        match status {
+            Status::Warning => Category::StatusWarning,
+            Status::Discard => Category::StatusDiscard,
+            Status::Error => Category::StatusError,
+            Status::Fatal => Category::StatusFatal,
+            Status::Ok | Status::Pending => Category::FmiCalls,
+        }
+    }
+    /// The XML name.
+    pub fn c_name(self) -> &'static CStr {
+        CATEGORY_NAMES[self as usize]
+    }
+    /// Look up a category by its XML name.
+    pub fn from_name(name: &[u8]) -> Option<usize> {
+        CATEGORY_NAMES.iter().position(|c| c.to_bytes() == name)
+    }
+}
+
+/// Escape a message for the printf-format `message` argument: `%` → `%%`, `#` → `##`, NUL →
+/// `\0`, trailing newlines removed.
+pub fn escape_message(message: &str) -> String {
+    let trimmed = message.trim_end_matches(['\n', '\r']);
+    let mut out = String::with_capacity(trimmed.len() + 8);
+    for ch in trimmed.chars() {
+        match ch {
+            '%' => out.push_str("%%"),
+            '#' => out.push_str("##"),
+            '\0' => out.push_str("\\0"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The logger of one instance: callback, environment, a copy of the instance name and the
+/// enabled categories.
+pub struct Logger {
+    callback: LoggerFn,
+    environment: *mut c_void,
+    instance_name: CString,
+    enabled: [bool; CATEGORY_COUNT],
+}
+
+impl std::fmt::Debug for Logger {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Logger")
+            .field("instance_name", &self.instance_name)
+            .field("enabled", &self.enabled)
+            .finish()
+    }
+}
+
+impl Logger {
+    /// A logger with the default categories for `logging_on`.
+    pub fn new(
+        callback: LoggerFn,
+        environment: *mut c_void,
+        instance_name: CString,
+        logging_on: bool,
+    ) -> Self {
+        let mut logger = Self {
+            callback,
+            environment,
+            instance_name,
+            enabled: [true; CATEGORY_COUNT],
+        };
+        logger.set_defaults(logging_on);
+        logger
+    }
+
+    /// The copied instance name.
+    pub fn instance_name(&self) -> &CStr {
+        &self.instance_name
+    }
+
+    /// `nCategories = 0`: status warnings/discards and debug categories follow `on`.
+    pub fn set_all(&mut self, on: bool) {
+        self.enabled = [on; CATEGORY_COUNT];
+        self.enabled[Category::StatusError as usize] = true;
+        self.enabled[Category::StatusFatal as usize] = true;
+    }
+
+    /// Initial defaults at instantiation: status categories on, debug ones per `logging_on`.
+    pub fn set_defaults(&mut self, logging_on: bool) {
+        self.set_all(logging_on);
+        self.enabled[Category::StatusWarning as usize] = true;
+        self.enabled[Category::StatusDiscard as usize] = true;
+    }
+
+    /// Enable/disable the categories with these indices (`logAll` = all of them).
+    pub fn set_categories(&mut self, indices: &[usize], on: bool) {
+        for &i in indices {
+            if i == Category::All as usize {
+                self.set_all(on);
+            } else if let Some(slot) = self.enabled.get_mut(i) {
+                *slot = on;
+            }
+        }
+        self.enabled[Category::StatusError as usize] = true;
+        self.enabled[Category::StatusFatal as usize] = true;
+    }
+
+    /// Is the category enabled?
+    pub fn enabled(&self, category: Category) -> bool {
+        self.enabled[category as usize]
+    }
+
+    /// Deliver a message (if its category is enabled).
+    pub fn log(&self, status: Status, category: Category, message: &str) {
+        if !self.enabled(category) {
+            return;
+        }
+        let text = escape_message(message);
+        let c_text = CString::new(text).unwrap_or_default();
+        // SAFETY: the callback was supplied by the importer in fmi2Instantiate (non-NULL,
+        // checked there) and must stay callable for the lifetime of the instance (FMI 2.0
+        // §2.1.5); all pointer arguments are valid NUL-terminated strings owned by us (or
+        // static) for the duration of the call, and the environment pointer is passed back
+        // unchanged.
+        unsafe {
+            (self.callback)(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status as c_int,
+                category.c_name().as_ptr(),
+                c_text.as_ptr(),
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escaping_doubles_percent_and_hash_and_drops_trailing_newline() {
+        assert_eq!(escape_message("50% of #r1# done\n"), "50%% of ##r1## done");
+        assert_eq!(escape_message("a\0b"), "a\\0b");
+    }
+}
