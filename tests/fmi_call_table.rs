@@ -1,0 +1,367 @@
+//! Every exported instance function called in every state, compared with the FMI 2.0
+//! co-simulation table of allowed calls (FMI 2.0 §4.2.4, written out here independently of
+//! `fmi::state::FUNCTIONS`). An illegal call must return fmi2Error, log, and leave the state
+//! unchanged; a legal one returns the status the standard prescribes for this FMU.
+
+mod fmi_support;
+
+use std::ffi::c_int;
+
+use fmi_support::*;
+use omega_cable::fmi::abi::*;
+use omega_cable::fmi::state::State;
+
+const STATES: [State; 9] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepInProgress,
+    State::StepFailed,
+    State::StepCanceled,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
+
+/// Columns: inst, init, stepComplete, stepInProgress, stepFailed, stepCanceled, terminated,
+/// error, fatal ("x" = allowed), from the standard's table (+ the documented leniency: SetXXX
+/// in instantiated).
+const TABLE: &[(&str, &str)] = &[
+    ("fmi2SetDebugLogging", "xxxxxxxx."),
+    ("fmi2SetupExperiment", "x........"),
+    ("fmi2EnterInitializationMode", "x........"),
+    ("fmi2ExitInitializationMode", ".x......."),
+    ("fmi2Terminate", "..x.x...."),
+    ("fmi2Reset", "xxx.xxxx."),
+    ("fmi2GetReal", ".xx.xxxx."),
+    ("fmi2GetInteger", ".xx.xxxx."),
+    ("fmi2GetBoolean", ".xx.xxxx."),
+    ("fmi2GetString", ".xx.xxxx."),
+    ("fmi2SetReal", "xxx......"),
+    ("fmi2SetInteger", "xxx......"),
+    ("fmi2SetBoolean", "xxx......"),
+    ("fmi2SetString", "xxx......"),
+    ("fmi2GetFMUstate", "xxx.xxxx."),
+    ("fmi2SetFMUstate", "xxx.xxxx."),
+    ("fmi2FreeFMUstate", "xxx.xxxx."),
+    ("fmi2SerializedFMUstateSize", "xxx.xxxx."),
+    ("fmi2SerializeFMUstate", "xxx.xxxx."),
+    ("fmi2DeSerializeFMUstate", "xxx.xxxx."),
+    ("fmi2GetDirectionalDerivative", ".xx.xxxx."),
+    ("fmi2SetRealInputDerivatives", "xxx......"),
+    ("fmi2GetRealOutputDerivatives", "..x.xxxx."),
+    ("fmi2DoStep", "..x......"),
+    ("fmi2CancelStep", "...x....."),
+    ("fmi2GetStatus", "..xxx.x.."),
+    ("fmi2GetRealStatus", "..xxx.x.."),
+    ("fmi2GetIntegerStatus", "..xxx.x.."),
+    ("fmi2GetBooleanStatus", "..xxx.x.."),
+    ("fmi2GetStringStatus", "..xxx.x.."),
+    // Model Exchange: not provided at all
+    ("fmi2EnterEventMode", "........."),
+    ("fmi2NewDiscreteStates", "........."),
+    ("fmi2EnterContinuousTimeMode", "........."),
+    ("fmi2CompletedIntegratorStep", "........."),
+    ("fmi2SetTime", "........."),
+    ("fmi2SetContinuousStates", "........."),
+    ("fmi2GetDerivatives", "........."),
+    ("fmi2GetEventIndicators", "........."),
+    ("fmi2GetContinuousStates", "........."),
+    ("fmi2GetNominalsOfContinuousStates", "........."),
+];
+
+/// Bring a fresh instance into `state`.
+fn instance_in(state: State) -> Fmu {
+    let f = Fmu::new("table");
+    let init = |f: &Fmu| {
+        assert_eq!(f.setup(0.0, Some(86400.0)), FMI2_OK);
+        assert_eq!(f.enter_init(), FMI2_OK);
+    };
+    match state {
+        State::Instantiated => {}
+        State::InitializationMode => init(&f),
+        State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled => {
+            init(&f);
+            assert_eq!(f.exit_init(), FMI2_OK, "{:?}", f.sink.messages());
+            assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+            if state != State::StepComplete {
+                // never entered by this synchronous FMU on its own
+                unsafe { testing::force_state(f.c, state) };
+            }
+        }
+        State::Terminated => {
+            init(&f);
+            assert_eq!(f.exit_init(), FMI2_OK);
+            assert_eq!(f.terminate(), FMI2_OK);
+        }
+        State::Error => {
+            init(&f);
+            assert_eq!(f.set_real("concentratorRadius", -1.0), FMI2_OK);
+            assert_eq!(f.exit_init(), FMI2_ERROR);
+        }
+        State::Fatal => {
+            init(&f);
+            assert_eq!(f.exit_init(), FMI2_OK);
+            unsafe { testing::arm_panic_in_next_step(f.c) };
+            assert_eq!(f.do_step(0.0, 360.0), FMI2_FATAL);
+        }
+    }
+    assert_eq!(f.state(), state);
+    f
+}
+
+/// A state blob valid for this FMU (taken from a fresh instance), for the deserialize call.
+fn valid_blob() -> Vec<u8> {
+    Fmu::new("blob").serialize()
+}
+
+/// Call `name` with valid arguments; returns the status.
+fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
+    let c = f.c;
+    let t = f.get_time_for_step();
+    let input = vr("externalForce[1]");
+    let out = vr("cable[1].tension");
+    let flag = vr("failOnInfeasible");
+    unsafe {
+        match name {
+            "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),
+            "fmi2SetupExperiment" => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
+            "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
+            "fmi2Terminate" => fmi2Terminate(c),
+            "fmi2Reset" => fmi2Reset(c),
+            "fmi2GetReal" => {
+                let mut x = 0.0;
+                fmi2GetReal(c, &out, 1, &mut x)
+            }
+            "fmi2GetInteger" => {
+                let r = vr("gravityModel");
+                let mut x = 0;
+                fmi2GetInteger(c, &r, 1, &mut x)
+            }
+            "fmi2GetBoolean" => {
+                let mut x = 0;
+                fmi2GetBoolean(c, &flag, 1, &mut x)
+            }
+            "fmi2GetString" => fmi2GetString(c, std::ptr::null(), 0, std::ptr::null_mut()),
+            "fmi2SetReal" => fmi2SetReal(c, &input, 1, &1.0),
+            "fmi2SetInteger" => fmi2SetInteger(c, std::ptr::null(), 0, std::ptr::null()),
+            "fmi2SetBoolean" => fmi2SetBoolean(c, std::ptr::null(), 0, std::ptr::null()),
+            "fmi2SetString" => fmi2SetString(c, std::ptr::null(), 0, std::ptr::null()),
+            "fmi2GetFMUstate" => {
+                let mut s: Fmi2FmuState = std::ptr::null_mut();
+                let st = fmi2GetFMUstate(c, &mut s);
+                if !s.is_null() {
+                    // free through an instance that may free (a fresh one)
+                    let g = Fmu::new("free");
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                }
+                st
+            }
+            "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize"
+            | "fmi2SerializeFMUstate" => {
+                // a state owned by a helper instance in the same (current) state class
+                let g = Fmu::new("owner");
+                let mut s: Fmi2FmuState = std::ptr::null_mut();
+                assert_eq!(fmi2GetFMUstate(g.c, &mut s), FMI2_OK);
+                let mut size = 0usize;
+                assert_eq!(fmi2SerializedFMUstateSize(g.c, s, &mut size), FMI2_OK);
+                let st = match name {
+                    "fmi2SetFMUstate" => fmi2SetFMUstate(c, s),
+                    "fmi2FreeFMUstate" => {
+                        let st = fmi2FreeFMUstate(c, &mut s);
+                        if st == FMI2_OK {
+                            assert!(s.is_null());
+                        }
+                        st
+                    }
+                    "fmi2SerializedFMUstateSize" => {
+                        let mut n = 0usize;
+                        fmi2SerializedFMUstateSize(c, s, &mut n)
+                    }
+                    _ => {
+                        let mut buf = vec![0u8; size];
+                        fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size)
+                    }
+                };
+                if !s.is_null() {
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                }
+                st
+            }
+            "fmi2DeSerializeFMUstate" => {
+                let mut s: Fmi2FmuState = std::ptr::null_mut();
+                let st = fmi2DeSerializeFMUstate(c, blob.as_ptr(), blob.len(), &mut s);
+                if !s.is_null() {
+                    let g = Fmu::new("free");
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                }
+                st
+            }
+            "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivative(
+                c,
+                &out,
+                1,
+                &input,
+                1,
+                &1.0,
+                &mut 0.0,
+            ),
+            "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivatives(c, &input, 1, &1, &0.0),
+            "fmi2GetRealOutputDerivatives" => {
+                fmi2GetRealOutputDerivatives(c, &out, 1, &1, &mut 0.0)
+            }
+            "fmi2DoStep" => fmi2DoStep(c, t, 360.0, 1),
+            "fmi2CancelStep" => fmi2CancelStep(c),
+            "fmi2GetStatus" => {
+                let mut x = 0;
+                fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut x)
+            }
+            "fmi2GetRealStatus" => {
+                let mut x = 0.0;
+                fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut x)
+            }
+            "fmi2GetIntegerStatus" => {
+                let mut x = 0;
+                fmi2GetIntegerStatus(c, FMI2_DO_STEP_STATUS, &mut x)
+            }
+            "fmi2GetBooleanStatus" => {
+                let mut x = 0;
+                fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut x)
+            }
+            "fmi2GetStringStatus" => {
+                let mut x = std::ptr::null();
+                fmi2GetStringStatus(c, FMI2_PENDING_STATUS, &mut x)
+            }
+            "fmi2EnterEventMode" => fmi2EnterEventMode(c),
+            "fmi2NewDiscreteStates" => fmi2NewDiscreteStates(c, std::ptr::null_mut()),
+            "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
+            "fmi2CompletedIntegratorStep" => fmi2CompletedIntegratorStep(
+                c,
+                1,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            ),
+            "fmi2SetTime" => fmi2SetTime(c, 0.0),
+            "fmi2SetContinuousStates" => fmi2SetContinuousStates(c, std::ptr::null(), 0),
+            "fmi2GetDerivatives" => fmi2GetDerivatives(c, std::ptr::null_mut(), 0),
+            "fmi2GetEventIndicators" => fmi2GetEventIndicators(c, std::ptr::null_mut(), 0),
+            "fmi2GetContinuousStates" => fmi2GetContinuousStates(c, std::ptr::null_mut(), 0),
+            "fmi2GetNominalsOfContinuousStates" => {
+                fmi2GetNominalsOfContinuousStates(c, std::ptr::null_mut(), 0)
+            }
+            other => panic!("no call for {other}"),
+        }
+    }
+}
+
+trait TimeForStep {
+    fn get_time_for_step(&self) -> f64;
+}
+impl TimeForStep for Fmu {
+    fn get_time_for_step(&self) -> f64 {
+        let mut t = 0.0;
+        let r = vr("time");
+        unsafe { fmi2GetReal(self.c, &r, 1, &mut t) };
+        t
+    }
+}
+
+/// What a legal call returns for this FMU.
+fn expected_when_allowed(name: &str, state: State) -> c_int {
+    match name {
+        // not provided / not supported: logged fmi2Error
+        "fmi2GetDirectionalDerivative"
+        | "fmi2SetRealInputDerivatives"
+        | "fmi2GetRealOutputDerivatives"
+        | "fmi2CancelStep" => FMI2_ERROR,
+        // synchronous FMU: no such status, fmi2Discard
+        "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => FMI2_DISCARD,
+        // SetReal of an input is fine
+        _ => {
+            let _ = state;
+            FMI2_OK
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_state_follows_the_standard_table() {
+    let blob = valid_blob();
+    let mut cells = 0;
+    let mut failures = Vec::new();
+    for (name, row) in TABLE {
+        assert_eq!(row.len(), STATES.len());
+        for (state, allowed) in STATES.iter().zip(row.chars()) {
+            let f = instance_in(*state);
+            f.sink.clear();
+            let status = call(&f, name, &blob);
+            cells += 1;
+            if allowed == 'x' {
+                let want = expected_when_allowed(name, *state);
+                if status != want {
+                    failures.push(format!(
+                        "{name} in {}: expected status {want} but was {status} ({:?})",
+                        state.name(),
+                        f.sink.messages()
+                    ));
+                }
+            } else {
+                if status != FMI2_ERROR {
+                    failures.push(format!(
+                        "{name} in {}: illegal call must return fmi2Error but was {status}",
+                        state.name()
+                    ));
+                }
+                if f.state() != *state {
+                    failures.push(format!(
+                        "{name} in {}: illegal call changed the state to {}",
+                        state.name(),
+                        f.state().name()
+                    ));
+                }
+                let logged = f.sink.last();
+                if !logged.is_some_and(|r| r.message.contains(name) && r.status == FMI2_ERROR) {
+                    failures.push(format!("{name} in {}: no error logged", state.name()));
+                }
+            }
+        }
+    }
+    eprintln!("call table: {cells} (function, state) cells checked");
+    assert_eq!(cells, 40 * 9);
+    assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
+}
+
+#[test]
+fn instance_less_functions_and_symbol_names() {
+    let p = unsafe { std::ffi::CStr::from_ptr(fmi2GetTypesPlatform()) };
+    assert_eq!(p.to_str().unwrap(), "default");
+    let v = unsafe { std::ffi::CStr::from_ptr(fmi2GetVersion()) };
+    assert_eq!(v.to_str().unwrap(), "2.0");
+    // the implementation table covers exactly the standard's 25 + 9 + 10 names
+    let names: Vec<&str> = omega_cable::fmi::state::FUNCTIONS.iter().map(|s| s.name).collect();
+    assert_eq!(names.len(), 44);
+    for (name, _) in TABLE {
+        assert!(names.contains(name), "{name} in the implementation table");
+    }
+    for extra in ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate", "fmi2FreeInstance"]
+    {
+        assert!(names.contains(&extra));
+    }
+}
+
+#[test]
+fn null_instance_is_an_error_everywhere() {
+    let null = std::ptr::null_mut();
+    unsafe {
+        assert_eq!(fmi2DoStep(null, 0.0, 1.0, 1), FMI2_ERROR);
+        assert_eq!(fmi2Reset(null), FMI2_ERROR);
+        assert_eq!(fmi2SetupExperiment(null, 0, 0.0, 0.0, 0, 0.0), FMI2_ERROR);
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(null, &0, 1, &mut x), FMI2_ERROR);
+        assert_eq!(fmi2SetTime(null, 0.0), FMI2_ERROR);
+        fmi2FreeInstance(null); // no-op
+        let mut s: Fmi2FmuState = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(null, &mut s), FMI2_ERROR);
+    }
+}

@@ -1,0 +1,414 @@
+//! Misuse and semantics through the C ABI: instantiate failures, logging (environment, name
+//! copy, escaping), error messages, get/set rules, stepping checks, parameter validation,
+//! infeasible tensions, reset, start values, panic containment.
+
+mod fmi_support;
+
+use std::ffi::{CString, c_int};
+
+use fmi_support::*;
+use omega_cable::fmi::abi::*;
+use omega_cable::fmi::model_description::{guid, render};
+use omega_cable::fmi::state::State;
+
+fn instantiate_with(
+    name: Option<&str>,
+    fmu_type: c_int,
+    g: Option<&str>,
+    sink: &LogSink,
+    logger: bool,
+) -> Fmi2Component {
+    let mut cb = callbacks(sink);
+    if !logger {
+        cb.logger = None;
+    }
+    let name = name.map(|n| CString::new(n).unwrap());
+    let g = g.map(|n| CString::new(n).unwrap());
+    unsafe {
+        fmi2Instantiate(
+            name.as_ref().map_or(std::ptr::null(), |n| n.as_ptr()),
+            fmu_type,
+            g.as_ref().map_or(std::ptr::null(), |n| n.as_ptr()),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        )
+    }
+}
+
+#[test]
+fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
+    let sink = LogSink::default();
+    let cases: [(Option<&str>, c_int, Option<&str>, &str); 6] = [
+        (None, FMI2_CO_SIMULATION, Some(guid()), "instanceName is NULL"),
+        (Some(""), FMI2_CO_SIMULATION, Some(guid()), "non-empty instanceName"),
+        (Some("  \t"), FMI2_CO_SIMULATION, Some(guid()), "non-empty instanceName"),
+        (Some("a"), FMI2_CO_SIMULATION, Some("{wrong}"), "expected fmuGUID"),
+        (Some("a"), FMI2_CO_SIMULATION, None, "fmuGUID is NULL"),
+        (Some("a"), FMI2_MODEL_EXCHANGE, Some(guid()), "co-simulation only"),
+    ];
+    for (name, ty, g, needle) in cases {
+        sink.clear();
+        let c = instantiate_with(name, ty, g, &sink, true);
+        assert!(c.is_null(), "{needle}");
+        let last = sink.last().expect("a logged reason");
+        assert!(last.message.contains(needle), "{needle}: {}", last.message);
+        assert_eq!(last.status, FMI2_ERROR);
+        assert_eq!(last.category, "logStatusError");
+    }
+    // wrong GUID: expected vs actual
+    sink.clear();
+    instantiate_with(Some("a"), FMI2_CO_SIMULATION, Some("{x}"), &sink, true);
+    let m = sink.last().unwrap().message;
+    assert!(m.contains(guid()) && m.contains("{x}"), "{m}");
+    // unknown fmuType
+    assert!(instantiate_with(Some("a"), 7, Some(guid()), &sink, true).is_null());
+    // NULL logger / NULL callbacks
+    assert!(instantiate_with(Some("a"), FMI2_CO_SIMULATION, Some(guid()), &sink, false).is_null());
+    let g = CString::new(guid()).unwrap();
+    let c = unsafe {
+        fmi2Instantiate(c"a".as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0)
+    };
+    assert!(c.is_null());
+}
+
+#[test]
+fn logger_gets_the_environment_and_a_copy_of_the_instance_name() {
+    let sink = Box::new(LogSink::default());
+    let cb = callbacks(&sink);
+    let name = CString::new("my instance").unwrap();
+    let name_ptr = name.as_ptr();
+    let g = CString::new(guid()).unwrap();
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+    assert!(!c.is_null());
+    drop(name); // the FMU must have copied it
+    unsafe {
+        // an illegal call logs
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), FMI2_ERROR);
+    }
+    let r = sink.last().unwrap();
+    assert_eq!(r.environment, &*sink as *const LogSink as *mut _);
+    assert_eq!(r.instance_name, "my instance");
+    assert_ne!(r.instance_name_ptr, name_ptr, "the FMU must pass its own copy");
+    assert!(r.message.contains("fmi2DoStep") && r.message.contains("instantiated"), "{}", r.message);
+    assert!(!r.message.ends_with('\n'));
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn messages_escape_percent_and_hash() {
+    let f = Fmu::new("esc");
+    let bad = CString::new("50% #weird#").unwrap();
+    let cats = [bad.as_ptr()];
+    let s = unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) };
+    assert_eq!(s, FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("50%% ##weird##"), "{m}");
+}
+
+#[test]
+fn debug_logging_categories() {
+    let f = Fmu::try_new("dbg", false).unwrap();
+    // calls are not traced by default
+    f.setup(0.0, None);
+    assert!(f.sink.records.lock().unwrap().iter().all(|r| r.category != "logFmiCalls"));
+    let cat = CString::new("logFmiCalls").unwrap();
+    let cats = [cat.as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) }, FMI2_OK);
+    f.enter_init();
+    let r = f.sink.last().unwrap();
+    assert_eq!(r.category, "logFmiCalls");
+    assert!(r.message.contains("fmi2EnterInitializationMode"));
+    // nCategories = 0 switches all off; errors are still reported
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) }, FMI2_OK);
+    f.sink.clear();
+    f.enter_init(); // illegal now
+    let r = f.sink.last().unwrap();
+    assert_eq!(r.category, "logStatusError");
+    // NULL categories with n > 0
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 2, std::ptr::null()) }, FMI2_ERROR);
+}
+
+#[test]
+fn get_and_set_argument_errors_name_the_reference() {
+    let f = Fmu::initialized("args");
+    unsafe {
+        // nvr = 0 with NULL arrays is fine
+        assert_eq!(fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()), FMI2_OK);
+        assert_eq!(fmi2SetReal(f.c, std::ptr::null(), 0, std::ptr::null()), FMI2_OK);
+        assert_eq!(fmi2GetBoolean(f.c, std::ptr::null(), 0, std::ptr::null_mut()), FMI2_OK);
+        // NULL arrays with nvr > 0
+        assert_eq!(fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()), FMI2_ERROR);
+        assert!(f.sink.last().unwrap().message.contains("NULL"));
+        // unknown VR
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(f.c, &9999, 1, &mut x), FMI2_ERROR);
+        assert!(f.sink.last().unwrap().message.contains("unknown value reference 9999"));
+        // wrong type
+        let b = vr("tensionFeasible");
+        assert_eq!(fmi2GetReal(f.c, &b, 1, &mut x), FMI2_ERROR);
+        let m = f.sink.last().unwrap().message;
+        assert!(m.contains("tensionFeasible") && m.contains("Boolean"), "{m}");
+        let mut s = std::ptr::null();
+        let r = vr("phi");
+        assert_eq!(fmi2GetString(f.c, &r, 1, &mut s), FMI2_ERROR);
+        assert!(f.sink.last().unwrap().message.contains("phi"));
+    }
+    // setting an output ever, a fixed parameter after init, the independent variable
+    assert_eq!(f.set_real("cable[3].tension", 1.0), FMI2_ERROR);
+    assert!(f.sink.last().unwrap().message.contains("cable[3].tension"));
+    assert_eq!(f.set_real("phi", 0.5), FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("fixed parameter phi"), "{m}");
+    assert_eq!(f.set_real("time", 1.0), FMI2_ERROR);
+    assert_eq!(f.set_integer("gravityModel", 2), FMI2_ERROR);
+    assert_eq!(f.set_boolean("failOnInfeasible", true), FMI2_ERROR);
+    // non-finite input
+    assert_eq!(f.set_real("externalForce[2]", f64::NAN), FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("externalForce[2]") && m.contains("finite"), "{m}");
+    assert_eq!(f.set_real("externalTorque[1]", f64::INFINITY), FMI2_ERROR);
+    // the instance is still usable: rejected calls leave it unchanged
+    assert_eq!(f.state(), State::StepComplete);
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    // a rejected multi-value set stores nothing
+    let vrs = [vr("externalForce[1]"), vr("cable[1].length")];
+    let xs = [5.0, 1.0];
+    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) }, FMI2_ERROR);
+    assert_eq!(f.get_real("externalForce[1]"), 0.0);
+}
+
+#[test]
+fn invalid_integer_enumerations_are_rejected_before_init() {
+    let f = Fmu::new("int");
+    assert_eq!(f.set_integer("gravityModel", 3), FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("gravityModel") && m.contains("but was 3"), "{m}");
+    assert_eq!(f.set_integer("allocator", 0), FMI2_ERROR);
+    assert_eq!(f.set_integer("allocator", 2), FMI2_OK);
+    assert_eq!(f.set_integer("gravityModel", 2), FMI2_OK);
+}
+
+#[test]
+fn do_step_checks_time_step_size_and_stop_time() {
+    let f = Fmu::new("step");
+    assert_eq!(f.setup(0.0, Some(1000.0)), FMI2_OK);
+    assert_eq!(f.enter_init(), FMI2_OK);
+    assert_eq!(f.exit_init(), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    assert_eq!(f.do_step(361.0, 360.0), FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("fmi2DoStep: expected currentCommunicationPoint = 360 but was 361"), "{m}");
+    assert_eq!(f.state(), State::StepComplete, "a rejected step leaves the instance usable");
+    // float noise is tolerated
+    assert_eq!(f.do_step(360.0 + 1e-10, 100.0), FMI2_OK);
+    assert_eq!(f.do_step(460.0, 0.0), FMI2_ERROR);
+    assert!(f.sink.last().unwrap().message.contains("communicationStepSize > 0"));
+    assert_eq!(f.do_step(460.0, -1.0), FMI2_ERROR);
+    assert_eq!(f.do_step(460.0, f64::NAN), FMI2_ERROR);
+    assert_eq!(f.do_step(f64::INFINITY, 1.0), FMI2_ERROR);
+    // past stopTime
+    assert_eq!(f.do_step(460.0, 600.0), FMI2_ERROR);
+    assert!(f.sink.last().unwrap().message.contains("stopTime = 1000"));
+    // landing exactly on stopTime (with noise) works
+    assert_eq!(f.do_step(460.0, 540.0 + 1e-10), FMI2_OK);
+    assert_eq!(f.get_real("time"), 1000.0);
+    let mut t = 0.0;
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, FMI2_OK);
+    assert_eq!(t, 1000.0);
+    let mut term = 7;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) }, FMI2_OK);
+    assert_eq!(term, 0);
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 99, &mut t) }, FMI2_ERROR);
+    assert_eq!(f.terminate(), FMI2_OK);
+    assert_eq!(f.terminate(), FMI2_ERROR, "terminate twice");
+}
+
+#[test]
+fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
+    for (name, value, needle) in [
+        ("concentratorRadius", -1.0, "concentratorRadius"),
+        ("antennaRadius", 0.0, "antennaRadius"),
+        ("phi", 2.0, "phi"),
+        ("tensionMin", 300.0, "tensionMin"),
+        ("tensionMax", 100.0, "tensionMax"),
+    ] {
+        let f = Fmu::new("bad");
+        f.setup(0.0, None);
+        f.enter_init();
+        assert_eq!(f.set_real(name, value), FMI2_OK);
+        // in initialization mode the outputs cannot be computed either
+        let (s, _) = f.get_reals(&[vr("cable[1].tension")]);
+        assert_eq!(s, FMI2_ERROR);
+        assert_eq!(f.state(), State::InitializationMode);
+        assert_eq!(f.exit_init(), FMI2_ERROR);
+        let m = f.sink.last().unwrap().message;
+        assert!(m.starts_with("fmi2ExitInitializationMode") && m.contains(needle), "{name}: {m}");
+        assert_eq!(f.state(), State::Error);
+        // from the error state Reset leads back
+        assert_eq!(f.reset(), FMI2_OK);
+        assert_eq!(f.state(), State::Instantiated);
+    }
+}
+
+#[test]
+fn values_set_in_initialization_mode_are_visible_there() {
+    let f = Fmu::new("init");
+    f.setup(0.0, None);
+    f.enter_init();
+    let l0 = f.get_real("cable[1].length");
+    assert_eq!(f.set_real("concentratorRadius", 1400.0), FMI2_OK);
+    let l1 = f.get_real("cable[1].length");
+    assert_ne!(l0, l1);
+    let w0 = f.get_real("wrench.force[1]");
+    assert_eq!(f.set_real("externalForce[1]", 10.0), FMI2_OK);
+    let w1 = f.get_real("wrench.force[1]");
+    assert!((w1 - (w0 - 10.0)).abs() < 1e-6, "W = [F;T] - W_ext: {w0} -> {w1}");
+    assert_eq!(f.exit_init(), FMI2_OK);
+    assert_eq!(f.get_real("cable[1].length"), l1);
+}
+
+#[test]
+fn tunable_parameters_take_effect_at_the_next_communication_point() {
+    let f = Fmu::initialized("tune");
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    let before = f.get_real("cable[1].tension");
+    assert_eq!(f.set_real("tensionTarget", 300.0), FMI2_OK);
+    // not yet effective
+    assert_eq!(f.get_real("cable[1].tension"), before);
+    assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
+    let after = f.get_real("cable[1].tension");
+    assert!(after > before + 50.0, "raising F* raises the tensions: {before} -> {after}");
+    // inconsistent bounds: rejected at the step, naming the variables, instance unchanged
+    assert_eq!(f.set_real("tensionMax", 100.0), FMI2_OK);
+    let t = f.get_real("time");
+    assert_eq!(f.do_step(t, 360.0), FMI2_ERROR);
+    let m = f.sink.last().unwrap().message;
+    assert!(m.contains("tensionMax"), "{m}");
+    assert_eq!(f.state(), State::StepComplete);
+    assert_eq!(f.get_real("time"), t);
+    assert_eq!(f.set_real("tensionMax", 1000.0), FMI2_OK);
+    assert_eq!(f.do_step(t, 360.0), FMI2_OK);
+    // non-finite tunables are rejected at once
+    assert_eq!(f.set_real("delta1", f64::NAN), FMI2_ERROR);
+    assert!(f.sink.last().unwrap().message.contains("delta1"));
+}
+
+#[test]
+fn huge_external_wrench_is_infeasible_with_warning_or_error() {
+    let f = Fmu::initialized("infeasible");
+    assert_eq!(f.set_real("externalForce[1]", 1e9), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_WARNING);
+    let r = f.sink.last().unwrap();
+    assert_eq!(r.status, FMI2_WARNING);
+    assert!(r.message.contains("infeasible"), "{}", r.message);
+    assert!(!f.get_boolean("tensionFeasible"));
+    assert!(f.get_real("tensionResidual") > 0.0);
+    let tensions: Vec<f64> = (1..=8).map(|j| f.get_real(&format!("cable[{j}].tension"))).collect();
+    assert!(tensions.iter().all(|x| x.is_finite() && *x >= 1.0 - 1e-9 && *x <= 1000.0 + 1e-9));
+    // back to feasible
+    assert_eq!(f.set_real("externalForce[1]", 0.0), FMI2_OK);
+    assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
+    assert!(f.get_boolean("tensionFeasible"));
+
+    let g = Fmu::new("strict");
+    g.setup(0.0, None);
+    g.enter_init();
+    assert_eq!(g.set_boolean("failOnInfeasible", true), FMI2_OK);
+    assert_eq!(g.exit_init(), FMI2_OK);
+    assert_eq!(g.set_real("externalTorque[2]", 1e12), FMI2_OK);
+    assert_eq!(g.do_step(0.0, 360.0), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("failOnInfeasible"));
+    assert_eq!(g.state(), State::Error);
+}
+
+#[test]
+fn reset_reruns_identically() {
+    let f = Fmu::initialized("reset");
+    let first = run(&f, 24);
+    assert_eq!(f.reset(), FMI2_OK);
+    assert_eq!(f.state(), State::Instantiated);
+    assert_eq!(f.setup(0.0, None), FMI2_OK);
+    assert_eq!(f.enter_init(), FMI2_OK);
+    assert_eq!(f.exit_init(), FMI2_OK);
+    let second = run(&f, 24);
+    assert_eq!(first, second);
+}
+
+#[test]
+fn start_values_after_instantiate_equal_the_xml_start_values() {
+    let xml = render();
+    let f = Fmu::new("start");
+    f.setup(0.0, None);
+    f.enter_init(); // GetXXX is legal from initialization mode on
+    let mut checked = 0;
+    for v in omega_cable::fmi::variables::VARIABLES.iter() {
+        // find `name="<name>"` ... `start="<x>"` in the XML text
+        let at = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
+        let close = xml[at..].find("</ScalarVariable>").unwrap();
+        let block = &xml[at..at + close];
+        let Some(s) = block.find("start=\"") else { continue };
+        let text = &block[s + 7..];
+        let text = &text[..text.find('"').unwrap()];
+        let r = v.vr;
+        unsafe {
+            match v.var_type {
+                omega_cable::fmi::variables::VarType::Real => {
+                    let mut x = 0.0;
+                    assert_eq!(fmi2GetReal(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(x, text.parse::<f64>().unwrap(), "{}", v.name);
+                }
+                omega_cable::fmi::variables::VarType::Integer => {
+                    let mut x = 0;
+                    assert_eq!(fmi2GetInteger(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(x, text.parse::<i32>().unwrap(), "{}", v.name);
+                }
+                omega_cable::fmi::variables::VarType::Boolean => {
+                    let mut x = 0;
+                    assert_eq!(fmi2GetBoolean(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(x != 0, text == "true", "{}", v.name);
+                }
+            }
+        }
+        checked += 1;
+    }
+    assert_eq!(checked, 25 + 6);
+    // SPEC §9 defaults, independently
+    assert!((f.get_real("phi").to_degrees() - 50.0).abs() < 1e-12);
+    assert!((f.get_real("obliquity").to_degrees() - (23.0 + 26.0 / 60.0)).abs() < 1e-12);
+    assert_eq!(f.get_real("concentratorMass"), 3.53e6);
+    assert_eq!(f.get_real("tensionTarget"), 200.0);
+}
+
+#[test]
+fn a_panic_inside_a_call_becomes_fmi2fatal_and_the_process_lives() {
+    let f = Fmu::initialized("panic");
+    assert!(unsafe { testing::arm_panic_in_next_step(f.c) });
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_FATAL);
+    let r = f.sink.last().unwrap();
+    assert_eq!(r.status, FMI2_FATAL);
+    assert!(r.message.contains("panic"), "{}", r.message);
+    assert_eq!(f.state(), State::Fatal);
+    assert_eq!(f.reset(), FMI2_ERROR, "nothing but FreeInstance after fatal");
+    // other instances are unaffected
+    let g = Fmu::initialized("other");
+    assert_eq!(g.do_step(0.0, 360.0), FMI2_OK);
+}
+
+#[test]
+fn status_queries() {
+    let f = Fmu::initialized("status");
+    let mut s = 0;
+    assert_eq!(unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut s) }, FMI2_DISCARD);
+    assert!(f.sink.last().unwrap().message.contains("fmi2DoStepStatus"));
+    assert_eq!(unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut()) }, FMI2_ERROR);
+    assert_eq!(f.state(), State::StepComplete, "Discard from a status query changes nothing");
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+}
+
+#[test]
+fn instances_are_bounded_in_size() {
+    let size = testing::instance_size();
+    assert!(size < 16 * 1024, "instance size {size} bytes");
+}
