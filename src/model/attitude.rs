@@ -1,10 +1,33 @@
 //! Relative attitude of concentrator and PV array to the body frame (paper Sec. 3, SPEC §1–2).
 //!
-//! CONTRACT (skeleton): the physics-core owner fills in the implementation and may add items,
-//! but keeps these public names and meanings.
+//! # Conventions
+//! - Direction-cosine matrices are **passive**: `v^a = A^(ab) v^b`; the rows of `A^(ab)` are the
+//!   axes of frame a written in frame b. The elementary rotations [`rot_x`], [`rot_y`], [`rot_z`]
+//!   are passive too (`rot_x(α)` = [[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]).
+//! - Time origin (SPEC §1): at t = 0, X_b and X_1 lie on the equinox line, so
+//!   `A^(1b)(0) = A^(2b)(0) = R_x(ε)`; the Sun's motion over the day is neglected (Φ = ω_E t,
+//!   Eq. 13).
+//! - With c = cos ω_E t, s = sin ω_E t, C = cos ε, S = sin ε (SPEC §2):
+//!   `A^(1b)` = [[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]] (Eq. 3 solved with
+//!   the corrected Eq. 5), `A^(2b) = A^(21) A^(1b)` with `A^(12)` of Eq. 11 (Eq. 14).
+//! - Concentrator Euler angles x-y-z: `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)` (Eq. 6), extracted with
+//!   α1 = atan2(−a32, a33), β1 = asin(a31), γ1 = atan2(−a21, a11) (Eq. 7).
+//! - PV Euler angles z-x-y: `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` (Eq. 15 corrected), extracted with
+//!   α2 = atan2(−b21, b22), β2 = asin(b23), γ2 = atan2(−b13, b33) (Eq. 16). γ2 is **unwrapped**:
+//!   it is the branch closest to ω_E t, so it runs continuously 0 → 2π per day and keeps growing
+//!   on multi-day runs (stateless, so evaluation order does not matter).
+//! - Euler-angle rates and accelerations are exact time derivatives, obtained by evaluating the
+//!   closed-form DCMs and the extraction formulas on second-order dual numbers
+//!   ([`num_dual::Dual2`]) — no finite differences.
+//! - Relative angular velocities are given in **body (b) coordinates** (SPEC §2):
+//!   ω_1/b = ω_E (−S s, 1 − C, −S c), ω_2/b = (0, ω_E, 0); their derivatives are body-frame
+//!   derivatives. The body frame turns inertially at ω_b = (0, −ω_E, 0).
 
 use nalgebra::{Matrix3, Vector3};
+use num_dual::{Dual2, DualNum};
 use serde::{Deserialize, Serialize};
+
+use super::Parameters;
 
 /// Euler angles of one body relative to b and their first and second time derivatives
 /// (SPEC §2: "angular velocity / acceleration about X_b…" means these derivatives).
@@ -38,4 +61,247 @@ pub struct Attitude {
     pub pv_rate: Vector3<f64>,
     /// Its body-frame time derivative (rad/s²).
     pub pv_rate_derivative: Vector3<f64>,
+}
+
+/// The attitude law of Sec. 3 for one orbit rate ω_E and obliquity ε (SPEC §1–2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AttitudeModel {
+    orbit_rate: f64,
+    obliquity: f64,
+    cos_obliquity: f64,
+    sin_obliquity: f64,
+}
+
+type D2 = Dual2<f64>;
+
+/// A 3×3 matrix of generic scalars, row-major (`m[row][col]`).
+type Mat3<T> = [[T; 3]; 3];
+
+impl AttitudeModel {
+    /// Attitude law for orbit rate ω_E (rad/s) and obliquity ε (rad). Inputs are not validated
+    /// here; [`Parameters::validate`] does that.
+    pub fn new(orbit_rate: f64, obliquity: f64) -> Self {
+        Self {
+            orbit_rate,
+            obliquity,
+            cos_obliquity: obliquity.cos(),
+            sin_obliquity: obliquity.sin(),
+        }
+    }
+
+    /// The attitude law of a parameter set (`orbit_rate`, `obliquity`).
+    pub fn from_parameters(parameters: &Parameters) -> Self {
+        Self::new(parameters.orbit_rate, parameters.obliquity)
+    }
+
+    /// ω_E (rad/s).
+    pub fn orbit_rate(&self) -> f64 {
+        self.orbit_rate
+    }
+
+    /// ε (rad).
+    pub fn obliquity(&self) -> f64 {
+        self.obliquity
+    }
+
+    /// `A^(1b)(t)` of SPEC §2 with generic scalar c = cos ω_E t, s = sin ω_E t.
+    fn concentrator_dcm_generic<T: DualNum<Primitive = f64> + Copy>(&self, c: T, s: T) -> Mat3<T> {
+        let big_c = self.cos_obliquity;
+        let big_s = self.sin_obliquity;
+        let one_minus_c = 1.0 - big_c;
+        let sc = s * c;
+        let zero = T::zero();
+        [
+            [c * c + s * s * big_c, -s * big_s, -sc * one_minus_c],
+            [s * big_s, zero + big_c, c * big_s],
+            [-sc * one_minus_c, -c * big_s, s * s + c * c * big_c],
+        ]
+    }
+
+    /// `A^(2b) = A^(21) A^(1b)` (Eq. 14) with `A^(21) = A^(12)ᵀ` of Eq. 11 and Φ = ω_E t (Eq. 13).
+    fn pv_dcm_generic<T: DualNum<Primitive = f64> + Copy>(&self, c: T, s: T) -> Mat3<T> {
+        let a = self.concentrator_dcm_generic(c, s);
+        // A^(21) = [[cΦ, 0, −sΦ], [0, 1, 0], [sΦ, 0, cΦ]] with Φ = ω_E t.
+        let mut b = a;
+        for k in 0..3 {
+            b[0][k] = c * a[0][k] - s * a[2][k];
+            b[2][k] = s * a[0][k] + c * a[2][k];
+        }
+        b
+    }
+
+    /// `A^(1b)(t)`: concentrator frame relative to the body frame (Eq. 3 solved, SPEC §2).
+    pub fn concentrator_dcm(&self, t: f64) -> Matrix3<f64> {
+        let (s, c) = (self.orbit_rate * t).sin_cos();
+        to_matrix(&self.concentrator_dcm_generic(c, s))
+    }
+
+    /// `A^(2b)(t)`: PV frame relative to the body frame (Eq. 14).
+    pub fn pv_dcm(&self, t: f64) -> Matrix3<f64> {
+        let (s, c) = (self.orbit_rate * t).sin_cos();
+        to_matrix(&self.pv_dcm_generic(c, s))
+    }
+
+    /// True angular velocity of the concentrator relative to b, body coordinates (SPEC §2):
+    /// ω_1/b = ω_E (−S s, 1 − C, −S c), and its body-frame derivative ω_E² (−S c, 0, S s).
+    pub fn concentrator_relative_rate(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
+        let w = self.orbit_rate;
+        let (s, c) = (w * t).sin_cos();
+        let big_s = self.sin_obliquity;
+        (
+            w * Vector3::new(-big_s * s, 1.0 - self.cos_obliquity, -big_s * c),
+            w * w * Vector3::new(-big_s * c, 0.0, big_s * s),
+        )
+    }
+
+    /// True angular velocity of the PV relative to b, body coordinates: (0, ω_E, 0), constant
+    /// (the PV is inertially non-rotating, SPEC §2).
+    pub fn pv_relative_rate(&self) -> Vector3<f64> {
+        Vector3::new(0.0, self.orbit_rate, 0.0)
+    }
+
+    /// Inertial angular velocity of the body frame, body coordinates: ω_b = (0, −ω_E, 0).
+    pub fn body_rate(&self) -> Vector3<f64> {
+        Vector3::new(0.0, -self.orbit_rate, 0.0)
+    }
+
+    /// Everything about the attitudes at time `t` (s). Allocation free.
+    pub fn evaluate(&self, t: f64) -> Attitude {
+        let w = self.orbit_rate;
+        // Φ = ω_E t as a second-order dual number in t: dΦ/dt = ω_E, d²Φ/dt² = 0.
+        let phase = Dual2::new(w * t, w, 0.0);
+        let (s, c) = phase.sin_cos();
+        let a1 = self.concentrator_dcm_generic(c, s);
+        let a2 = self.pv_dcm_generic(c, s);
+
+        let concentrator = motion(concentrator_euler_generic(&a1));
+        let mut pv_angles = pv_euler_generic(&a2);
+        pv_angles[2].re = unwrap_near(pv_angles[2].re, w * t);
+        let pv = motion(pv_angles);
+
+        let (concentrator_rate, concentrator_rate_derivative) = self.concentrator_relative_rate(t);
+        Attitude {
+            concentrator_dcm: re_matrix(&a1),
+            pv_dcm: re_matrix(&a2),
+            concentrator,
+            pv,
+            concentrator_rate,
+            concentrator_rate_derivative,
+            pv_rate: self.pv_relative_rate(),
+            pv_rate_derivative: Vector3::zeros(),
+        }
+    }
+}
+
+/// The branch `angle + 2πk` closest to `reference` (used to unwrap γ2 around ω_E t).
+fn unwrap_near(angle: f64, reference: f64) -> f64 {
+    let tau = std::f64::consts::TAU;
+    angle + tau * ((reference - angle) / tau).round()
+}
+
+fn to_matrix(m: &Mat3<f64>) -> Matrix3<f64> {
+    Matrix3::new(
+        m[0][0], m[0][1], m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2],
+    )
+}
+
+fn re_matrix(m: &Mat3<D2>) -> Matrix3<f64> {
+    Matrix3::from_fn(|i, j| m[i][j].re)
+}
+
+fn motion(angles: [D2; 3]) -> EulerMotion {
+    EulerMotion {
+        angles: Vector3::new(angles[0].re, angles[1].re, angles[2].re),
+        rates: Vector3::new(angles[0].v1, angles[1].v1, angles[2].v1),
+        accelerations: Vector3::new(angles[0].v2, angles[1].v2, angles[2].v2),
+    }
+}
+
+/// Eq. 7 on generic scalars: (α1, β1, γ1) = (atan2(−a32, a33), asin(a31), atan2(−a21, a11)).
+fn concentrator_euler_generic<T: DualNum<Primitive = f64> + Copy>(a: &Mat3<T>) -> [T; 3] {
+    [
+        (-a[2][1]).atan2(a[2][2]),
+        a[2][0].asin(),
+        (-a[1][0]).atan2(a[0][0]),
+    ]
+}
+
+/// Eq. 16 on generic scalars: (α2, β2, γ2) = (atan2(−b21, b22), asin(b23), atan2(−b13, b33)),
+/// γ2 wrapped to (−π, π].
+fn pv_euler_generic<T: DualNum<Primitive = f64> + Copy>(b: &Mat3<T>) -> [T; 3] {
+    [
+        (-b[1][0]).atan2(b[1][1]),
+        b[1][2].asin(),
+        (-b[0][2]).atan2(b[2][2]),
+    ]
+}
+
+/// Passive elementary rotation about x: [[1,0,0],[0,c,s],[0,−s,c]].
+pub fn rot_x(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
+}
+
+/// Passive elementary rotation about y: [[c,0,−s],[0,1,0],[s,0,c]].
+pub fn rot_y(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
+}
+
+/// Passive elementary rotation about z: [[c,s,0],[−s,c,0],[0,0,1]].
+pub fn rot_z(angle: f64) -> Matrix3<f64> {
+    let (s, c) = angle.sin_cos();
+    Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Eq. 6: `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)` from (α1, β1, γ1).
+pub fn concentrator_dcm_from_euler(angles: &Vector3<f64>) -> Matrix3<f64> {
+    rot_z(angles[2]) * rot_y(angles[1]) * rot_x(angles[0])
+}
+
+/// Eq. 15 (corrected): `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` from (α2, β2, γ2).
+pub fn pv_dcm_from_euler(angles: &Vector3<f64>) -> Matrix3<f64> {
+    rot_y(angles[2]) * rot_x(angles[1]) * rot_z(angles[0])
+}
+
+/// Eq. 7: concentrator x-y-z Euler angles (α1, β1, γ1) of a DCM `A^(1b)`
+/// (β1 in [−π/2, π/2], α1, γ1 in (−π, π]).
+pub fn concentrator_euler_angles(dcm: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        (-dcm[(2, 1)]).atan2(dcm[(2, 2)]),
+        dcm[(2, 0)].clamp(-1.0, 1.0).asin(),
+        (-dcm[(1, 0)]).atan2(dcm[(0, 0)]),
+    )
+}
+
+/// Eq. 16: PV z-x-y Euler angles (α2, β2, γ2) of a DCM `A^(2b)`, γ2 wrapped to (−π, π]
+/// (the time-dependent [`AttitudeModel::evaluate`] unwraps it).
+pub fn pv_euler_angles(dcm: &Matrix3<f64>) -> Vector3<f64> {
+    Vector3::new(
+        (-dcm[(1, 0)]).atan2(dcm[(1, 1)]),
+        dcm[(1, 2)].clamp(-1.0, 1.0).asin(),
+        (-dcm[(0, 2)]).atan2(dcm[(2, 2)]),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_origin_is_rotation_by_obliquity_about_x_b() {
+        let p = Parameters::default();
+        let a = AttitudeModel::from_parameters(&p).evaluate(0.0);
+        assert!((a.concentrator_dcm - rot_x(p.obliquity)).norm() < 1e-15);
+        assert!((a.pv_dcm - rot_x(p.obliquity)).norm() < 1e-15);
+        assert!((a.concentrator.angles - Vector3::new(p.obliquity, 0.0, 0.0)).norm() < 1e-15);
+        assert!((a.pv.angles - Vector3::new(0.0, p.obliquity, 0.0)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn unwrap_picks_nearest_branch() {
+        let tau = std::f64::consts::TAU;
+        assert!((unwrap_near(0.1, tau + 0.05) - (tau + 0.1)).abs() < 1e-15);
+        assert!((unwrap_near(-3.0, 3.2) - (tau - 3.0)).abs() < 1e-15);
+    }
 }

@@ -1,47 +1,139 @@
 //! Design criteria of Sec. 4.3 (Eqs. 30–33, SPEC §7) as an incremental monitor.
 //!
-//! CONTRACT (skeleton): implementation by the physics-core owner; keep these signatures.
+//! Samples are pushed one at a time, in time order, at the fixed design step Δt (360 s in the
+//! paper; in the FMU the communication points). The monitor keeps only the last two tension
+//! vectors and running maxima: constant size, no allocation, `serde`-serialisable (the FMU
+//! stores it in its FMU state).
+//!
+//! - Eq. 30: max_t |F_j(t+Δt) − F_j(t)| over all cables j;
+//! - Eq. 31, read as the plain second difference (SPEC §7):
+//!   max_t |F_j(t+Δt) − 2F_j(t) + F_j(t−Δt)|;
+//! - Eq. 32: both maxima ≤ δ1, δ2 (checked against the thresholds in force when asked);
+//! - Eq. 33: reserved cable length Σ_j max_t L_j.
 
 use serde::{Deserialize, Serialize};
 
 use super::CABLE_COUNT;
+use super::scenario::Sample;
 
 /// Running design criteria over the samples pushed so far (one per communication point).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CriteriaMonitor {
-    _private: (),
+    delta1: f64,
+    delta2: f64,
+    /// Number of samples pushed.
+    samples: u64,
+    /// F(t) of the last sample.
+    last: [f64; CABLE_COUNT],
+    /// F(t − Δt) of the sample before.
+    before_last: [f64; CABLE_COUNT],
+    max_step: f64,
+    max_second_difference: f64,
+    max_lengths: [f64; CABLE_COUNT],
 }
 
 impl CriteriaMonitor {
     /// A monitor with the continuity bounds δ1, δ2 of Eq. 32 (N).
     pub fn new(delta1: f64, delta2: f64) -> Self {
-        let _ = (delta1, delta2, CABLE_COUNT);
-        todo!()
+        Self {
+            delta1,
+            delta2,
+            samples: 0,
+            last: [0.0; CABLE_COUNT],
+            before_last: [0.0; CABLE_COUNT],
+            max_step: 0.0,
+            max_second_difference: 0.0,
+            max_lengths: [0.0; CABLE_COUNT],
+        }
     }
     /// Change δ1, δ2 (tunable); the running maxima are kept.
     pub fn set_thresholds(&mut self, delta1: f64, delta2: f64) {
-        let _ = (delta1, delta2);
-        todo!()
+        self.delta1 = delta1;
+        self.delta2 = delta2;
     }
     /// Push the sample of one time step.
     pub fn push(&mut self, tensions: &[f64; CABLE_COUNT], lengths: &[f64; CABLE_COUNT]) {
-        let _ = (tensions, lengths);
-        todo!()
+        for j in 0..CABLE_COUNT {
+            let f = tensions[j];
+            if self.samples >= 1 {
+                self.max_step = self.max_step.max((f - self.last[j]).abs());
+            }
+            if self.samples >= 2 {
+                let second = f - 2.0 * self.last[j] + self.before_last[j];
+                self.max_second_difference = self.max_second_difference.max(second.abs());
+            }
+            self.max_lengths[j] = if self.samples == 0 {
+                lengths[j]
+            } else {
+                self.max_lengths[j].max(lengths[j])
+            };
+        }
+        self.before_last = self.last;
+        self.last = *tensions;
+        self.samples += 1;
+    }
+    /// Push a model [`Sample`] (its tensions and lengths).
+    pub fn push_sample(&mut self, sample: &Sample) {
+        self.push(&sample.tensions, &sample.lengths);
+    }
+    /// Number of samples pushed so far.
+    pub fn sample_count(&self) -> u64 {
+        self.samples
+    }
+    /// δ1, δ2 currently in force (N).
+    pub fn thresholds(&self) -> (f64, f64) {
+        (self.delta1, self.delta2)
     }
     /// Eq. 30: max over pushed samples of |F_j(t+Δt) − F_j(t)| (N); 0 before two samples.
     pub fn max_tension_step(&self) -> f64 {
-        todo!()
+        self.max_step
     }
-    /// Eq. 31 (plain second difference): max |F_j(t+Δt) − 2F_j(t) + F_j(t−Δt)| (N).
+    /// Eq. 31 (plain second difference): max |F_j(t+Δt) − 2F_j(t) + F_j(t−Δt)| (N);
+    /// 0 before three samples.
     pub fn max_tension_second_difference(&self) -> f64 {
-        todo!()
+        self.max_second_difference
     }
-    /// Eq. 32 holds so far.
+    /// Eq. 32 holds so far (against the current δ1, δ2).
     pub fn is_continuous(&self) -> bool {
-        todo!()
+        self.max_step <= self.delta1 && self.max_second_difference <= self.delta2
     }
-    /// Eq. 33: Σ_j max_t L_j (m).
+    /// Eq. 33: Σ_j max_t L_j (m); 0 before the first sample.
     pub fn reserved_cable_length(&self) -> f64 {
-        todo!()
+        self.max_lengths.iter().sum()
+    }
+    /// max_t L_j of each cable so far (m).
+    pub fn max_lengths(&self) -> &[f64; CABLE_COUNT] {
+        &self.max_lengths
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_and_second_differences_by_hand() {
+        let mut m = CriteriaMonitor::new(2.0, 0.5);
+        let lengths = |x: f64| [x; CABLE_COUNT];
+        let mut f = [10.0; CABLE_COUNT];
+        m.push(&f, &lengths(1.0));
+        assert_eq!(m.max_tension_step(), 0.0);
+        f[3] = 11.0; // step 1
+        m.push(&f, &lengths(3.0));
+        assert_eq!(m.max_tension_step(), 1.0);
+        assert_eq!(m.max_tension_second_difference(), 0.0);
+        f[3] = 13.0; // step 2, second difference 1
+        m.push(&f, &lengths(2.0));
+        assert_eq!(m.max_tension_step(), 2.0);
+        assert_eq!(m.max_tension_second_difference(), 1.0);
+        assert!(!m.is_continuous());
+        m.set_thresholds(2.0, 1.0);
+        assert!(m.is_continuous());
+        f[3] = 10.0; // step 3, second difference −5
+        m.push(&f, &lengths(0.5));
+        assert_eq!(m.max_tension_step(), 3.0);
+        assert_eq!(m.max_tension_second_difference(), 5.0);
+        assert_eq!(m.reserved_cable_length(), 3.0 * CABLE_COUNT as f64);
+        assert_eq!(m.sample_count(), 4);
     }
 }

@@ -130,9 +130,105 @@ pub enum ParameterError {
     InconsistentTensionBounds { min: f64, target: f64, max: f64 },
 }
 
+/// Names used in [`ParameterError`] for the nested mass properties: `"<body>.mass"` and
+/// `"<body>.inertia[k]"` (k = 0, 1, 2 for I_xx, I_yy, I_zz), body = `concentrator` or `pv`.
+const INERTIA_NAMES: [[&str; 3]; 2] = [
+    [
+        "concentrator.inertia[0]",
+        "concentrator.inertia[1]",
+        "concentrator.inertia[2]",
+    ],
+    ["pv.inertia[0]", "pv.inertia[1]", "pv.inertia[2]"],
+];
+
+/// `Err(NonFinite)` unless `value` is finite.
+pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ParameterError::NonFinite { name, value })
+    }
+}
+
+/// `Err` unless `value` is finite and > 0.
+pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if finite(name, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(ParameterError::OutOfRange {
+            name,
+            value,
+            expected: "> 0",
+        })
+    }
+}
+
+/// `Err` unless `value` is finite and in the open interval (0, π/2) rad.
+pub(crate) fn open_quarter_turn(name: &'static str, value: f64) -> Result<f64, ParameterError> {
+    if finite(name, value)? > 0.0 && value < std::f64::consts::FRAC_PI_2 {
+        Ok(value)
+    } else {
+        Err(ParameterError::OutOfRange {
+            name,
+            value,
+            expected: "in (0, pi/2) rad",
+        })
+    }
+}
+
+/// Check 0 < F_min ≤ F* ≤ F_max, all finite (names `tension_min`, `tension_target`,
+/// `tension_max` for non-finite values).
+pub(crate) fn validate_tension_bounds(
+    min: f64,
+    target: f64,
+    max: f64,
+) -> Result<(), ParameterError> {
+    finite("tension_min", min)?;
+    finite("tension_target", target)?;
+    finite("tension_max", max)?;
+    if min > 0.0 && min <= target && target <= max {
+        Ok(())
+    } else {
+        Err(ParameterError::InconsistentTensionBounds { min, target, max })
+    }
+}
+
 impl Parameters {
     /// Check every parameter (finite, in range, consistent tension bounds).
+    ///
+    /// Rules: φ, θ, λ in the open interval (0, π/2) rad; radii, masses, inertias, ω_E, μ, δ1, δ2
+    /// finite and > 0; 0 ≤ ε < π/2; d2 (`pv_offset`) finite, **any sign** (negative values put
+    /// the PV centre of mass on +Z_2); 0 < F_min ≤ F* ≤ F_max. The first violation found is
+    /// returned; its `name` is the Rust field name, `"concentrator.mass"`,
+    /// `"concentrator.inertia[k]"` (k = 0, 1, 2) style for the nested mass properties.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        todo!("implemented by the physics core")
+        open_quarter_turn("phi", self.phi)?;
+        open_quarter_turn("theta", self.theta)?;
+        open_quarter_turn("latitude", self.latitude)?;
+        positive("concentrator_radius", self.concentrator_radius)?;
+        positive("antenna_radius", self.antenna_radius)?;
+        positive("concentrator.mass", self.concentrator.mass)?;
+        positive("pv.mass", self.pv.mass)?;
+        for (body, names) in [&self.concentrator, &self.pv].iter().zip(INERTIA_NAMES) {
+            for (value, name) in body.inertia.iter().zip(names) {
+                positive(name, *value)?;
+            }
+        }
+        finite("pv_offset", self.pv_offset)?;
+        positive("orbit_rate", self.orbit_rate)?;
+        if !(finite("obliquity", self.obliquity)? >= 0.0
+            && self.obliquity < std::f64::consts::FRAC_PI_2)
+        {
+            return Err(ParameterError::OutOfRange {
+                name: "obliquity",
+                value: self.obliquity,
+                expected: "in [0, pi/2) rad",
+            });
+        }
+        positive("mu", self.mu)?;
+        validate_tension_bounds(self.tension_min, self.tension_target, self.tension_max)?;
+        positive("delta1", self.delta1)?;
+        positive("delta2", self.delta2)?;
+        Ok(())
     }
 }

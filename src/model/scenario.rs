@@ -1,11 +1,30 @@
 //! [`Model`]: everything at time t for one parameter set, without heap allocation per call.
 //!
-//! CONTRACT (skeleton): the physics-core owner implements; keep these public names/meanings.
+//! One evaluation at time t (SPEC §2–§6):
+//! 1. attitude `A^(1b)`, `A^(2b)`, Euler angles with exact derivatives, relative rates
+//!    ([`AttitudeModel`]);
+//! 2. cable kinematics L_j, l_j, J_b and L̇ = −J_bᵀ q̇ with q̇ = [0 ; ω_1/b] (the concentrator
+//!    centre stays at O_b) ([`CableState`]);
+//! 3. the required wrench W = [F; T] − W_ext ([`WrenchModel`]);
+//! 4. the tensions of Eq. 29 from the allocator selected by [`Parameters::allocator`].
+//!
+//! Steps 1–3 and the default [`ExactAllocator`] do not allocate. The
+//! [`ClarabelAllocator`] (reference solver) builds its sparse problem on the heap on every call;
+//! use it for cross-checks, not in hard real-time loops.
 
-use super::attitude::EulerMotion;
-use super::kinematics::StructureMatrix;
-use super::tension::{AllocationStatus, TensionBounds};
-use super::{CABLE_COUNT, ParameterError, Parameters, Wrench};
+use nalgebra::Vector6;
+
+use super::attitude::{Attitude, AttitudeModel, EulerMotion};
+use super::criteria::CriteriaMonitor;
+use super::dynamics::WrenchModel;
+use super::geometry::CableGeometry;
+use super::kinematics::{CableState, StructureMatrix};
+use super::parameters::{positive, validate_tension_bounds};
+use super::tension::{
+    AllocationStatus, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
+    TensionSolution,
+};
+use super::{AllocatorKind, CABLE_COUNT, ParameterError, Parameters, Wrench};
 
 /// The model evaluated at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -32,31 +51,185 @@ pub struct Sample {
     pub residual: f64,
 }
 
+impl Sample {
+    /// The tension problem was solved with every bound respected (status `Optimal`).
+    pub fn is_feasible(&self) -> bool {
+        self.status == AllocationStatus::Optimal
+    }
+}
+
+/// Attitude, cable kinematics and required wrench at one instant (steps 1–3 of an
+/// evaluation, without the tension allocation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mechanics {
+    /// Time t (s).
+    pub time: f64,
+    /// Attitudes and rates (SPEC §2).
+    pub attitude: Attitude,
+    /// Cable state (SPEC §4).
+    pub cables: CableState,
+    /// L̇_j (m/s).
+    pub length_rates: [f64; CABLE_COUNT],
+    /// W = [F; T] − W_ext (SPEC §5).
+    pub wrench: Wrench,
+}
+
+/// The allocator instance selected by [`Parameters::allocator`], kept inside the model so that
+/// evaluations reuse it.
+#[derive(Debug, Clone)]
+enum Allocator {
+    Exact(ExactAllocator),
+    Clarabel(ClarabelAllocator),
+}
+
+impl Allocator {
+    fn new(kind: AllocatorKind) -> Self {
+        match kind {
+            AllocatorKind::Exact => Self::Exact(ExactAllocator::default()),
+            AllocatorKind::Clarabel => Self::Clarabel(ClarabelAllocator::default()),
+        }
+    }
+
+    fn allocate(
+        &mut self,
+        structure: &StructureMatrix,
+        wrench: &Wrench,
+        bounds: &TensionBounds,
+    ) -> TensionSolution<CABLE_COUNT> {
+        match self {
+            Self::Exact(a) => a.allocate(structure, wrench, bounds),
+            Self::Clarabel(a) => a.allocate(structure, wrench, bounds),
+        }
+    }
+}
+
 /// The OMEGA cable mechanism for one validated parameter set.
 #[derive(Debug, Clone)]
 pub struct Model {
     parameters: Parameters,
+    attitude: AttitudeModel,
+    geometry: CableGeometry,
+    dynamics: WrenchModel,
+    allocator: Allocator,
 }
 
 impl Model {
     /// Validate `parameters` and precompute what does not depend on time.
     pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
         parameters.validate()?;
-        Ok(Self { parameters })
+        Ok(Self {
+            parameters,
+            attitude: AttitudeModel::from_parameters(&parameters),
+            geometry: CableGeometry::from_parameters(&parameters)?,
+            dynamics: WrenchModel::from_parameters(&parameters),
+            allocator: Allocator::new(parameters.allocator),
+        })
     }
-    /// The parameters this model was built from.
+    /// The parameters this model was built from (with the current tunable values).
     pub fn parameters(&self) -> &Parameters {
         &self.parameters
     }
+    /// The attitude law.
+    pub fn attitude_model(&self) -> &AttitudeModel {
+        &self.attitude
+    }
+    /// The cable layout.
+    pub fn geometry(&self) -> &CableGeometry {
+        &self.geometry
+    }
+    /// The multibody equations.
+    pub fn wrench_model(&self) -> &WrenchModel {
+        &self.dynamics
+    }
+    /// The current tension bounds and target (N).
+    pub fn tension_bounds(&self) -> TensionBounds {
+        TensionBounds {
+            min: self.parameters.tension_min,
+            target: self.parameters.tension_target,
+            max: self.parameters.tension_max,
+        }
+    }
     /// Change the tunable tension bounds/target (validated like in [`Model::new`]).
     pub fn set_tension_bounds(&mut self, bounds: TensionBounds) -> Result<(), ParameterError> {
-        let _ = bounds;
-        todo!()
+        validate_tension_bounds(bounds.min, bounds.target, bounds.max)?;
+        self.parameters.tension_min = bounds.min;
+        self.parameters.tension_target = bounds.target;
+        self.parameters.tension_max = bounds.max;
+        Ok(())
+    }
+    /// Change the tunable continuity bounds δ1, δ2 (N, finite and > 0). Only stored in the
+    /// parameters; pass them on to a running [`CriteriaMonitor`] with
+    /// [`CriteriaMonitor::set_thresholds`].
+    pub fn set_continuity_bounds(
+        &mut self,
+        delta1: f64,
+        delta2: f64,
+    ) -> Result<(), ParameterError> {
+        positive("delta1", delta1)?;
+        positive("delta2", delta2)?;
+        self.parameters.delta1 = delta1;
+        self.parameters.delta2 = delta2;
+        Ok(())
+    }
+    /// A fresh design-criteria monitor with this model's δ1, δ2.
+    pub fn criteria_monitor(&self) -> CriteriaMonitor {
+        CriteriaMonitor::new(self.parameters.delta1, self.parameters.delta2)
+    }
+    /// Attitude, kinematics and required wrench at `t` (s) with the external wrench `external`
+    /// (body frame, about O_b) — everything except the tensions. Allocation free.
+    pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
+        let attitude = self.attitude.evaluate(t);
+        // The concentrator centre stays at O_b (r_1 = 0, ṙ_1 = 0).
+        let cables = CableState::new(
+            &self.geometry,
+            &attitude.concentrator_dcm,
+            &nalgebra::Vector3::zeros(),
+        );
+        let w = attitude.concentrator_rate;
+        let twist = Vector6::new(0.0, 0.0, 0.0, w.x, w.y, w.z);
+        let length_rates = cables.length_rates(&twist);
+        let wrench = self.dynamics.required_wrench(&attitude, external);
+        Mechanics {
+            time: t,
+            attitude,
+            cables,
+            length_rates,
+            wrench,
+        }
     }
     /// Evaluate attitude, kinematics, wrench and tensions at time `t` (s) with the external
     /// wrench `external` (body frame, about O_b) acting on concentrator + PV.
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
-        let _ = (t, external);
-        todo!()
+        let m = self.mechanics(t, external);
+        let bounds = self.tension_bounds();
+        let solution = self
+            .allocator
+            .allocate(&m.cables.structure, &m.wrench, &bounds);
+        Sample {
+            time: t,
+            concentrator: m.attitude.concentrator,
+            pv: m.attitude.pv,
+            lengths: m.cables.lengths,
+            length_rates: m.length_rates,
+            structure: m.cables.structure,
+            wrench: m.wrench,
+            tensions: solution.tensions,
+            status: solution.status,
+            residual: solution.residual,
+        }
+    }
+    /// Evaluate at t_k = start + k·step for k = 0 … n with n = round((stop − start)/step)
+    /// (times computed from k, not accumulated), without external wrench. The default day is
+    /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
+    /// `stop < start`, yields only the sample at `start`.
+    pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
+        let span = (stop - start) / step;
+        let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
+            span.round() as u64
+        } else {
+            0
+        };
+        let zero = Wrench::zeros();
+        (0..=count).map(move |k| self.evaluate(start + k as f64 * step, &zero))
     }
 }
