@@ -7,8 +7,8 @@
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
 //!    `modelIdentifier`.
 //! 3. Binary checks: exported dynamic symbols are exactly FMI 2 functions (all 25 common + 9
-//!    co-simulation required; model-exchange stubs reported), `NEEDED` only glibc/libgcc_s, the
-//!    GUID string is embedded in the binary, maximum `GLIBC_x.y` symbol version reported.
+//!    co-simulation required; model-exchange stubs reported), `NEEDED` only glibc/libgcc_s,
+//!    `fmi2Instantiate` accepts the XML's GUID and rejects another, maximum `GLIBC_x.y` symbol version reported.
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
 //!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
 //! 5. ZIP (deflate, forward slashes, no prefix, no symlinks, no ZIP64), then re-read and lint it.
@@ -458,16 +458,8 @@ fn check_binary(so_path: &Path, binary: &[u8]) -> Result<BinaryReport, Error> {
         .last()
         .map_or_else(|| "none".to_string(), |(_, s)| s.clone());
 
-    // GUID embedded (ties binary and XML, fmi2Instantiate checks it).
-    let g = guid().as_bytes();
-    if !binary.windows(g.len()).any(|w| w == g) {
-        return Err(format!(
-            "binary: the GUID {} of render() is not embedded in {}; was it built from the same sources?",
-            guid(),
-            so_path.display()
-        )
-        .into());
-    }
+    // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
+    instantiate_smoke_test(so_path)?;
     Ok(BinaryReport {
         exported,
         me_stubs_missing,
@@ -478,6 +470,92 @@ fn check_binary(so_path: &Path, binary: &[u8]) -> Result<BinaryReport, Error> {
 
 fn esc(s: &str) -> String {
     escape(s).into_owned()
+}
+
+type Logger = unsafe extern "C" fn(
+    *mut std::ffi::c_void,
+    *const std::ffi::c_char,
+    std::ffi::c_int,
+    *const std::ffi::c_char,
+    *const std::ffi::c_char,
+);
+
+/// `fmi2CallbackFunctions`.
+#[repr(C)]
+struct CallbackFunctions {
+    logger: Option<Logger>,
+    allocate_memory: *const std::ffi::c_void,
+    free_memory: *const std::ffi::c_void,
+    step_finished: *const std::ffi::c_void,
+    component_environment: *mut std::ffi::c_void,
+}
+
+/// A logger that ignores messages (five fixed parameters; the FMU passes no varargs).
+unsafe extern "C" fn quiet_logger(
+    _env: *mut std::ffi::c_void,
+    _name: *const std::ffi::c_char,
+    _status: std::ffi::c_int,
+    _category: *const std::ffi::c_char,
+    _message: *const std::ffi::c_char,
+) {
+}
+
+type Instantiate = unsafe extern "C" fn(
+    *const std::ffi::c_char,
+    std::ffi::c_int,
+    *const std::ffi::c_char,
+    *const std::ffi::c_char,
+    *const CallbackFunctions,
+    std::ffi::c_int,
+    std::ffi::c_int,
+) -> *mut std::ffi::c_void;
+type FreeInstance = unsafe extern "C" fn(*mut std::ffi::c_void);
+
+/// Load the built binary and call fmi2Instantiate (co-simulation) with the GUID of render()
+/// (must succeed) and with a different GUID (must return NULL).
+fn instantiate_smoke_test(so_path: &Path) -> Result<(), Error> {
+    // SAFETY: loading the freshly built FMU binary (runs its initialisers), as an importer does.
+    let lib = unsafe { libloading::Library::new(so_path) }
+        .map_err(|e| format!("binary: cannot load {}: {e}", so_path.display()))?;
+    // SAFETY: the symbol types are those of fmi2FunctionTypes.h.
+    let (instantiate, free_instance) = unsafe {
+        (
+            *lib.get::<Instantiate>(b"fmi2Instantiate\0")?,
+            *lib.get::<FreeInstance>(b"fmi2FreeInstance\0")?,
+        )
+    };
+    let callbacks = CallbackFunctions {
+        logger: Some(quiet_logger),
+        allocate_memory: std::ptr::null(),
+        free_memory: std::ptr::null(),
+        step_finished: std::ptr::null(),
+        component_environment: std::ptr::null_mut(),
+    };
+    let name = std::ffi::CString::new("fmu-build")?;
+    let uri = std::ffi::CString::new("file:///tmp")?;
+    let try_guid = |g: &str| -> Result<bool, Error> {
+        let g = std::ffi::CString::new(g)?;
+        // SAFETY: NUL-terminated strings and callbacks outlive the call; the instance is freed.
+        let c =
+            unsafe { instantiate(name.as_ptr(), 1, g.as_ptr(), uri.as_ptr(), &callbacks, 0, 0) };
+        let ok = !c.is_null();
+        if ok {
+            // SAFETY: c came from fmi2Instantiate of this library.
+            unsafe { free_instance(c) };
+        }
+        Ok(ok)
+    };
+    if !try_guid(guid())? {
+        return Err(format!(
+            "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources?",
+            guid()
+        )
+        .into());
+    }
+    if try_guid("{00000000-0000-0000-0000-000000000000}")? {
+        return Err("binary: fmi2Instantiate accepted a wrong GUID; expected NULL".into());
+    }
+    Ok(())
 }
 
 /// `documentation/index.html`: the template with the variable table generated from the XML.

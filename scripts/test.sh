@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# THE one test command: builds the FMU, runs every Rust test (incl. the libloading harness and
+# the valgrind cycle test), the fmpy tests and the examples, and the FMI fuzz script if present.
+# Prints "N passed, N failed" and exits non-zero on any failure. Missing tools fail with
+# instructions (nothing is skipped).
+set -uo pipefail
+cd "$(dirname "$0")/.."
+t_start=$(date +%s)
+passed=0
+failed=0
+failures=()
+
+step() {
+    local name=$1
+    shift
+    local t0
+    t0=$(date +%s)
+    echo "=== [$name] $*"
+    if "$@"; then
+        passed=$((passed + 1))
+        echo "=== [$name] PASS ($(($(date +%s) - t0)) s)"
+    else
+        failed=$((failed + 1))
+        failures+=("$name")
+        echo "=== [$name] FAIL ($(($(date +%s) - t0)) s)"
+    fi
+}
+
+need() {
+    if ! command -v "$1" >/dev/null 2>&1; then
+        echo "scripts/test.sh: $1 not found: $2" >&2
+        return 1
+    fi
+}
+
+python_env() {
+    need python3 "apt-get install python3 python3-venv" || return 1
+    if [ ! -x .venv/bin/python ]; then
+        python3 -m venv .venv || {
+            echo "scripts/test.sh: python3 -m venv failed: apt-get install python3-venv" >&2
+            return 1
+        }
+    fi
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements.txt
+}
+
+step tools need valgrind "apt-get install valgrind"
+step fmu-build cargo run --release -p fmu-build
+step cargo-test cargo test --workspace
+step python-env python_env
+step pytest .venv/bin/python -m pytest python/tests -q
+step cosim_master cargo run --quiet --example cosim_master
+step paper_day bash scripts/paper-day.sh
+if [ -f scripts/fuzz.sh ]; then
+    step fuzz bash scripts/fuzz.sh
+else
+    echo "=== [fuzz] scripts/fuzz.sh not provided (yet) by the FMI layer"
+fi
+
+echo
+echo "scripts/test.sh: wall time $(($(date +%s) - t_start)) s"
+if [ "$failed" -gt 0 ]; then
+    echo "scripts/test.sh: failed steps: ${failures[*]}"
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
