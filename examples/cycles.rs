@@ -33,6 +33,10 @@ fn run() -> Result<(), String> {
         checksum += reader.read(&inst, 1080.0)?.tension(1);
         inst.terminate()?;
     }
+    drop(reader);
+    // Keep the binary mapped until exit (see Fmu::keep_loaded) so that valgrind separates the
+    // FMU's one-time statics from per-instance leaks.
+    fmu.keep_loaded();
     println!("cycles: {n} instantiate/step/free cycles done, checksum {checksum:.6}");
     Ok(())
 }

@@ -290,6 +290,15 @@ impl Fmu {
         })
     }
 
+    /// Drop everything but keep the binary mapped until the process exits (no `dlclose`), as
+    /// most importers do. Used under valgrind: the FMU's one-time statics (e.g. a cached GUID)
+    /// stay reachable instead of being reported as lost when the library is unmapped, so what
+    /// valgrind reports is what instances leak.
+    pub fn keep_loaded(self) {
+        let Fmu { lib, .. } = self;
+        std::mem::forget(lib);
+    }
+
     /// Load `target/fmu/OmegaCable.fmu`.
     pub fn load_default() -> Result<Fmu, String> {
         Fmu::load(&default_fmu_path())
