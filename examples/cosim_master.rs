@@ -45,7 +45,11 @@ impl SolarRadiationPressure {
 /// The variable communication step size (s) at time t.
 fn step_size(t: f64) -> f64 {
     let hours = (t / 3600.0) % 12.0;
-    if !(1.5..=10.5).contains(&hours) { 120.0 } else { 720.0 }
+    if !(1.5..=10.5).contains(&hours) {
+        120.0
+    } else {
+        720.0
+    }
 }
 
 fn run() -> Result<(), Box<dyn std::error::Error>> {

@@ -4,6 +4,7 @@ the eight cable tensions to a PNG.
     python examples/fmpy_day.py [target/fmu/OmegaCable.fmu] [out/fmpy_day_tensions.png]
 """
 
+import os
 import sys
 from pathlib import Path
 
@@ -18,7 +19,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def main() -> int:
-    fmu = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "target" / "fmu" / "OmegaCable.fmu")
+    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    fmu = sys.argv[1] if len(sys.argv) > 1 else str(target / "fmu" / "OmegaCable.fmu")
     png = Path(sys.argv[2]) if len(sys.argv) > 2 else ROOT / "out" / "fmpy_day_tensions.png"
     names = [f"cable[{j}].tension" for j in range(1, 9)]
     result = simulate_fmu(fmu, fmi_type="CoSimulation", output=names + ["tensionFeasible"])

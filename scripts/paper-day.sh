@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo run --release -p fmu-build
-cargo run --release --example paper_day -- target/fmu/OmegaCable.fmu out
+cargo run --release --example paper_day -- "${CARGO_TARGET_DIR:-target}/fmu/OmegaCable.fmu" out

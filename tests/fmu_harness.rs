@@ -232,8 +232,7 @@ fn check_criteria(records: &[Outputs], expect_step: Option<(f64, f64)>) {
     let reserved: f64 = (1..=8)
         .map(|j| records.iter().map(|r| r.length(j)).fold(0.0, f64::max))
         .sum();
-    let end = records.last().map(|r| r.clone());
-    let end = match end {
+    let end = match records.last().cloned() {
         Some(e) => e,
         None => panic!("no records"),
     };

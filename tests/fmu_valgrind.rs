@@ -23,7 +23,10 @@ fn example_binary(name: &str) -> PathBuf {
 
 #[test]
 fn thousand_cycles_under_valgrind_are_clean() {
-    let fmu = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/OmegaCable.fmu");
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
+    let fmu = target.join("fmu").join("OmegaCable.fmu");
     assert!(
         fmu.exists(),
         "{} not found: run `cargo run --release -p fmu-build` first",

@@ -240,12 +240,12 @@ pub struct Fmu {
     pub lib: libloading::Library,
 }
 
-/// `target/fmu/OmegaCable.fmu` of this workspace.
+/// `target/fmu/OmegaCable.fmu` of this workspace (`$CARGO_TARGET_DIR/fmu/…` when that is set).
 pub fn default_fmu_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join("fmu")
-        .join("OmegaCable.fmu")
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
+    target.join("fmu").join("OmegaCable.fmu")
 }
 
 impl Fmu {

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
-FMU = ROOT / "target" / "fmu" / "OmegaCable.fmu"
+FMU = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target")) / "fmu" / "OmegaCable.fmu"
 RAD_S_TO_DEG_H = 180.0 / math.pi * 3600.0
 RAD_S2_TO_DEG_H2 = RAD_S_TO_DEG_H * 3600.0
 TENSIONS = [f"cable[{j}].tension" for j in range(1, 9)]
