@@ -158,7 +158,9 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                 }
                 st
             }
-            "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize"
+            "fmi2SetFMUstate"
+            | "fmi2FreeFMUstate"
+            | "fmi2SerializedFMUstateSize"
             | "fmi2SerializeFMUstate" => {
                 // a state owned by a helper instance in the same (current) state class
                 let g = Fmu::new("owner");
@@ -198,15 +200,9 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                 }
                 st
             }
-            "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivative(
-                c,
-                &out,
-                1,
-                &input,
-                1,
-                &1.0,
-                &mut 0.0,
-            ),
+            "fmi2GetDirectionalDerivative" => {
+                fmi2GetDirectionalDerivative(c, &out, 1, &input, 1, &1.0, &mut 0.0)
+            }
             "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivatives(c, &input, 1, &1, &0.0),
             "fmi2GetRealOutputDerivatives" => {
                 fmi2GetRealOutputDerivatives(c, &out, 1, &1, &mut 0.0)
@@ -236,12 +232,9 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
             "fmi2EnterEventMode" => fmi2EnterEventMode(c),
             "fmi2NewDiscreteStates" => fmi2NewDiscreteStates(c, std::ptr::null_mut()),
             "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
-            "fmi2CompletedIntegratorStep" => fmi2CompletedIntegratorStep(
-                c,
-                1,
-                std::ptr::null_mut(),
-                std::ptr::null_mut(),
-            ),
+            "fmi2CompletedIntegratorStep" => {
+                fmi2CompletedIntegratorStep(c, 1, std::ptr::null_mut(), std::ptr::null_mut())
+            }
             "fmi2SetTime" => fmi2SetTime(c, 0.0),
             "fmi2SetContinuousStates" => fmi2SetContinuousStates(c, std::ptr::null(), 0),
             "fmi2GetDerivatives" => fmi2GetDerivatives(c, std::ptr::null_mut(), 0),
@@ -329,7 +322,12 @@ fn every_function_in_every_state_follows_the_standard_table() {
     }
     eprintln!("call table: {cells} (function, state) cells checked");
     assert_eq!(cells, 40 * 9);
-    assert!(failures.is_empty(), "{} mismatches:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} mismatches:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -339,13 +337,20 @@ fn instance_less_functions_and_symbol_names() {
     let v = unsafe { std::ffi::CStr::from_ptr(fmi2GetVersion()) };
     assert_eq!(v.to_str().unwrap(), "2.0");
     // the implementation table covers exactly the standard's 25 + 9 + 10 names
-    let names: Vec<&str> = omega_cable::fmi::state::FUNCTIONS.iter().map(|s| s.name).collect();
+    let names: Vec<&str> = omega_cable::fmi::state::FUNCTIONS
+        .iter()
+        .map(|s| s.name)
+        .collect();
     assert_eq!(names.len(), 44);
     for (name, _) in TABLE {
         assert!(names.contains(name), "{name} in the implementation table");
     }
-    for extra in ["fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2Instantiate", "fmi2FreeInstance"]
-    {
+    for extra in [
+        "fmi2GetTypesPlatform",
+        "fmi2GetVersion",
+        "fmi2Instantiate",
+        "fmi2FreeInstance",
+    ] {
         assert!(names.contains(&extra));
     }
 }

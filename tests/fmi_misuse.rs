@@ -41,12 +41,37 @@ fn instantiate_with(
 fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
     let sink = LogSink::default();
     let cases: [(Option<&str>, c_int, Option<&str>, &str); 6] = [
-        (None, FMI2_CO_SIMULATION, Some(guid()), "instanceName is NULL"),
-        (Some(""), FMI2_CO_SIMULATION, Some(guid()), "non-empty instanceName"),
-        (Some("  \t"), FMI2_CO_SIMULATION, Some(guid()), "non-empty instanceName"),
-        (Some("a"), FMI2_CO_SIMULATION, Some("{wrong}"), "expected fmuGUID"),
+        (
+            None,
+            FMI2_CO_SIMULATION,
+            Some(guid()),
+            "instanceName is NULL",
+        ),
+        (
+            Some(""),
+            FMI2_CO_SIMULATION,
+            Some(guid()),
+            "non-empty instanceName",
+        ),
+        (
+            Some("  \t"),
+            FMI2_CO_SIMULATION,
+            Some(guid()),
+            "non-empty instanceName",
+        ),
+        (
+            Some("a"),
+            FMI2_CO_SIMULATION,
+            Some("{wrong}"),
+            "expected fmuGUID",
+        ),
         (Some("a"), FMI2_CO_SIMULATION, None, "fmuGUID is NULL"),
-        (Some("a"), FMI2_MODEL_EXCHANGE, Some(guid()), "co-simulation only"),
+        (
+            Some("a"),
+            FMI2_MODEL_EXCHANGE,
+            Some(guid()),
+            "co-simulation only",
+        ),
     ];
     for (name, ty, g, needle) in cases {
         sink.clear();
@@ -68,7 +93,15 @@ fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
     assert!(instantiate_with(Some("a"), FMI2_CO_SIMULATION, Some(guid()), &sink, false).is_null());
     let g = CString::new(guid()).unwrap();
     let c = unsafe {
-        fmi2Instantiate(c"a".as_ptr(), 1, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0)
+        fmi2Instantiate(
+            c"a".as_ptr(),
+            1,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0,
+        )
     };
     assert!(c.is_null());
 }
@@ -90,8 +123,15 @@ fn logger_gets_the_environment_and_a_copy_of_the_instance_name() {
     let r = sink.last().unwrap();
     assert_eq!(r.environment, &*sink as *const LogSink as *mut _);
     assert_eq!(r.instance_name, "my instance");
-    assert_ne!(r.instance_name_ptr, name_ptr, "the FMU must pass its own copy");
-    assert!(r.message.contains("fmi2DoStep") && r.message.contains("instantiated"), "{}", r.message);
+    assert_ne!(
+        r.instance_name_ptr, name_ptr,
+        "the FMU must pass its own copy"
+    );
+    assert!(
+        r.message.contains("fmi2DoStep") && r.message.contains("instantiated"),
+        "{}",
+        r.message
+    );
     assert!(!r.message.ends_with('\n'));
     unsafe { fmi2FreeInstance(c) };
 }
@@ -112,22 +152,38 @@ fn debug_logging_categories() {
     let f = Fmu::try_new("dbg", false).unwrap();
     // calls are not traced by default
     f.setup(0.0, None);
-    assert!(f.sink.records.lock().unwrap().iter().all(|r| r.category != "logFmiCalls"));
+    assert!(
+        f.sink
+            .records
+            .lock()
+            .unwrap()
+            .iter()
+            .all(|r| r.category != "logFmiCalls")
+    );
     let cat = CString::new("logFmiCalls").unwrap();
     let cats = [cat.as_ptr()];
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) }, FMI2_OK);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) },
+        FMI2_OK
+    );
     f.enter_init();
     let r = f.sink.last().unwrap();
     assert_eq!(r.category, "logFmiCalls");
     assert!(r.message.contains("fmi2EnterInitializationMode"));
     // nCategories = 0 switches all off; errors are still reported
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) }, FMI2_OK);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) },
+        FMI2_OK
+    );
     f.sink.clear();
     f.enter_init(); // illegal now
     let r = f.sink.last().unwrap();
     assert_eq!(r.category, "logStatusError");
     // NULL categories with n > 0
-    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 2, std::ptr::null()) }, FMI2_ERROR);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(f.c, 1, 2, std::ptr::null()) },
+        FMI2_ERROR
+    );
 }
 
 #[test]
@@ -135,21 +191,42 @@ fn get_and_set_argument_errors_name_the_reference() {
     let f = Fmu::initialized("args");
     unsafe {
         // nvr = 0 with NULL arrays is fine
-        assert_eq!(fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()), FMI2_OK);
-        assert_eq!(fmi2SetReal(f.c, std::ptr::null(), 0, std::ptr::null()), FMI2_OK);
-        assert_eq!(fmi2GetBoolean(f.c, std::ptr::null(), 0, std::ptr::null_mut()), FMI2_OK);
+        assert_eq!(
+            fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            FMI2_OK
+        );
+        assert_eq!(
+            fmi2SetReal(f.c, std::ptr::null(), 0, std::ptr::null()),
+            FMI2_OK
+        );
+        assert_eq!(
+            fmi2GetBoolean(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            FMI2_OK
+        );
         // NULL arrays with nvr > 0
-        assert_eq!(fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()), FMI2_ERROR);
+        assert_eq!(
+            fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()),
+            FMI2_ERROR
+        );
         assert!(f.sink.last().unwrap().message.contains("NULL"));
         // unknown VR
         let mut x = 0.0;
         assert_eq!(fmi2GetReal(f.c, &9999, 1, &mut x), FMI2_ERROR);
-        assert!(f.sink.last().unwrap().message.contains("unknown value reference 9999"));
+        assert!(
+            f.sink
+                .last()
+                .unwrap()
+                .message
+                .contains("unknown value reference 9999")
+        );
         // wrong type
         let b = vr("tensionFeasible");
         assert_eq!(fmi2GetReal(f.c, &b, 1, &mut x), FMI2_ERROR);
         let m = f.sink.last().unwrap().message;
-        assert!(m.contains("tensionFeasible") && m.contains("Boolean"), "{m}");
+        assert!(
+            m.contains("tensionFeasible") && m.contains("Boolean"),
+            "{m}"
+        );
         let mut s = std::ptr::null();
         let r = vr("phi");
         assert_eq!(fmi2GetString(f.c, &r, 1, &mut s), FMI2_ERROR);
@@ -167,7 +244,10 @@ fn get_and_set_argument_errors_name_the_reference() {
     // non-finite input
     assert_eq!(f.set_real("externalForce[2]", f64::NAN), FMI2_ERROR);
     let m = f.sink.last().unwrap().message;
-    assert!(m.contains("externalForce[2]") && m.contains("finite"), "{m}");
+    assert!(
+        m.contains("externalForce[2]") && m.contains("finite"),
+        "{m}"
+    );
     assert_eq!(f.set_real("externalTorque[1]", f64::INFINITY), FMI2_ERROR);
     // the instance is still usable: rejected calls leave it unchanged
     assert_eq!(f.state(), State::StepComplete);
@@ -175,7 +255,10 @@ fn get_and_set_argument_errors_name_the_reference() {
     // a rejected multi-value set stores nothing
     let vrs = [vr("externalForce[1]"), vr("cable[1].length")];
     let xs = [5.0, 1.0];
-    assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) }, FMI2_ERROR);
+    assert_eq!(
+        unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) },
+        FMI2_ERROR
+    );
     assert_eq!(f.get_real("externalForce[1]"), 0.0);
 }
 
@@ -199,12 +282,25 @@ fn do_step_checks_time_step_size_and_stop_time() {
     assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
     assert_eq!(f.do_step(361.0, 360.0), FMI2_ERROR);
     let m = f.sink.last().unwrap().message;
-    assert!(m.contains("fmi2DoStep: expected currentCommunicationPoint = 360 but was 361"), "{m}");
-    assert_eq!(f.state(), State::StepComplete, "a rejected step leaves the instance usable");
+    assert!(
+        m.contains("fmi2DoStep: expected currentCommunicationPoint = 360 but was 361"),
+        "{m}"
+    );
+    assert_eq!(
+        f.state(),
+        State::StepComplete,
+        "a rejected step leaves the instance usable"
+    );
     // float noise is tolerated
     assert_eq!(f.do_step(360.0 + 1e-10, 100.0), FMI2_OK);
     assert_eq!(f.do_step(460.0, 0.0), FMI2_ERROR);
-    assert!(f.sink.last().unwrap().message.contains("communicationStepSize > 0"));
+    assert!(
+        f.sink
+            .last()
+            .unwrap()
+            .message
+            .contains("communicationStepSize > 0")
+    );
     assert_eq!(f.do_step(460.0, -1.0), FMI2_ERROR);
     assert_eq!(f.do_step(460.0, f64::NAN), FMI2_ERROR);
     assert_eq!(f.do_step(f64::INFINITY, 1.0), FMI2_ERROR);
@@ -215,10 +311,16 @@ fn do_step_checks_time_step_size_and_stop_time() {
     assert_eq!(f.do_step(460.0, 540.0 + 1e-10), FMI2_OK);
     assert_eq!(f.get_real("time"), 1000.0);
     let mut t = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, FMI2_OK);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        FMI2_OK
+    );
     assert_eq!(t, 1000.0);
     let mut term = 7;
-    assert_eq!(unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) }, FMI2_OK);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) },
+        FMI2_OK
+    );
     assert_eq!(term, 0);
     assert_eq!(unsafe { fmi2GetRealStatus(f.c, 99, &mut t) }, FMI2_ERROR);
     assert_eq!(f.terminate(), FMI2_OK);
@@ -233,6 +335,10 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
         ("phi", 2.0, "phi"),
         ("tensionMin", 300.0, "tensionMin"),
         ("tensionMax", 100.0, "tensionMax"),
+        ("concentratorInertia[2]", -5.0, "concentratorInertia[2]"),
+        ("pvInertia[1]", 0.0, "pvInertia[1]"),
+        ("pvMass", -1.0, "pvMass"),
+        ("orbitRate", 0.0, "orbitRate"),
     ] {
         let f = Fmu::new("bad");
         f.setup(0.0, None);
@@ -244,7 +350,10 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
         assert_eq!(f.state(), State::InitializationMode);
         assert_eq!(f.exit_init(), FMI2_ERROR);
         let m = f.sink.last().unwrap().message;
-        assert!(m.starts_with("fmi2ExitInitializationMode") && m.contains(needle), "{name}: {m}");
+        assert!(
+            m.starts_with("fmi2ExitInitializationMode") && m.contains(needle),
+            "{name}: {m}"
+        );
         assert_eq!(f.state(), State::Error);
         // from the error state Reset leads back
         assert_eq!(f.reset(), FMI2_OK);
@@ -264,22 +373,44 @@ fn values_set_in_initialization_mode_are_visible_there() {
     let w0 = f.get_real("wrench.force[1]");
     assert_eq!(f.set_real("externalForce[1]", 10.0), FMI2_OK);
     let w1 = f.get_real("wrench.force[1]");
-    assert!((w1 - (w0 - 10.0)).abs() < 1e-6, "W = [F;T] - W_ext: {w0} -> {w1}");
+    assert!(
+        (w1 - (w0 - 10.0)).abs() < 1e-6,
+        "W = [F;T] - W_ext: {w0} -> {w1}"
+    );
     assert_eq!(f.exit_init(), FMI2_OK);
     assert_eq!(f.get_real("cable[1].length"), l1);
 }
 
 #[test]
 fn tunable_parameters_take_effect_at_the_next_communication_point() {
+    let tensions = |f: &Fmu| -> Vec<f64> {
+        (1..=8)
+            .map(|j| f.get_real(&format!("cable[{j}].tension")))
+            .collect()
+    };
     let f = Fmu::initialized("tune");
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
-    let before = f.get_real("cable[1].tension");
+    let reference = Fmu::initialized("reference");
+    // an instance that had F* = 300 N from the start
+    let high = Fmu::new("high");
+    high.setup(0.0, None);
+    high.enter_init();
+    assert_eq!(high.set_real("tensionTarget", 300.0), FMI2_OK);
+    assert_eq!(high.exit_init(), FMI2_OK);
+    for g in [&f, &reference, &high] {
+        assert_eq!(g.do_step(0.0, 360.0), FMI2_OK);
+    }
+    let before = tensions(&f);
+    assert_eq!(before, tensions(&reference));
+    assert_ne!(before, tensions(&high));
     assert_eq!(f.set_real("tensionTarget", 300.0), FMI2_OK);
     // not yet effective
-    assert_eq!(f.get_real("cable[1].tension"), before);
-    assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
-    let after = f.get_real("cable[1].tension");
-    assert!(after > before + 50.0, "raising F* raises the tensions: {before} -> {after}");
+    assert_eq!(tensions(&f), before);
+    for g in [&f, &reference, &high] {
+        assert_eq!(g.do_step(360.0, 360.0), FMI2_OK);
+    }
+    // effective at the next communication point: equal to the instance that had it all along
+    assert_eq!(tensions(&f), tensions(&high));
+    assert_ne!(tensions(&f), tensions(&reference));
     // inconsistent bounds: rejected at the step, naming the variables, instance unchanged
     assert_eq!(f.set_real("tensionMax", 100.0), FMI2_OK);
     let t = f.get_real("time");
@@ -305,8 +436,14 @@ fn huge_external_wrench_is_infeasible_with_warning_or_error() {
     assert!(r.message.contains("infeasible"), "{}", r.message);
     assert!(!f.get_boolean("tensionFeasible"));
     assert!(f.get_real("tensionResidual") > 0.0);
-    let tensions: Vec<f64> = (1..=8).map(|j| f.get_real(&format!("cable[{j}].tension"))).collect();
-    assert!(tensions.iter().all(|x| x.is_finite() && *x >= 1.0 - 1e-9 && *x <= 1000.0 + 1e-9));
+    let tensions: Vec<f64> = (1..=8)
+        .map(|j| f.get_real(&format!("cable[{j}].tension")))
+        .collect();
+    assert!(
+        tensions
+            .iter()
+            .all(|x| x.is_finite() && *x >= 1.0 - 1e-9 && *x <= 1000.0 + 1e-9)
+    );
     // back to feasible
     assert_eq!(f.set_real("externalForce[1]", 0.0), FMI2_OK);
     assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
@@ -348,7 +485,9 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
         let at = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
         let close = xml[at..].find("</ScalarVariable>").unwrap();
         let block = &xml[at..at + close];
-        let Some(s) = block.find("start=\"") else { continue };
+        let Some(s) = block.find("start=\"") else {
+            continue;
+        };
         let text = &block[s + 7..];
         let text = &text[..text.find('"').unwrap()];
         let r = v.vr;
@@ -390,7 +529,11 @@ fn a_panic_inside_a_call_becomes_fmi2fatal_and_the_process_lives() {
     assert_eq!(r.status, FMI2_FATAL);
     assert!(r.message.contains("panic"), "{}", r.message);
     assert_eq!(f.state(), State::Fatal);
-    assert_eq!(f.reset(), FMI2_ERROR, "nothing but FreeInstance after fatal");
+    assert_eq!(
+        f.reset(),
+        FMI2_ERROR,
+        "nothing but FreeInstance after fatal"
+    );
     // other instances are unaffected
     let g = Fmu::initialized("other");
     assert_eq!(g.do_step(0.0, 360.0), FMI2_OK);
@@ -400,10 +543,20 @@ fn a_panic_inside_a_call_becomes_fmi2fatal_and_the_process_lives() {
 fn status_queries() {
     let f = Fmu::initialized("status");
     let mut s = 0;
-    assert_eq!(unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut s) }, FMI2_DISCARD);
+    assert_eq!(
+        unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut s) },
+        FMI2_DISCARD
+    );
     assert!(f.sink.last().unwrap().message.contains("fmi2DoStepStatus"));
-    assert_eq!(unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut()) }, FMI2_ERROR);
-    assert_eq!(f.state(), State::StepComplete, "Discard from a status query changes nothing");
+    assert_eq!(
+        unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut()) },
+        FMI2_ERROR
+    );
+    assert_eq!(
+        f.state(),
+        State::StepComplete,
+        "Discard from a status query changes nothing"
+    );
     assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
 }
 

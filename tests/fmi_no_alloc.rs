@@ -39,7 +39,9 @@ static GLOBAL: Counting = Counting;
 fn do_step_does_not_allocate_in_steady_state() {
     let f = Fmu::initialized("noalloc");
     let input = vr("externalForce[3]");
-    let outputs: Vec<u32> = (1..=8).map(|j| vr(&format!("cable[{j}].tension"))).collect();
+    let outputs: Vec<u32> = (1..=8)
+        .map(|j| vr(&format!("cable[{j}].tension")))
+        .collect();
     let mut values = vec![0.0; outputs.len()];
     // warm up (first steps may size internal buffers)
     let h = 360.0;
@@ -48,6 +50,15 @@ fn do_step_does_not_allocate_in_steady_state() {
         assert_eq!(f.do_step(t, h), FMI2_OK);
         t += h;
     }
+    // the counter itself works
+    COUNTING.store(true, Ordering::SeqCst);
+    let probe = std::hint::black_box(vec![1u8; 16]);
+    COUNTING.store(false, Ordering::SeqCst);
+    drop(probe);
+    assert!(
+        ALLOCATIONS.swap(0, Ordering::SeqCst) >= 1,
+        "counting allocator inactive"
+    );
     COUNTING.store(true, Ordering::SeqCst);
     for k in 0..235 {
         let x = 1e-3 * k as f64;
@@ -62,6 +73,9 @@ fn do_step_does_not_allocate_in_steady_state() {
     }
     COUNTING.store(false, Ordering::SeqCst);
     let n = ALLOCATIONS.load(Ordering::SeqCst);
-    assert_eq!(n, 0, "{n} heap allocations in 235 x (SetReal + DoStep + GetReal)");
+    assert_eq!(
+        n, 0,
+        "{n} heap allocations in 235 x (SetReal + DoStep + GetReal)"
+    );
     assert!(values.iter().all(|x| x.is_finite() && *x > 0.0));
 }

@@ -44,8 +44,16 @@ fn get_step_set_step_is_bit_identical_and_pointers_are_reused() {
         assert_eq!(step_n(&f, 10800.0, 3, 360.0), later);
         assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
         assert!(s.is_null());
-        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK, "*FMUstate == NULL is a no-op");
-        assert_eq!(fmi2FreeFMUstate(f.c, std::ptr::null_mut()), FMI2_OK, "NULL is a no-op");
+        assert_eq!(
+            fmi2FreeFMUstate(f.c, &mut s),
+            FMI2_OK,
+            "*FMUstate == NULL is a no-op"
+        );
+        assert_eq!(
+            fmi2FreeFMUstate(f.c, std::ptr::null_mut()),
+            FMI2_OK,
+            "NULL is a no-op"
+        );
         assert_eq!(fmi2SetFMUstate(f.c, std::ptr::null_mut()), FMI2_ERROR);
     }
 }
@@ -96,7 +104,10 @@ fn expect_rejected(f: &Fmu, bytes: &[u8], needle: &str) {
     f.sink.clear();
     assert_eq!(f.restore(bytes), FMI2_ERROR, "{needle}");
     let m = f.sink.last().unwrap().message;
-    assert!(m.contains("fmi2DeSerializeFMUstate") && m.contains(needle), "{needle}: {m}");
+    assert!(
+        m.contains("fmi2DeSerializeFMUstate") && m.contains(needle),
+        "{needle}: {m}"
+    );
 }
 
 fn with_checksum(mut b: Vec<u8>) -> Vec<u8> {
@@ -144,8 +155,17 @@ fn malformed_buffers_are_rejected_with_a_message() {
         let mut size = 0;
         assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut size), FMI2_OK);
         let mut buf = vec![0u8; size + 1];
-        assert_eq!(fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr(), size + 1), FMI2_ERROR);
-        assert!(f.sink.last().unwrap().message.contains(&format!("expected size = {size}")));
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr(), size + 1),
+            FMI2_ERROR
+        );
+        assert!(
+            f.sink
+                .last()
+                .unwrap()
+                .message
+                .contains(&format!("expected size = {size}"))
+        );
         assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
     }
     // the target instance is unchanged and usable

@@ -17,8 +17,9 @@ fn sixty_four_instances_on_four_threads_match_a_lone_instance() {
         let handles: Vec<_> = (0..4)
             .map(|k| {
                 scope.spawn(move || {
-                    let fmus: Vec<Fmu> =
-                        (0..16).map(|i| Fmu::initialized(&format!("t{k}i{i}"))).collect();
+                    let fmus: Vec<Fmu> = (0..16)
+                        .map(|i| Fmu::initialized(&format!("t{k}i{i}")))
+                        .collect();
                     // interleave the instances of this thread step by step
                     let h = 86400.0 / STEPS as f64;
                     let mut traces: Vec<Vec<Vec<u64>>> =

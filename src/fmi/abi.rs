@@ -1271,7 +1271,7 @@ me_stub!(
 /// Rust-only helpers for tests (not exported from the shared library: no `no_mangle`).
 #[doc(hidden)]
 pub mod testing {
-    use super::{Fmi2Component, INSTANCE_TAG, Instance};
+    use super::{Fmi2Component, INSTANCE_TAG, Instance, State};
 
     /// Make the next `fmi2DoStep` of `c` panic inside the guard (proves panic containment).
     ///
@@ -1288,6 +1288,32 @@ pub mod testing {
         }
         inst.panic_in_next_step = true;
         true
+    }
+
+    /// The state-machine state of `c` (or `None` for NULL / foreign pointers).
+    ///
+    /// # Safety
+    /// `c` must be NULL or a live instance.
+    pub unsafe fn state(c: Fmi2Component) -> Option<State> {
+        if c.is_null() {
+            return None;
+        }
+        // SAFETY: caller contract.
+        let inst = unsafe { &*c.cast::<Instance>() };
+        (inst.tag == INSTANCE_TAG).then_some(inst.data.state)
+    }
+
+    /// Force the state-machine state (to test the call table in states this synchronous FMU
+    /// never enters by itself: stepInProgress, stepFailed, stepCanceled).
+    ///
+    /// # Safety
+    /// `c` must be a live instance, not used concurrently.
+    pub unsafe fn force_state(c: Fmi2Component, state: State) {
+        // SAFETY: caller contract.
+        let inst = unsafe { &mut *c.cast::<Instance>() };
+        if inst.tag == INSTANCE_TAG {
+            inst.data.state = state;
+        }
     }
 
     /// Size in bytes of one instance (bounded, no growth with simulated time).

@@ -144,6 +144,12 @@ pub fn fmi_parameter_name(rust_name: &str) -> String {
             out.push(ch);
         }
     }
+    // Rust indices are 0-based, FMI structured names 1-based: "pvInertia[0]" -> "pvInertia[1]"
+    if let Some((base, rest)) = out.split_once('[')
+        && let Some(Ok(k)) = rest.strip_suffix(']').map(str::parse::<usize>)
+    {
+        return format!("{base}[{}]", k + 1);
+    }
     match out.as_str() {
         "tensionBounds" => "tensionMin, tensionTarget, tensionMax".to_string(),
         "gravity" => "gravityModel".to_string(),
@@ -303,6 +309,9 @@ impl InstanceData {
         let model = self.ensure_model()?;
         model
             .set_tension_bounds(bounds)
+            .map_err(|e| invalid_parameter(&e))?;
+        model
+            .set_continuity_bounds(p.delta1, p.delta2)
             .map_err(|e| invalid_parameter(&e))?;
         if let Some(c) = self.criteria.as_mut() {
             c.set_thresholds(p.delta1, p.delta2);

@@ -31,7 +31,12 @@ pub struct LogSink {
 
 impl LogSink {
     pub fn messages(&self) -> Vec<String> {
-        self.records.lock().unwrap().iter().map(|r| r.message.clone()).collect()
+        self.records
+            .lock()
+            .unwrap()
+            .iter()
+            .map(|r| r.message.clone())
+            .collect()
     }
     pub fn last(&self) -> Option<LogRecord> {
         self.records.lock().unwrap().last().cloned()
@@ -80,7 +85,9 @@ pub fn callbacks(sink: &LogSink) -> CallbackFunctions {
 }
 
 pub fn vr(name: &str) -> u32 {
-    by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 /// An instance with its own log sink; freed on drop.
@@ -158,7 +165,12 @@ impl Fmu {
     }
     pub fn get_real(&self, name: &str) -> f64 {
         let (s, v) = self.get_reals(&[vr(name)]);
-        assert_eq!(s, FMI2_OK, "fmi2GetReal({name}): {:?}", self.sink.messages());
+        assert_eq!(
+            s,
+            FMI2_OK,
+            "fmi2GetReal({name}): {:?}",
+            self.sink.messages()
+        );
         v[0]
     }
     pub fn set_real(&self, name: &str, x: f64) -> c_int {
@@ -202,7 +214,10 @@ impl Fmu {
             let mut size = 0usize;
             assert_eq!(fmi2SerializedFMUstateSize(self.c, st, &mut size), FMI2_OK);
             let mut buf = vec![0u8; size];
-            assert_eq!(fmi2SerializeFMUstate(self.c, st, buf.as_mut_ptr(), size), FMI2_OK);
+            assert_eq!(
+                fmi2SerializeFMUstate(self.c, st, buf.as_mut_ptr(), size),
+                FMI2_OK
+            );
             assert_eq!(fmi2FreeFMUstate(self.c, &mut st), FMI2_OK);
             assert!(st.is_null());
             buf
