@@ -565,3 +565,29 @@ fn instances_are_bounded_in_size() {
     let size = testing::instance_size();
     assert!(size < 16 * 1024, "instance size {size} bytes");
 }
+
+#[test]
+fn variable_step_sizes_give_the_same_outputs_at_common_points() {
+    // outputs at a communication point are the model at that time: independent of the path,
+    // except the running criteria, which use the samples actually taken
+    let names: Vec<String> = (1..=8)
+        .flat_map(|j| [format!("cable[{j}].tension"), format!("cable[{j}].length")])
+        .chain(["concentrator.alpha", "pv.gammaRate", "wrench.torque[2]"].map(String::from))
+        .collect();
+    let read = |f: &Fmu| -> Vec<f64> { names.iter().map(|n| f.get_real(n)).collect() };
+    let fixed = Fmu::initialized("fixed");
+    let varied = Fmu::initialized("varied");
+    let mut t = 0.0;
+    for k in 0..20 {
+        assert_eq!(fixed.do_step(t, 720.0), FMI2_OK);
+        // 720 s as 180 + 540 or 600 + 120 (exact in binary floating point)
+        let first = if k % 2 == 0 { 180.0 } else { 600.0 };
+        assert_eq!(varied.do_step(t, first), FMI2_OK);
+        assert_eq!(varied.do_step(t + first, 720.0 - first), FMI2_OK);
+        t += 720.0;
+        assert_eq!(read(&fixed), read(&varied), "at t = {t}");
+    }
+    // the running maximum step sees the finer sampling: never larger than with coarse steps
+    assert!(varied.get_real("maxTensionStep") <= fixed.get_real("maxTensionStep"));
+    assert!(fixed.get_real("maxTensionStep") > 0.0);
+}

@@ -100,6 +100,20 @@ fn serialized_state_restores_in_a_fresh_instance_bit_identically() {
     }
 }
 
+#[test]
+fn state_size_does_not_grow_with_simulated_time() {
+    let f = Fmu::initialized("size");
+    step_n(&f, 0.0, 10, 360.0);
+    let early = f.serialize().len();
+    step_n(&f, 3600.0, 200, 360.0);
+    let late = f.serialize().len();
+    // only varint-encoded counters may grow by a byte or two
+    assert!(
+        late >= early && late <= early + 4,
+        "bounded instance data: {early} -> {late} bytes"
+    );
+}
+
 fn expect_rejected(f: &Fmu, bytes: &[u8], needle: &str) {
     f.sink.clear();
     assert_eq!(f.restore(bytes), FMI2_ERROR, "{needle}");
@@ -172,6 +186,42 @@ fn malformed_buffers_are_rejected_with_a_message() {
     assert_eq!(f.all_reals(), before);
     assert_eq!(f.state(), State::StepComplete);
     assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+}
+
+/// Seed inputs of the `deserialize_state` fuzz target (`fuzz/`): valid states of every
+/// lifecycle stage, raw (mode byte 0) and as wrapped payloads (mode byte 1). They are checked
+/// to restore here; `scripts/fuzz.sh` sets `OMEGA_FUZZ_SEED_DIR` to write them.
+#[test]
+fn fuzz_seed_states_restore() {
+    let stepped = Fmu::initialized("stepped");
+    step_n(&stepped, 0.0, 3, 360.0);
+    let terminated = Fmu::initialized("terminated");
+    assert_eq!(terminated.terminate(), FMI2_OK);
+    let init = Fmu::new("init");
+    init.setup(0.0, Some(86400.0));
+    init.enter_init();
+    let states = [
+        ("instantiated", Fmu::new("fresh").serialize()),
+        ("initialization", init.serialize()),
+        ("stepped", stepped.serialize()),
+        ("terminated", terminated.serialize()),
+    ];
+    let dir = std::env::var_os("OMEGA_FUZZ_SEED_DIR").map(std::path::PathBuf::from);
+    if let Some(d) = &dir {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    for (name, bytes) in &states {
+        let f = Fmu::new("check");
+        assert_eq!(f.restore(bytes), FMI2_OK, "{name}");
+        if let Some(d) = &dir {
+            let mut raw = vec![0u8];
+            raw.extend_from_slice(bytes);
+            std::fs::write(d.join(format!("{name}_raw")), raw).unwrap();
+            let mut wrapped = vec![1u8];
+            wrapped.extend_from_slice(&bytes[HEADER_LEN..]);
+            std::fs::write(d.join(format!("{name}_payload")), wrapped).unwrap();
+        }
+    }
 }
 
 proptest! {
