@@ -292,3 +292,42 @@ proptest! {
         }
     }
 }
+
+/// Regression (found by the `deserialize_state` fuzz target): a crafted payload with a valid
+/// checksum and a criteria sample count of u64::MAX made the next step overflow inside the
+/// model; such states are now rejected at deserialization.
+#[test]
+fn crafted_states_violating_invariants_are_rejected() {
+    use omega_cable::fmi::fmu_state::{decode, encode};
+    use omega_cable::model::criteria::CriteriaMonitor;
+    let f = Fmu::initialized("crafted");
+    step_n(&f, 0.0, 2, 360.0);
+    let good = f.serialize();
+    let mut data = decode(&good).unwrap();
+    // postcard encodes a struct as the tuple of its fields
+    let fields = (
+        2.0f64,
+        2.0f64,
+        u64::MAX,
+        [0.0f64; 8],
+        [0.0f64; 8],
+        0.0f64,
+        0.0f64,
+        [0.0f64; 8],
+    );
+    let monitor: CriteriaMonitor =
+        postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
+    data.criteria = Some(monitor);
+    let g = Fmu::new("target");
+    g.sink.clear();
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("implausible"));
+    let mut data = decode(&good).unwrap();
+    data.time = f64::NAN;
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("non-finite time"));
+    let mut data = decode(&good).unwrap();
+    data.inputs[4] = f64::INFINITY;
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.state(), State::Instantiated);
+}

@@ -28,6 +28,9 @@ pub const FORMAT_VERSION: u32 = 1;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
+/// Upper bound on the criteria sample count of a plausible state (2^53, far beyond any run).
+pub const MAX_SAMPLES: u64 = 1 << 53;
+
 /// Tag marking a live [`Snapshot`] (detects foreign or freed pointers on a best-effort basis).
 pub const SNAPSHOT_TAG: u64 = 0x4f4d_4547_4153_5441; // "OMEGASTA"
 
@@ -118,6 +121,22 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
             "corrupted state: {} trailing bytes after the payload",
             rest.len()
         ));
+    }
+    // invariants every state produced by this FMU satisfies (a crafted payload with a valid
+    // checksum must not reach the model with values the FMI layer never lets through)
+    let times = [data.time, data.start_time, data.last_successful_time];
+    if times.iter().any(|t| !t.is_finite()) || data.stop_time.is_some_and(|t| !t.is_finite()) {
+        return Err("corrupted state: non-finite time".to_string());
+    }
+    if data.inputs.iter().any(|x| !x.is_finite()) {
+        return Err("corrupted state: non-finite input".to_string());
+    }
+    if data
+        .criteria
+        .as_ref()
+        .is_some_and(|c| c.sample_count() > MAX_SAMPLES)
+    {
+        return Err("corrupted state: implausible number of criteria samples".to_string());
     }
     if matches!(data.state, State::Fatal | State::StepInProgress) {
         return Err(format!(
