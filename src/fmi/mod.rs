@@ -9,6 +9,41 @@
 //! - [`abi`]: the exported `fmi2*` functions and the one guard every call goes through.
 //! - [`fmu_state`]: FMU state snapshots and their versioned, checksummed serialization.
 //! - [`logging`]: the logger callback, categories and message escaping.
+//!
+//! ## Choices where the standard or SPEC leave room (documented here once)
+//! - **Dependencies** (`ModelStructure`): at communication points, outputs computed from the
+//!   required wrench (`wrench.*`, `cable[j].tension`, `tensionFeasible`, `tensionResidual`,
+//!   `maxTensionStep`, `maxTensionSecondDifference`, `tensionContinuous`) list the six
+//!   external-wrench inputs; attitude, length, length-rate outputs and `reservedCableLength`
+//!   list none (`dependencies=""`). `InitialUnknowns` list the same inputs plus the exact
+//!   parameters each output is computed from (attitude / geometry / all), see [`variables`].
+//! - **Rejected vs failed calls**: a call in the wrong state, with NULL/invalid arguments,
+//!   unknown value references, wrong types, non-settable variables or non-finite values logs,
+//!   returns `fmi2Error` and leaves the instance unchanged. Failures while doing the work
+//!   (invalid parameters at `fmi2ExitInitializationMode`, infeasible tensions with
+//!   `failOnInfeasible`) move it to the `error` state; a panic moves it to `fatal`.
+//! - **Parameter validation** happens at `fmi2ExitInitializationMode` (and lazily when outputs
+//!   are read in initialization mode); messages name the FMI variable (1-based indices).
+//! - **Tunable parameters** (`tensionTarget/Min/Max`, `delta1/2`) set in stepComplete are
+//!   checked for finiteness at once and applied at the next `fmi2DoStep`, where the combined
+//!   check (`0 < tensionMin <= tensionTarget <= tensionMax`) runs; if it fails the step is
+//!   rejected (instance unchanged, the pending values stay and can be corrected), so bounds may
+//!   be changed one variable per `fmi2SetReal` call.
+//! - **Inputs** are accepted in instantiated state too (Compliance Checker / FMPy leniency).
+//! - **Time**: `currentCommunicationPoint` must equal the FMU's time within
+//!   1e-9 s + 1e-9·|t|; the step ends at `tc + h` (snapped to `stopTime` within the same
+//!   tolerance). Outputs after a step are the model at that time with the inputs current at
+//!   the `fmi2DoStep` call; `fmi2GetReal` after `fmi2SetReal` without a step returns the last
+//!   communication point's values (no direct feedthrough in CS).
+//! - **Infeasible tensions**: `tensionFeasible = false`, `tensionResidual > 0`, a
+//!   `logStatusWarning` message and `fmi2Warning` (`fmi2Error` + error state with
+//!   `failOnInfeasible = true`). Degenerate allocations are reported in `logTension` only.
+//! - **Logging**: Error/Fatal always delivered, Warning/Discard on by default, `logFmiCalls`
+//!   and `logTension` follow `loggingOn`; messages preformatted with `%` → `%%`, `#` → `##`.
+//! - **FMU state**: a deep copy of [`instance::InstanceData`]; serialized as a 40-byte header
+//!   (magic, version, GUID hash, length, FNV-1a checksum) + postcard payload, see
+//!   [`fmu_state`]. Deserialization also checks invariants the FMI layer enforces (finite
+//!   times/inputs, plausible counters).
 #![deny(
     clippy::unwrap_used,
     clippy::expect_used,
