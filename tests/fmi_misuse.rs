@@ -591,3 +591,58 @@ fn variable_step_sizes_give_the_same_outputs_at_common_points() {
     assert!(varied.get_real("maxTensionStep") <= fixed.get_real("maxTensionStep"));
     assert!(fixed.get_real("maxTensionStep") > 0.0);
 }
+
+#[test]
+fn extreme_finite_inputs_give_a_proper_status_and_finite_outputs() {
+    for x in [1e300, -f64::MAX, 1e-300] {
+        let f = Fmu::initialized("extreme");
+        assert_eq!(f.set_real("externalTorque[3]", x), FMI2_OK);
+        let s = f.do_step(0.0, 360.0);
+        assert!(
+            s == FMI2_OK || s == FMI2_WARNING,
+            "{x}: status {s} {:?}",
+            f.sink.messages()
+        );
+        for j in 1..=8 {
+            let t = f.get_real(&format!("cable[{j}].tension"));
+            assert!(
+                t.is_finite() && (1.0 - 1e-9..=1000.0 + 1e-9).contains(&t),
+                "{x}: F{j} = {t}"
+            );
+        }
+        let r = f.get_real("tensionResidual");
+        assert!(!r.is_nan(), "{x}: residual {r}");
+        assert_eq!(f.get_boolean("tensionFeasible"), s == FMI2_OK);
+        // the instance stays usable
+        assert_eq!(f.set_real("externalTorque[3]", 0.0), FMI2_OK);
+        assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
+    }
+}
+
+#[test]
+fn a_non_zero_start_time_is_honoured() {
+    let f = Fmu::new("late");
+    assert_eq!(f.setup(3600.0, Some(7200.0)), FMI2_OK);
+    f.enter_init();
+    assert_eq!(f.get_real("time"), 3600.0);
+    assert_eq!(f.exit_init(), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), FMI2_ERROR);
+    assert!(
+        f.sink
+            .last()
+            .unwrap()
+            .message
+            .contains("expected currentCommunicationPoint = 3600 but was 0")
+    );
+    assert_eq!(f.do_step(3600.0, 360.0), FMI2_OK);
+    let early = Fmu::initialized("early");
+    assert_eq!(early.do_step(0.0, 3960.0), FMI2_OK);
+    assert_eq!(
+        f.get_real("cable[2].length"),
+        early.get_real("cable[2].length")
+    );
+    assert_eq!(
+        f.get_real("concentrator.gamma"),
+        early.get_real("concentrator.gamma")
+    );
+}

@@ -1,7 +1,7 @@
 //! The exported C ABI: every FMI 2.0 common (25) and co-simulation (9) function, plus the
 //! Model Exchange functions as stubs that log and return `fmi2Error`.
 //!
-//! Every instance function goes through [`guard`]: NULL check, a tag check against foreign
+//! Every instance function goes through `guard`: NULL check, a tag check against foreign
 //! pointers, the state check against [`super::state::FUNCTIONS`], `catch_unwind` (a panic is
 //! logged and becomes `fmi2Fatal`; no panic crosses the C boundary) and status escalation.
 //!

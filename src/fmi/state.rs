@@ -174,7 +174,7 @@ pub struct FunctionSpec {
     /// The C symbol name.
     pub name: &'static str,
     /// States in which the call is legal. Instance-less functions (`fmi2GetTypesPlatform`,
-    /// `fmi2GetVersion`, `fmi2Instantiate`) have no state to check and list [`ALIVE`]/none.
+    /// `fmi2GetVersion`, `fmi2Instantiate`) have no state to check and list all live states / none.
     pub allowed: StateMask,
     /// Model Exchange function: this FMU implements co-simulation only.
     pub model_exchange: bool,
