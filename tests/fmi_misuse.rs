@@ -646,3 +646,37 @@ fn a_non_zero_start_time_is_honoured() {
         early.get_real("concentrator.gamma")
     );
 }
+
+#[test]
+fn integer_parameters_select_allocator_and_gravity_model() {
+    let with = |allocator: c_int, gravity: c_int| {
+        let f = Fmu::new("ints");
+        f.setup(0.0, None);
+        f.enter_init();
+        assert_eq!(f.set_integer("allocator", allocator), FMI2_OK);
+        assert_eq!(f.set_integer("gravityModel", gravity), FMI2_OK);
+        assert_eq!(f.exit_init(), FMI2_OK, "{:?}", f.sink.messages());
+        assert_eq!(f.do_step(0.0, 3600.0), FMI2_OK);
+        let tensions: Vec<f64> = (1..=8)
+            .map(|j| f.get_real(&format!("cable[{j}].tension")))
+            .collect();
+        let torque = f.get_real("wrench.torque[2]").abs()
+            + f.get_real("wrench.torque[1]").abs()
+            + f.get_real("wrench.torque[3]").abs();
+        (tensions, torque)
+    };
+    let (exact, w_uniform) = with(1, 1);
+    let (clarabel, _) = with(2, 1);
+    for (a, b) in exact.iter().zip(&clarabel) {
+        assert!(
+            (a - b).abs() < 1e-4,
+            "exact {a} vs clarabel {b} (SPEC §8: 1e-4 N)"
+        );
+    }
+    let (_, w_gradient) = with(1, 2);
+    assert!(w_uniform < 1e-3, "uniform gravity: W = 0");
+    assert!(
+        w_gradient > 1e-3,
+        "gravity gradient torque appears: {w_gradient}"
+    );
+}
