@@ -44,8 +44,16 @@ fn get_step_set_step_is_bit_identical_and_pointers_are_reused() {
         assert_eq!(step_n(&f, 10800.0, 3, 360.0), later);
         assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
         assert!(s.is_null());
-        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK, "*FMUstate == NULL is a no-op");
-        assert_eq!(fmi2FreeFMUstate(f.c, std::ptr::null_mut()), FMI2_OK, "NULL is a no-op");
+        assert_eq!(
+            fmi2FreeFMUstate(f.c, &mut s),
+            FMI2_OK,
+            "*FMUstate == NULL is a no-op"
+        );
+        assert_eq!(
+            fmi2FreeFMUstate(f.c, std::ptr::null_mut()),
+            FMI2_OK,
+            "NULL is a no-op"
+        );
         assert_eq!(fmi2SetFMUstate(f.c, std::ptr::null_mut()), FMI2_ERROR);
     }
 }
@@ -92,11 +100,28 @@ fn serialized_state_restores_in_a_fresh_instance_bit_identically() {
     }
 }
 
+#[test]
+fn state_size_does_not_grow_with_simulated_time() {
+    let f = Fmu::initialized("size");
+    step_n(&f, 0.0, 10, 360.0);
+    let early = f.serialize().len();
+    step_n(&f, 3600.0, 200, 360.0);
+    let late = f.serialize().len();
+    // only varint-encoded counters may grow by a byte or two
+    assert!(
+        late >= early && late <= early + 4,
+        "bounded instance data: {early} -> {late} bytes"
+    );
+}
+
 fn expect_rejected(f: &Fmu, bytes: &[u8], needle: &str) {
     f.sink.clear();
     assert_eq!(f.restore(bytes), FMI2_ERROR, "{needle}");
     let m = f.sink.last().unwrap().message;
-    assert!(m.contains("fmi2DeSerializeFMUstate") && m.contains(needle), "{needle}: {m}");
+    assert!(
+        m.contains("fmi2DeSerializeFMUstate") && m.contains(needle),
+        "{needle}: {m}"
+    );
 }
 
 fn with_checksum(mut b: Vec<u8>) -> Vec<u8> {
@@ -144,14 +169,59 @@ fn malformed_buffers_are_rejected_with_a_message() {
         let mut size = 0;
         assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut size), FMI2_OK);
         let mut buf = vec![0u8; size + 1];
-        assert_eq!(fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr(), size + 1), FMI2_ERROR);
-        assert!(f.sink.last().unwrap().message.contains(&format!("expected size = {size}")));
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr(), size + 1),
+            FMI2_ERROR
+        );
+        assert!(
+            f.sink
+                .last()
+                .unwrap()
+                .message
+                .contains(&format!("expected size = {size}"))
+        );
         assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
     }
     // the target instance is unchanged and usable
     assert_eq!(f.all_reals(), before);
     assert_eq!(f.state(), State::StepComplete);
     assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+}
+
+/// Seed inputs of the `deserialize_state` fuzz target (`fuzz/`): valid states of every
+/// lifecycle stage, raw (mode byte 0) and as wrapped payloads (mode byte 1). They are checked
+/// to restore here; `scripts/fuzz.sh` sets `OMEGA_FUZZ_SEED_DIR` to write them.
+#[test]
+fn fuzz_seed_states_restore() {
+    let stepped = Fmu::initialized("stepped");
+    step_n(&stepped, 0.0, 3, 360.0);
+    let terminated = Fmu::initialized("terminated");
+    assert_eq!(terminated.terminate(), FMI2_OK);
+    let init = Fmu::new("init");
+    init.setup(0.0, Some(86400.0));
+    init.enter_init();
+    let states = [
+        ("instantiated", Fmu::new("fresh").serialize()),
+        ("initialization", init.serialize()),
+        ("stepped", stepped.serialize()),
+        ("terminated", terminated.serialize()),
+    ];
+    let dir = std::env::var_os("OMEGA_FUZZ_SEED_DIR").map(std::path::PathBuf::from);
+    if let Some(d) = &dir {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    for (name, bytes) in &states {
+        let f = Fmu::new("check");
+        assert_eq!(f.restore(bytes), FMI2_OK, "{name}");
+        if let Some(d) = &dir {
+            let mut raw = vec![0u8];
+            raw.extend_from_slice(bytes);
+            std::fs::write(d.join(format!("{name}_raw")), raw).unwrap();
+            let mut wrapped = vec![1u8];
+            wrapped.extend_from_slice(&bytes[HEADER_LEN..]);
+            std::fs::write(d.join(format!("{name}_payload")), wrapped).unwrap();
+        }
+    }
 }
 
 proptest! {
@@ -221,4 +291,43 @@ proptest! {
             unsafe { fmi2FreeFMUstate(g.c, &mut snapshot) };
         }
     }
+}
+
+/// Regression (found by the `deserialize_state` fuzz target): a crafted payload with a valid
+/// checksum and a criteria sample count of u64::MAX made the next step overflow inside the
+/// model; such states are now rejected at deserialization.
+#[test]
+fn crafted_states_violating_invariants_are_rejected() {
+    use omega_cable::fmi::fmu_state::{decode, encode};
+    use omega_cable::model::criteria::CriteriaMonitor;
+    let f = Fmu::initialized("crafted");
+    step_n(&f, 0.0, 2, 360.0);
+    let good = f.serialize();
+    let mut data = decode(&good).unwrap();
+    // postcard encodes a struct as the tuple of its fields
+    let fields = (
+        2.0f64,
+        2.0f64,
+        u64::MAX,
+        [0.0f64; 8],
+        [0.0f64; 8],
+        0.0f64,
+        0.0f64,
+        [0.0f64; 8],
+    );
+    let monitor: CriteriaMonitor =
+        postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
+    data.criteria = Some(monitor);
+    let g = Fmu::new("target");
+    g.sink.clear();
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("implausible"));
+    let mut data = decode(&good).unwrap();
+    data.time = f64::NAN;
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("non-finite time"));
+    let mut data = decode(&good).unwrap();
+    data.inputs[4] = f64::INFINITY;
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.state(), State::Instantiated);
 }
