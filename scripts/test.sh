@@ -44,20 +44,29 @@ python_env() {
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements.txt
 }
 
+rm -f "${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
 step tools need valgrind "apt-get install valgrind"
 step fmu-build cargo run --release -p fmu-build
 step cargo-test cargo test --workspace
 step python-env python_env
 step pytest .venv/bin/python -m pytest python/tests -q
 step cosim_master cargo run --quiet --example cosim_master
-step paper_day bash scripts/paper-day.sh
+# The main job (scripts/paper-day.sh runs the same example with --release; the dev build made by
+# cargo test is used here to keep CI short: the physics runs in the release FMU either way).
+step paper-day.sh-syntax bash -n scripts/paper-day.sh
+step paper_day cargo run --quiet --example paper_day -- "${CARGO_TARGET_DIR:-target}/fmu/OmegaCable.fmu" out
 if [ -f scripts/fuzz.sh ]; then
-    step fuzz bash scripts/fuzz.sh
+    step fuzz bash scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
 else
     echo "=== [fuzz] scripts/fuzz.sh not provided (yet) by the FMI layer"
 fi
 
 echo
+summary="${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
+if [ -f "$summary" ]; then
+    echo "scripts/test.sh: valgrind summary (tests/fmu_valgrind.rs, examples/cycles.rs):"
+    cat "$summary"
+fi
 echo "scripts/test.sh: wall time $(($(date +%s) - t_start)) s"
 if [ "$failed" -gt 0 ]; then
     echo "scripts/test.sh: failed steps: ${failures[*]}"

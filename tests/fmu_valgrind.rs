@@ -66,6 +66,11 @@ fn thousand_cycles_under_valgrind_are_clean() {
         })
         .collect();
     eprintln!("valgrind summary:\n{}", summary.join("\n"));
+    // scripts/test.sh prints this file at the end (test output is captured by cargo).
+    let _ = std::fs::write(
+        target.join("valgrind-summary.txt"),
+        format!("{cycles} cycles:\n{}\n", summary.join("\n")),
+    );
     eprintln!("{}", String::from_utf8_lossy(&out.stdout));
     assert!(
         out.status.success(),

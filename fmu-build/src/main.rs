@@ -1,7 +1,8 @@
 //! `cargo run --release -p fmu-build`: builds the cdylib and writes `target/fmu/OmegaCable.fmu`.
 //!
 //! Steps (each one fails loudly, telling what to do):
-//! 1. `cargo build --release --lib -p omega-cable` (xtask pattern) → `target/release/libomega_cable.so`.
+//! 1. `cargo build --release --lib -p omega-cable -p fmu-build` (xtask pattern; `-p fmu-build`
+//!    only unifies features with this binary's build so nothing is compiled twice) → `target/release/libomega_cable.so`.
 //! 2. `modelDescription.xml` = [`omega_cable::fmi::model_description::render`]; it must equal the
 //!    checked-in `modelDescription/modelDescription.xml` byte for byte (run with
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
@@ -139,9 +140,20 @@ fn run() -> Result<(), Error> {
     // 1. Build the cdylib.
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        println!("fmu-build: cargo build --release --lib -p omega-cable");
+        println!("fmu-build: cargo build --release --lib -p omega-cable -p fmu-build");
         let status = Command::new(&cargo)
-            .args(["build", "--release", "--lib", "-p", "omega-cable"])
+            // `-p fmu-build` too: cargo then unifies features exactly as for
+            // `cargo run --release -p fmu-build`, so the dependencies already compiled for this
+            // binary are reused instead of rebuilt with another feature set (~1 min cold).
+            .args([
+                "build",
+                "--release",
+                "--lib",
+                "-p",
+                "omega-cable",
+                "-p",
+                "fmu-build",
+            ])
             .current_dir(&paths.root)
             .status()
             .map_err(|e| format!("cannot run {cargo}: {e}"))?;
