@@ -3,12 +3,12 @@
 //! # Conventions
 //! - Direction-cosine matrices are **passive**: `v^a = A^(ab) v^b`; the rows of `A^(ab)` are the
 //!   axes of frame a written in frame b. The elementary rotations [`rot_x`], [`rot_y`], [`rot_z`]
-//!   are passive too (`rot_x(α)` = [[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]).
+//!   are passive too (`rot_x(α)` = `[[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]`).
 //! - Time origin (SPEC §1): at t = 0, X_b and X_1 lie on the equinox line, so
 //!   `A^(1b)(0) = A^(2b)(0) = R_x(ε)`; the Sun's motion over the day is neglected (Φ = ω_E t,
 //!   Eq. 13).
 //! - With c = cos ω_E t, s = sin ω_E t, C = cos ε, S = sin ε (SPEC §2):
-//!   `A^(1b)` = [[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]] (Eq. 3 solved with
+//!   `A^(1b)` = `[[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]]` (Eq. 3 solved with
 //!   the corrected Eq. 5), `A^(2b) = A^(21) A^(1b)` with `A^(12)` of Eq. 11 (Eq. 14).
 //! - Concentrator Euler angles x-y-z: `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)` (Eq. 6), extracted with
 //!   α1 = atan2(−a32, a33), β1 = asin(a31), γ1 = atan2(−a21, a11) (Eq. 7).
@@ -121,7 +121,7 @@ impl AttitudeModel {
     /// `A^(2b) = A^(21) A^(1b)` (Eq. 14) with `A^(21) = A^(12)ᵀ` of Eq. 11 and Φ = ω_E t (Eq. 13).
     fn pv_dcm_generic<T: DualNum<Primitive = f64> + Copy>(&self, c: T, s: T) -> Mat3<T> {
         let a = self.concentrator_dcm_generic(c, s);
-        // A^(21) = [[cΦ, 0, −sΦ], [0, 1, 0], [sΦ, 0, cΦ]] with Φ = ω_E t.
+        // A^(21) = `[[cΦ, 0, −sΦ], [0, 1, 0], [sΦ, 0, cΦ]]` with Φ = ω_E t.
         let mut b = a;
         for k in 0..3 {
             b[0][k] = c * a[0][k] - s * a[2][k];
@@ -236,19 +236,19 @@ fn pv_euler_generic<T: DualNum<Primitive = f64> + Copy>(b: &Mat3<T>) -> [T; 3] {
     ]
 }
 
-/// Passive elementary rotation about x: [[1,0,0],[0,c,s],[0,−s,c]].
+/// Passive elementary rotation about x: `[[1,0,0],[0,c,s],[0,−s,c]]`.
 pub fn rot_x(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
 }
 
-/// Passive elementary rotation about y: [[c,0,−s],[0,1,0],[s,0,c]].
+/// Passive elementary rotation about y: `[[c,0,−s],[0,1,0],[s,0,c]]`.
 pub fn rot_y(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 }
 
-/// Passive elementary rotation about z: [[c,s,0],[−s,c,0],[0,0,1]].
+/// Passive elementary rotation about z: `[[c,s,0],[−s,c,0],[0,0,1]]`.
 pub fn rot_z(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)

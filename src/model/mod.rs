@@ -1,18 +1,38 @@
 //! Pure physics of the SSPS-OMEGA cable mechanism (no FFI, no `unsafe`).
 //!
-//! All quantities are SI (m, s, rad, kg, N, N·m). Frames and conventions are those of SPEC §1:
-//! direction-cosine matrices are passive (`v^a = A^(ab) v^b`), b is the body/orbit frame
-//! (= antenna frame 3), 1 the concentrator, 2 the PV array.
+//! # Conventions (SPEC §1–§5)
+//! - **Units**: SI throughout (m, s, rad, kg, N, N·m). Degrees appear only at the edges
+//!   (FMI display units, CLI flags and CSV columns named `_deg`).
+//! - **Frames**: E Earth equatorial inertial; S ecliptic ("heliocentric") axes; b body/orbit
+//!   frame = antenna frame 3 (X_b along the orbital velocity, Z_b to Earth's centre,
+//!   Y_b = Z_b × X_b); 1 concentrator; 2 PV array. Every vector a model function returns is in
+//!   **body (b) coordinates** unless its doc says otherwise; moments are about O_b.
+//! - **DCMs are passive**: `v^a = A^(ab) v^b`, the rows of `A^(ab)` are the axes of a written
+//!   in b, `A^(ba) = A^(ab)ᵀ`.
+//! - **Time**: t in s, t = 0 when X_b and X_1 lie on the equinox line; orbit rate ω_E
+//!   (default 2π/86400 rad/s = 15°/h), obliquity ε (default 23°26′); the Sun's motion over
+//!   the day is neglected (Φ = ω_E t).
+//! - **Euler angles**: concentrator x-y-z `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)`; PV z-x-y
+//!   `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` with γ2 unwrapped (0 → 2π per day, growing on
+//!   multi-day runs). Their "rates"/"accelerations" are the exact first/second time
+//!   derivatives of the angles (SPEC §2); the true relative angular velocities are separate.
+//! - **Cables**: index j = 1…8 of the paper is array index j − 1; 1–4 up, 5–8 down (point
+//!   reflections of 1–4). Unit vectors point from the concentrator point to the antenna point;
+//!   `J_b F` is the cable wrench on the concentrator; `L̇ = −J_bᵀ q̇`.
+//! - **Wrench**: W = [F; T] − W_ext is what the cables must supply (SPEC §5); under the default
+//!   uniform gravity W ≡ 0 and the tensions are pure internal-force redistribution.
+//! - **Parameter errors** name the Rust field (`phi`, `concentrator_radius`,
+//!   `concentrator.mass`, `pv.inertia[2]`, …); see [`Parameters::validate`].
 //!
 //! | module | paper | what |
 //! |---|---|---|
-//! | [`attitude`] | Sec. 3, Eqs. 1–16 | `A^(1b)(t)`, `A^(2b)(t)`, Euler angles and their derivatives |
-//! | [`geometry`] | Sec. 4.3, Fig. 6 | attachment points of the eight cables from φ, θ, λ |
-//! | [`kinematics`] | Sec. 4.1, Eqs. 17–23, 26 | lengths, unit vectors, structure matrix `J_b`, `L̇` |
-//! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | the wrench the cables must supply |
+//! | [`attitude`] | Sec. 3, Eqs. 1–16 | [`AttitudeModel`]: `A^(1b)(t)`, `A^(2b)(t)`, Euler angles and exact derivatives, relative rates |
+//! | [`geometry`] | Sec. 4.3, Fig. 6 | [`CableGeometry`]: attachment points of the eight cables from φ, θ, λ, R_1, R_B |
+//! | [`kinematics`] | Sec. 4.1, Eqs. 17–23, 26 | [`CableState`]: lengths, unit vectors, structure matrix `J_b`, `L̇` |
+//! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
-//! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | force continuity and cable lightweight monitors |
-//! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set |
+//! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
+//! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set; [`Model::run`] for a day |
 
 pub mod attitude;
 pub mod criteria;
@@ -23,8 +43,13 @@ pub mod parameters;
 pub mod scenario;
 pub mod tension;
 
+pub use attitude::{Attitude, AttitudeModel, EulerMotion};
+pub use criteria::CriteriaMonitor;
+pub use dynamics::WrenchModel;
+pub use geometry::CableGeometry;
+pub use kinematics::{CableState, StructureMatrix};
 pub use parameters::{AllocatorKind, GravityModel, ParameterError, Parameters, RigidBody};
-pub use scenario::{Model, Sample};
+pub use scenario::{Mechanics, Model, Sample};
 
 /// Number of cables of the OMEGA layout (four up, four down).
 pub const CABLE_COUNT: usize = 8;
