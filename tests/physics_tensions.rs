@@ -114,3 +114,25 @@ fn exact_allocator_matches_clarabel_reference() {
         worst.0, worst.1
     );
 }
+
+/// An external wrench (here a small constant torque and force) is carried by the cables:
+/// W = −W_ext under uniform gravity, J_b F = W to 1e-9 relative, tensions change.
+#[test]
+fn external_wrench_is_carried_by_the_cables() {
+    let external = Wrench::new(0.0, 0.5, 0.2, 100.0, -50.0, 30.0);
+    let mut loaded = Model::new(Parameters::default()).unwrap();
+    let mut free = Model::new(Parameters::default()).unwrap();
+    let free_day: Vec<_> = free.run(0.0, 86400.0, 3600.0).collect();
+    for (s, f) in loaded
+        .run_with(0.0, 86400.0, 3600.0, move |_| external)
+        .zip(&free_day)
+    {
+        assert!((s.wrench + external).norm() < 1e-9, "t = {}", s.time);
+        assert!(s.is_feasible(), "t = {}: {:?}", s.time, s.status);
+        let jf = s.structure * nalgebra::SVector::<f64, 8>::from(s.tensions);
+        let scale: f64 = s.tensions.iter().map(|f| f.abs()).sum();
+        assert!((jf - s.wrench).norm() <= 1e-9 * scale, "t = {}", s.time);
+        let change: f64 = (0..8).map(|j| (s.tensions[j] - f.tensions[j]).abs()).sum();
+        assert!(change > 1e-3, "t = {}: tensions unchanged", s.time);
+    }
+}

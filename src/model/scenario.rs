@@ -223,13 +223,30 @@ impl Model {
     /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
     /// `stop < start`, yields only the sample at `start`.
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
+        self.run_with(start, stop, step, |_| Wrench::zeros())
+    }
+    /// Like [`Model::run`], with the external wrench `external(t)` (body frame, about O_b)
+    /// applied at every sample time.
+    pub fn run_with<'a, F>(
+        &'a mut self,
+        start: f64,
+        stop: f64,
+        step: f64,
+        mut external: F,
+    ) -> impl Iterator<Item = Sample> + 'a
+    where
+        F: FnMut(f64) -> Wrench + 'a,
+    {
         let span = (stop - start) / step;
         let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
             span.round() as u64
         } else {
             0
         };
-        let zero = Wrench::zeros();
-        (0..=count).map(move |k| self.evaluate(start + k as f64 * step, &zero))
+        (0..=count).map(move |k| {
+            let t = start + k as f64 * step;
+            let w = external(t);
+            self.evaluate(t, &w)
+        })
     }
 }
