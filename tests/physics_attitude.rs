@@ -217,3 +217,29 @@ fn pv_gamma_unwraps_over_several_days() {
         );
     }
 }
+
+/// γ2 stays continuous (no 2π jumps from the stateless unwrapping) for every admissible
+/// obliquity, up to 89.9°: steps of 60 s never exceed the largest exact rate times 60 s (+1%).
+#[test]
+fn pv_gamma_is_continuous_for_any_obliquity() {
+    let deg = std::f64::consts::PI / 180.0;
+    for eps_deg in [0.0, 10.0, 23.4333, 45.0, 60.0, 75.0, 85.0, 89.0, 89.9] {
+        let m = AttitudeModel::new(2.0 * std::f64::consts::PI / 86400.0, eps_deg * deg);
+        let day: Vec<_> = (0..=2 * 1440)
+            .map(|k| m.evaluate(k as f64 * 60.0))
+            .collect();
+        let max_rate = day.iter().map(|a| a.pv.rates[2].abs()).fold(0.0, f64::max);
+        for w in day.windows(2) {
+            let step = (w[1].pv.angles[2] - w[0].pv.angles[2]).abs();
+            assert!(
+                step <= 1.01 * max_rate * 60.0 + 1e-12,
+                "ε = {eps_deg}°: γ2 jumps by {step} rad (max rate {max_rate} rad/s)"
+            );
+        }
+        let total = day[day.len() - 1].pv.angles[2] - day[0].pv.angles[2];
+        assert!(
+            (total - 2.0 * std::f64::consts::TAU).abs() < 1e-9,
+            "ε = {eps_deg}°: {total}"
+        );
+    }
+}
