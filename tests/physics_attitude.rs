@@ -243,3 +243,34 @@ fn pv_gamma_is_continuous_for_any_obliquity() {
         );
     }
 }
+
+/// The closed forms against Eq. 3 solved from its factors as SPEC §2 prints them:
+/// A^(1b) = A^(1S) (A^(bE) A^(ES))ᵀ with Eq. 1, Eq. 4 and the corrected Eq. 5, and
+/// A^(2b) = A^(21) A^(1b) with A^(12) of Eq. 11 at Φ = ω_E t.
+#[test]
+fn closed_forms_match_eq3_and_eq14_products() {
+    let p = Parameters::default();
+    let m = model();
+    let (big_c, big_s) = (p.obliquity.cos(), p.obliquity.sin());
+    for t in times() {
+        let (s, c) = (p.orbit_rate * t).sin_cos();
+        let a_1s = Matrix3::new(c, s, 0.0, 0.0, 0.0, -1.0, -s, c, 0.0);
+        let a_es = Matrix3::new(1.0, 0.0, 0.0, 0.0, big_c, -big_s, 0.0, big_s, big_c);
+        let a_be = Matrix3::new(c, s, 0.0, 0.0, 0.0, -1.0, -s, c, 0.0);
+        let a_1b = a_1s * (a_be * a_es).transpose();
+        assert!(
+            (a_1b - m.concentrator_dcm(t)).norm() < 1e-14,
+            "A^(1b) at t = {t}"
+        );
+        let a_12 = Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c);
+        let a_2b = a_12.transpose() * a_1b;
+        assert!((a_2b - m.pv_dcm(t)).norm() < 1e-14, "A^(2b) at t = {t}");
+        // Satellite position R(sin ω_E t, −cos ω_E t, 0) in E is (0, 0, −R) in b
+        // (Z_b points to Earth's centre).
+        let r_e = Vector3::new(s, -c, 0.0);
+        assert!((a_be * r_e - Vector3::new(0.0, 0.0, -1.0)).norm() < 1e-15);
+        // X_b along the orbital velocity (cos ω_E t, sin ω_E t, 0) in E.
+        let v_e = Vector3::new(c, s, 0.0);
+        assert!((a_be * v_e - Vector3::x()).norm() < 1e-15);
+    }
+}

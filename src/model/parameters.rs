@@ -125,7 +125,7 @@ pub enum ParameterError {
     },
     /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max).
     #[error(
-        "tension bounds must satisfy 0 < tensionMin <= tensionTarget <= tensionMax but were {min} <= {target} <= {max}"
+        "tension bounds must satisfy 0 < tension_min <= tension_target <= tension_max but were {min} <= {target} <= {max}"
     )]
     InconsistentTensionBounds { min: f64, target: f64, max: f64 },
 }
