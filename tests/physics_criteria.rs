@@ -65,3 +65,23 @@ fn serde_round_trip_continues_identically() {
     assert_eq!(restored, original);
     assert!(restored.max_tension_step() > 5.0);
 }
+
+#[test]
+fn run_grid_includes_stop_only_when_on_the_grid() {
+    let mut model = Model::new(Parameters::default()).unwrap();
+    let times = |m: &mut Model, a: f64, b: f64, h: f64| -> Vec<f64> {
+        m.run(a, b, h).map(|s| s.time).collect()
+    };
+    assert_eq!(times(&mut model, 0.0, 100.0, 40.0), vec![0.0, 40.0, 80.0]);
+    assert_eq!(
+        times(&mut model, 0.0, 120.0, 40.0),
+        vec![0.0, 40.0, 80.0, 120.0]
+    );
+    assert_eq!(times(&mut model, 0.0, 0.3, 0.1).len(), 4);
+    assert_eq!(times(&mut model, 10.0, 5.0, 1.0), vec![10.0]);
+    assert_eq!(times(&mut model, 0.0, 5.0, 0.0), vec![0.0]);
+    assert_eq!(times(&mut model, 0.0, 5.0, f64::NAN), vec![0.0]);
+    assert_eq!(model.run(0.0, 86400.0, 360.0).count(), 241);
+    let last = model.run(0.0, 86400.0, 360.0).last().unwrap().time;
+    assert_eq!(last, 86400.0);
+}

@@ -199,6 +199,9 @@ impl Model {
     }
     /// Evaluate attitude, kinematics, wrench and tensions at time `t` (s) with the external
     /// wrench `external` (body frame, about O_b) acting on concentrator + PV.
+    ///
+    /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
+    /// does not validate them per call.
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
         let m = self.mechanics(t, external);
         let bounds = self.tension_bounds();
@@ -218,8 +221,9 @@ impl Model {
             residual: solution.residual,
         }
     }
-    /// Evaluate at t_k = start + k·step for k = 0 … n with n = round((stop − start)/step)
-    /// (times computed from k, not accumulated), without external wrench. The default day is
+    /// Evaluate at t_k = start + k·step for k = 0 … n, the largest n with t_n ≤ stop (to
+    /// 1e-9 of a step, so `stop` itself is included when it lies on the grid); times are
+    /// computed from k, not accumulated. No external wrench. The default day is
     /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
     /// `stop < start`, yields only the sample at `start`.
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
@@ -239,12 +243,12 @@ impl Model {
     {
         let span = (stop - start) / step;
         let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
-            span.round() as u64
+            (span + 1e-9).floor() as u64
         } else {
             0
         };
         (0..=count).map(move |k| {
-            let t = start + k as f64 * step;
+            let t = if k == 0 { start } else { start + k as f64 * step };
             let w = external(t);
             self.evaluate(t, &w)
         })
