@@ -116,6 +116,21 @@ fn summary(_: &mut Criterion) {
         let a = &attitudes[(i % 240) as usize];
         black_box(wrench_model.required_wrench(black_box(a), &zero));
     });
+    let cumulative_ak = per_call(|i| {
+        let a = attitude.evaluate(black_box(time(i)));
+        black_box(CableState::new(
+            &geometry,
+            &a.concentrator_dcm,
+            &Vector3::zeros(),
+        ));
+    });
+    let cumulative_akw = per_call(|i| {
+        let a = attitude.evaluate(black_box(time(i)));
+        let c = CableState::new(&geometry, &a.concentrator_dcm, &Vector3::zeros());
+        let w = a.concentrator_rate;
+        let r = c.length_rates(&nalgebra::Vector6::new(0.0, 0.0, 0.0, w.x, w.y, w.z));
+        black_box((c, r, wrench_model.required_wrench(&a, &zero)));
+    });
     let mech = per_call(|i| {
         black_box(model.mechanics(black_box(time(i)), &zero));
     });
@@ -148,6 +163,11 @@ fn summary(_: &mut Criterion) {
         ("attitude (DCMs, Euler angles + exact derivatives)", att),
         ("kinematics (L, l, J_b)", kin),
         ("required wrench (SPEC §5)", wrench),
+        ("attitude + kinematics (by hand)", cumulative_ak),
+        (
+            "attitude + kinematics + L' + wrench (by hand)",
+            cumulative_akw,
+        ),
         ("attitude + kinematics + wrench (Model::mechanics)", mech),
         ("exact allocation alone", alloc),
     ] {
