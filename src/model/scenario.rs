@@ -104,6 +104,22 @@ impl Allocator {
 }
 
 /// The OMEGA cable mechanism for one validated parameter set.
+///
+/// ```
+/// use omega_cable::model::{Model, Parameters, Wrench};
+///
+/// let mut model = Model::new(Parameters::default())?;
+/// // One instant, no external wrench.
+/// let sample = model.evaluate(3600.0, &Wrench::zeros());
+/// assert!(sample.is_feasible());
+/// // The paper's day: 0 … 24 h at 360 s, with the running design criteria (Eqs. 30–33).
+/// let mut criteria = model.criteria_monitor();
+/// for s in model.run(0.0, 86400.0, 360.0) {
+///     criteria.push_sample(&s);
+/// }
+/// assert!(criteria.max_tension_step() > 5.0); // SPEC §8: 5.25 N, so δ1 = 2 N is not met
+/// # Ok::<(), omega_cable::model::ParameterError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Model {
     parameters: Parameters,
