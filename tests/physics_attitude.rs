@@ -274,3 +274,23 @@ fn closed_forms_match_eq3_and_eq14_products() {
         assert!((a_be * v_e - Vector3::x()).norm() < 1e-15);
     }
 }
+
+/// Every angle, rate and acceleration is finite at every second of the day, including the
+/// instants 6 h and 18 h where γ2 = ±90° and b33 = cos γ2 cos β2 vanishes.
+#[test]
+fn euler_motion_is_finite_every_second() {
+    let m = model();
+    for k in 0..=86400 {
+        let a = m.evaluate(k as f64);
+        for v in [a.concentrator, a.pv] {
+            let all = v
+                .angles
+                .iter()
+                .chain(v.rates.iter())
+                .chain(v.accelerations.iter());
+            assert!(all.clone().all(|x| x.is_finite()), "t = {k}: {v:?}");
+        }
+    }
+    let six_hours = m.evaluate(21600.0);
+    println!("b33(6 h) = {:e}", six_hours.pv_dcm[(2, 2)]);
+}

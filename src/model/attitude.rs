@@ -217,22 +217,37 @@ fn motion(angles: [D2; 3]) -> EulerMotion {
     }
 }
 
-/// Eq. 7 on generic scalars: (α1, β1, γ1) = (atan2(−a32, a33), asin(a31), atan2(−a21, a11)).
-fn concentrator_euler_generic<T: DualNum<Primitive = f64> + Copy>(a: &Mat3<T>) -> [T; 3] {
+/// atan2(y, x) on second-order dual numbers, from θ' = n/r², n = x y' − y x', r² = x² + y²,
+/// θ'' = (n' r² − n (r²)')/r⁴ with n' = x y'' − y x''. Unlike num-dual's `atan2` (which goes
+/// through atan(y/x)) it stays finite when x = 0 exactly; only x = y = 0 is singular.
+fn atan2_d2(y: D2, x: D2) -> D2 {
+    let r2 = x.re * x.re + y.re * y.re;
+    let n = x.re * y.v1 - y.re * x.v1;
+    let n_dot = x.re * y.v2 - y.re * x.v2;
+    let r2_dot = 2.0 * (x.re * x.v1 + y.re * y.v1);
+    Dual2::new(
+        y.re.atan2(x.re),
+        n / r2,
+        (n_dot * r2 - n * r2_dot) / (r2 * r2),
+    )
+}
+
+/// Eq. 7 on dual numbers: (α1, β1, γ1) = (atan2(−a32, a33), asin(a31), atan2(−a21, a11)).
+fn concentrator_euler_generic(a: &Mat3<D2>) -> [D2; 3] {
     [
-        (-a[2][1]).atan2(a[2][2]),
+        atan2_d2(-a[2][1], a[2][2]),
         a[2][0].asin(),
-        (-a[1][0]).atan2(a[0][0]),
+        atan2_d2(-a[1][0], a[0][0]),
     ]
 }
 
-/// Eq. 16 on generic scalars: (α2, β2, γ2) = (atan2(−b21, b22), asin(b23), atan2(−b13, b33)),
+/// Eq. 16 on dual numbers: (α2, β2, γ2) = (atan2(−b21, b22), asin(b23), atan2(−b13, b33)),
 /// γ2 wrapped to (−π, π].
-fn pv_euler_generic<T: DualNum<Primitive = f64> + Copy>(b: &Mat3<T>) -> [T; 3] {
+fn pv_euler_generic(b: &Mat3<D2>) -> [D2; 3] {
     [
-        (-b[1][0]).atan2(b[1][1]),
+        atan2_d2(-b[1][0], b[1][1]),
         b[1][2].asin(),
-        (-b[0][2]).atan2(b[2][2]),
+        atan2_d2(-b[0][2], b[2][2]),
     ]
 }
 
@@ -296,6 +311,33 @@ mod tests {
         assert!((a.pv_dcm - rot_x(p.obliquity)).norm() < 1e-15);
         assert!((a.concentrator.angles - Vector3::new(p.obliquity, 0.0, 0.0)).norm() < 1e-15);
         assert!((a.pv.angles - Vector3::new(0.0, p.obliquity, 0.0)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn dual_atan2_matches_num_dual_and_survives_x_zero() {
+        let cases = [
+            (0.3, -0.2, 0.05, 1.2, 0.4, -0.1),
+            (-2.0, 0.7, 0.3, -0.5, -1.1, 0.2),
+        ];
+        for (y0, y1, y2, x0, x1, x2) in cases {
+            let (y, x) = (Dual2::new(y0, y1, y2), Dual2::new(x0, x1, x2));
+            let ours = atan2_d2(y, x);
+            let theirs = y.atan2(x);
+            assert!((ours.re - theirs.re).abs() < 1e-15);
+            assert!((ours.v1 - theirs.v1).abs() < 1e-14);
+            assert!((ours.v2 - theirs.v2).abs() < 1e-14);
+        }
+        // x = 0 exactly (e.g. b33 = 0 at γ2 = 90°): θ = atan2(y, x) with y = 1 + ..., x = 0 + t.
+        // Then θ = π/2 − t + ..., θ' = −x'/y = −1, θ'' = 2 x' y'/y² − x''/y.
+        let (y, x) = (Dual2::new(1.0, 0.5, 0.0), Dual2::new(0.0, 1.0, 0.0));
+        let r = atan2_d2(y, x);
+        assert_eq!(r.re, std::f64::consts::FRAC_PI_2);
+        assert!((r.v1 + 1.0).abs() < 1e-15);
+        assert!((r.v2 - 1.0).abs() < 1e-15);
+        assert!(
+            y.atan2(x).v1.is_nan(),
+            "num-dual's atan2 is NaN here (why we have our own)"
+        );
     }
 
     #[test]
