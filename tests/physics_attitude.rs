@@ -294,3 +294,31 @@ fn euler_motion_is_finite_every_second() {
     let six_hours = m.evaluate(21600.0);
     println!("b33(6 h) = {:e}", six_hours.pv_dcm[(2, 2)]);
 }
+
+/// The time origin t_0 shifts the whole model in time: a model with t_0 evaluated at t equals
+/// the default model at t − t_0 (angles, rates, lengths, wrench, tensions).
+#[test]
+fn time_origin_shifts_the_model() {
+    use omega_cable::model::{Model, Wrench};
+    let t0 = 5000.0;
+    let mut shifted = Model::new(Parameters {
+        time_origin: t0,
+        ..Parameters::default()
+    })
+    .unwrap();
+    let mut plain = Model::new(Parameters::default()).unwrap();
+    for k in 0..48 {
+        let t = k as f64 * 1800.0 + 3.0;
+        let a = shifted.evaluate(t, &Wrench::zeros());
+        let b = plain.evaluate(t - t0, &Wrench::zeros());
+        assert!((a.concentrator.angles - b.concentrator.angles).norm() < 1e-12);
+        assert!((a.pv.angles - b.pv.angles).norm() < 1e-12);
+        assert!((a.pv.rates - b.pv.rates).norm() < 1e-15);
+        for j in 0..8 {
+            assert!((a.lengths[j] - b.lengths[j]).abs() < 1e-9);
+            assert!((a.tensions[j] - b.tensions[j]).abs() < 1e-9);
+        }
+    }
+    // γ2 = 0 at t = t_0.
+    assert!(shifted.evaluate(t0, &Wrench::zeros()).pv.angles[2].abs() < 1e-15);
+}

@@ -132,6 +132,7 @@ fn scalar_fields() -> Vec<(&'static str, Setter)> {
         ("pv_offset", |p, v| p.pv_offset = v),
         ("orbit_rate", |p, v| p.orbit_rate = v),
         ("obliquity", |p, v| p.obliquity = v),
+        ("time_origin", |p, v| p.time_origin = v),
         ("mu", |p, v| p.mu = v),
         ("tension_min", |p, v| p.tension_min = v),
         ("tension_target", |p, v| p.tension_target = v),

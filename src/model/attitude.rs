@@ -4,7 +4,8 @@
 //! - Direction-cosine matrices are **passive**: `v^a = A^(ab) v^b`; the rows of `A^(ab)` are the
 //!   axes of frame a written in frame b. The elementary rotations [`rot_x`], [`rot_y`], [`rot_z`]
 //!   are passive too (`rot_x(α)` = `[[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]`).
-//! - Time origin (SPEC §1): at t = 0, X_b and X_1 lie on the equinox line, so
+//! - Time origin (SPEC §1): at t = t_0 (parameter `time_origin`, default 0), X_b and X_1 lie on
+//!   the equinox line; below t stands for t − t_0. Then
 //!   `A^(1b)(0) = A^(2b)(0) = R_x(ε)`; the Sun's motion over the day is neglected (Φ = ω_E t,
 //!   Eq. 13).
 //! - With c = cos ω_E t, s = sin ω_E t, C = cos ε, S = sin ε (SPEC §2):
@@ -14,8 +15,8 @@
 //!   α1 = atan2(−a32, a33), β1 = asin(a31), γ1 = atan2(−a21, a11) (Eq. 7).
 //! - PV Euler angles z-x-y: `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` (Eq. 15 corrected), extracted with
 //!   α2 = atan2(−b21, b22), β2 = asin(b23), γ2 = atan2(−b13, b33) (Eq. 16). γ2 is **unwrapped**:
-//!   it is the branch closest to ω_E t, so it runs continuously 0 → 2π per day and keeps growing
-//!   on multi-day runs (stateless, so evaluation order does not matter).
+//!   it is the branch closest to ω_E (t − t_0), so it runs continuously 0 → 2π per day and keeps
+//!   growing on multi-day runs (stateless, so evaluation order does not matter).
 //! - Euler-angle rates and accelerations are exact time derivatives, obtained by evaluating the
 //!   closed-form DCMs and the extraction formulas on second-order dual numbers
 //!   ([`num_dual::Dual2`]) — no finite differences.
@@ -68,6 +69,7 @@ pub struct Attitude {
 pub struct AttitudeModel {
     orbit_rate: f64,
     obliquity: f64,
+    time_origin: f64,
     cos_obliquity: f64,
     sin_obliquity: f64,
 }
@@ -78,20 +80,40 @@ type D2 = Dual2<f64>;
 type Mat3<T> = [[T; 3]; 3];
 
 impl AttitudeModel {
-    /// Attitude law for orbit rate ω_E (rad/s) and obliquity ε (rad). Inputs are not validated
-    /// here; [`Parameters::validate`] does that.
+    /// Attitude law for orbit rate ω_E (rad/s) and obliquity ε (rad), time origin t_0 = 0.
+    /// Inputs are not validated here; [`Parameters::validate`] does that.
     pub fn new(orbit_rate: f64, obliquity: f64) -> Self {
+        Self::with_time_origin(orbit_rate, obliquity, 0.0)
+    }
+
+    /// Attitude law with time origin t_0 (s): the law of SPEC §2 evaluated at t − t_0.
+    pub fn with_time_origin(orbit_rate: f64, obliquity: f64, time_origin: f64) -> Self {
         Self {
             orbit_rate,
             obliquity,
+            time_origin,
             cos_obliquity: obliquity.cos(),
             sin_obliquity: obliquity.sin(),
         }
     }
 
-    /// The attitude law of a parameter set (`orbit_rate`, `obliquity`).
+    /// The attitude law of a parameter set (`orbit_rate`, `obliquity`, `time_origin`).
     pub fn from_parameters(parameters: &Parameters) -> Self {
-        Self::new(parameters.orbit_rate, parameters.obliquity)
+        Self::with_time_origin(
+            parameters.orbit_rate,
+            parameters.obliquity,
+            parameters.time_origin,
+        )
+    }
+
+    /// t_0 (s).
+    pub fn time_origin(&self) -> f64 {
+        self.time_origin
+    }
+
+    /// Orbit phase ω_E (t − t_0) (rad).
+    fn phase(&self, t: f64) -> f64 {
+        self.orbit_rate * (t - self.time_origin)
     }
 
     /// ω_E (rad/s).
@@ -132,13 +154,13 @@ impl AttitudeModel {
 
     /// `A^(1b)(t)`: concentrator frame relative to the body frame (Eq. 3 solved, SPEC §2).
     pub fn concentrator_dcm(&self, t: f64) -> Matrix3<f64> {
-        let (s, c) = (self.orbit_rate * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         to_matrix(&self.concentrator_dcm_generic(c, s))
     }
 
     /// `A^(2b)(t)`: PV frame relative to the body frame (Eq. 14).
     pub fn pv_dcm(&self, t: f64) -> Matrix3<f64> {
-        let (s, c) = (self.orbit_rate * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         to_matrix(&self.pv_dcm_generic(c, s))
     }
 
@@ -146,7 +168,7 @@ impl AttitudeModel {
     /// ω_1/b = ω_E (−S s, 1 − C, −S c), and its body-frame derivative ω_E² (−S c, 0, S s).
     pub fn concentrator_relative_rate(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
         let w = self.orbit_rate;
-        let (s, c) = (w * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         let big_s = self.sin_obliquity;
         (
             w * Vector3::new(-big_s * s, 1.0 - self.cos_obliquity, -big_s * c),
@@ -168,15 +190,15 @@ impl AttitudeModel {
     /// Everything about the attitudes at time `t` (s). Allocation free.
     pub fn evaluate(&self, t: f64) -> Attitude {
         let w = self.orbit_rate;
-        // Φ = ω_E t as a second-order dual number in t: dΦ/dt = ω_E, d²Φ/dt² = 0.
-        let phase = Dual2::new(w * t, w, 0.0);
+        // Φ = ω_E (t − t_0) as a second-order dual number in t: dΦ/dt = ω_E, d²Φ/dt² = 0.
+        let phase = Dual2::new(self.phase(t), w, 0.0);
         let (s, c) = phase.sin_cos();
         let a1 = self.concentrator_dcm_generic(c, s);
         let a2 = self.pv_dcm_generic(c, s);
 
         let concentrator = motion(concentrator_euler_generic(&a1));
         let mut pv_angles = pv_euler_generic(&a2);
-        pv_angles[2].re = unwrap_near(pv_angles[2].re, w * t);
+        pv_angles[2].re = unwrap_near(pv_angles[2].re, phase.re);
         let pv = motion(pv_angles);
 
         let (concentrator_rate, concentrator_rate_derivative) = self.concentrator_relative_rate(t);

@@ -59,6 +59,9 @@ pub struct Parameters {
     pub orbit_rate: f64,
     /// ε: obliquity of the ecliptic (rad). Default 23°26′.
     pub obliquity: f64,
+    /// t_0: model time (s) at which X_b and X_1 lie on the equinox line (SPEC §1 time origin);
+    /// the attitude law is evaluated at t − t_0. Default 0. Any finite value.
+    pub time_origin: f64,
     /// μ: Earth's gravitational parameter (m³/s²). Default 3.986004418e14.
     pub mu: f64,
     /// Gravity model (SPEC §5).
@@ -97,6 +100,7 @@ impl Default for Parameters {
             pv_offset: 0.0,
             orbit_rate: 2.0 * std::f64::consts::PI / 86400.0,
             obliquity: (23.0 + 26.0 / 60.0) * deg,
+            time_origin: 0.0,
             mu: 3.986004418e14,
             gravity: GravityModel::Uniform,
             allocator: AllocatorKind::Exact,
@@ -198,7 +202,9 @@ impl Parameters {
     ///
     /// Rules: φ, θ, λ in the open interval (0, π/2) rad; radii, masses, inertias, ω_E, μ, δ1, δ2
     /// finite and > 0; 0 ≤ ε < π/2; d2 (`pv_offset`) finite, **any sign** (negative values put
-    /// the PV centre of mass on +Z_2); 0 < F_min ≤ F* ≤ F_max. The first violation found is
+    /// the PV centre of mass on +Z_2); t_0 (`time_origin`) finite; 0 < F_min ≤ F* ≤ F_max.
+    /// Principal inertias are only required to be > 0 (the triangle inequality of a physical
+    /// body is not enforced). The first violation found is
     /// returned; its `name` is the Rust field name, `"concentrator.mass"`,
     /// `"concentrator.inertia[k]"` (k = 0, 1, 2) style for the nested mass properties.
     pub fn validate(&self) -> Result<(), ParameterError> {
@@ -225,6 +231,7 @@ impl Parameters {
                 expected: "in [0, pi/2) rad",
             });
         }
+        finite("time_origin", self.time_origin)?;
         positive("mu", self.mu)?;
         validate_tension_bounds(self.tension_min, self.tension_target, self.tension_max)?;
         positive("delta1", self.delta1)?;
