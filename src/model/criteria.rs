@@ -70,7 +70,7 @@ impl CriteriaMonitor {
         }
         self.before_last = self.last;
         self.last = *tensions;
-        self.samples += 1;
+        self.samples = self.samples.saturating_add(1);
     }
     /// Push a model [`Sample`] (its tensions and lengths).
     pub fn push_sample(&mut self, sample: &Sample) {
