@@ -217,7 +217,7 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                         if b0 == 0.0 {
                             continue;
                         }
-                        let h = a0.hypot(b0);
+                        let h = (a0 * a0 + b0 * b0).sqrt();
                         let (c, s) = (a0 / h, b0 / h);
                         d[k - 1] = h;
                         d[k] = 0.0;
@@ -248,7 +248,7 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                     if b0 == 0.0 {
                         continue;
                     }
-                    let h = a0.hypot(b0);
+                    let h = (a0 * a0 + b0 * b0).sqrt();
                     let (cs, sn) = (a0 / h, b0 / h);
                     for col in rm.iter_mut().take(q).skip(c) {
                         let (x0, x1) = (col[c], col[c + 1]);
@@ -262,6 +262,157 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                     }
                 }
                 // After a pure dual step (t2 infinite) x is unchanged: keep trying to add p.
+            }
+        }
+    }
+}
+
+impl<const M: usize> NullSpaceQp<'_, M> {
+    /// The same Goldfarb–Idnani method written out for `n = 2` (the OMEGA case): the active
+    /// set is empty, one edge of the polygon, or one vertex; every step is a closed-form 2-D
+    /// formula (projection onto a line, intersection of two lines, 2 × 2 solve for the dual
+    /// direction). Same thresholds, same tie-breaking and same result as [`Self::solve`].
+    pub fn solve_2d(&self) -> QpResult<M> {
+        debug_assert_eq!(self.n, 2);
+        let (n0, n1) = (&self.basis[0], &self.basis[1]);
+        let mut scale = 0.0f64;
+        for j in 0..M {
+            scale = scale.max(self.lo[j].abs()).max(self.hi[j].abs());
+        }
+        let tol = 64.0 * f64::EPSILON * scale;
+        let cap = 10 * (2 * M + 2) + 20;
+        let normal = |i: usize| -> [f64; 2] {
+            let j = i >> 1;
+            if i & 1 == 0 {
+                [n0[j], n1[j]]
+            } else {
+                [-n0[j], -n1[j]]
+            }
+        };
+        let slack = |i: usize, x: [f64; 2]| -> f64 {
+            let j = i >> 1;
+            let s = n0[j] * x[0] + n1[j] * x[1];
+            if i & 1 == 0 {
+                s - self.lo[j]
+            } else {
+                self.hi[j] - s
+            }
+        };
+        let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+
+        let mut x = [0.0f64; 2];
+        let mut act = [usize::MAX; 2];
+        let mut u = [0.0f64; 2];
+        let mut q = 0usize;
+        let mut iterations = 0usize;
+        let pack = |exit, x: [f64; 2], act: [usize; 2], u: [f64; 2], q, iterations| {
+            let mut xx = [0.0; M];
+            xx[0] = x[0];
+            xx[1] = x[1];
+            let mut aa = [usize::MAX; M];
+            let mut uu = [0.0; M];
+            for k in 0..q {
+                aa[k] = act[k];
+                uu[k] = u[k];
+            }
+            QpResult {
+                exit,
+                x: xx,
+                active: aa,
+                u: uu,
+                q,
+                iterations,
+            }
+        };
+        loop {
+            // Most violated half-plane (ties → lowest index).
+            let mut p = usize::MAX;
+            let mut sp = -tol;
+            for j in 0..M {
+                let s = n0[j] * x[0] + n1[j] * x[1];
+                let sl = s - self.lo[j];
+                if sl < sp {
+                    sp = sl;
+                    p = 2 * j;
+                }
+                let su = self.hi[j] - s;
+                if su < sp {
+                    sp = su;
+                    p = 2 * j + 1;
+                }
+            }
+            if p == usize::MAX {
+                return pack(QpExit::Optimal, x, act, u, q, iterations);
+            }
+            let ap = normal(p);
+            let ap2 = dot(ap, ap);
+            let mut up = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > cap {
+                    return pack(QpExit::IterationLimit, x, act, u, q, iterations);
+                }
+                // Primal direction z (projection of a_p off the active normals) and dual
+                // direction r (a_p = Σ r_k a_k + z).
+                let (z, r): ([f64; 2], [f64; 2]) = match q {
+                    0 => (ap, [0.0; 2]),
+                    1 => {
+                        let a0 = normal(act[0]);
+                        let r0 = dot(ap, a0) / dot(a0, a0);
+                        ([ap[0] - r0 * a0[0], ap[1] - r0 * a0[1]], [r0, 0.0])
+                    }
+                    _ => {
+                        let (a0, a1) = (normal(act[0]), normal(act[1]));
+                        let det = a0[0] * a1[1] - a0[1] * a1[0];
+                        let r0 = (ap[0] * a1[1] - ap[1] * a1[0]) / det;
+                        let r1 = (a0[0] * ap[1] - a0[1] * ap[0]) / det;
+                        ([0.0; 2], [r0, r1])
+                    }
+                };
+                let mut t1 = f64::INFINITY;
+                let mut kdrop = usize::MAX;
+                for k in 0..q {
+                    if r[k] > 0.0 {
+                        let ratio = u[k] / r[k];
+                        if ratio < t1 {
+                            t1 = ratio;
+                            kdrop = k;
+                        }
+                    }
+                }
+                let zz = dot(z, z);
+                let t2 = if zz > 1e-24 * ap2 && ap2 > 0.0 {
+                    -sp / dot(z, ap)
+                } else {
+                    f64::INFINITY
+                };
+                let t = t1.min(t2);
+                if !t.is_finite() {
+                    return pack(QpExit::Infeasible, x, act, u, q, iterations);
+                }
+                for k in 0..q {
+                    u[k] -= t * r[k];
+                }
+                up += t;
+                if t2.is_finite() {
+                    x[0] += t * z[0];
+                    x[1] += t * z[1];
+                    sp = slack(p, x);
+                }
+                if t2 <= t1 {
+                    act[q] = p;
+                    u[q] = up;
+                    q += 1;
+                    break;
+                }
+                // Drop the blocking constraint, keep the order of the other one.
+                if kdrop == 0 && q == 2 {
+                    act[0] = act[1];
+                    u[0] = u[1];
+                }
+                q -= 1;
+                act[q] = usize::MAX;
+                u[q] = 0.0;
             }
         }
     }

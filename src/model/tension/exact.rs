@@ -137,13 +137,11 @@ pub fn solve_exact<const M: usize>(
         qr.apply_q(b);
     }
 
-    let scale_j = structure.norm();
-    let w_norm = wrench.norm();
-    let consistency_scale = w_norm + scale_j * fmin.abs().max(fmax.abs());
-
     let gp = particular(&qr, &w);
-    let consistent =
-        rank == 6 || residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * consistency_scale;
+    let consistent = rank == 6 || {
+        let scale = wrench.norm() + structure.norm() * fmin.abs().max(fmax.abs());
+        residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * scale
+    };
 
     if consistent && let Some((g, iters, mult, certified)) = null_space_qp(&basis, n, &gp, l, u) {
         diag.iterations = iters;
@@ -246,7 +244,7 @@ fn null_space_qp<const M: usize>(
         lo: &lo,
         hi: &hi,
     };
-    let res = qp.solve();
+    let res = if n == 2 { qp.solve_2d() } else { qp.solve() };
     if res.exit == QpExit::Infeasible {
         return None;
     }

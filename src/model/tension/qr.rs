@@ -2,8 +2,8 @@
 //!
 //! The matrix is stored column-major as `[[f64; R]; C]` (`a[c][r]` is row `r` of column `c`);
 //! only the first `ncols` columns are used. After [`ColPivQr::factor`], `A Π = Q R` with
-//! `Q = H_0 H_1 … H_{k-1}` (Householder reflectors, LAPACK `dgeqp3` layout: the reflector
-//! vectors below the diagonal, `R` on and above it) and `Π` the column permutation.
+//! `Q = H_0 H_1 … H_{k-1}` (Householder reflectors `H_k = I − w_k w_kᵀ`, `w_k = √τ_k v_k` in
+//! LAPACK `dgeqp3` terms, `R` upper triangular) and `Π` the column permutation.
 //!
 //! Pivoting picks, at each step, the remaining column of largest residual norm (ties → lowest
 //! index, so the factorisation is deterministic). The numerical rank is the number of steps whose
@@ -18,10 +18,10 @@ pub(crate) const RANK_TOL: f64 = 1e-10;
 /// Column-pivoted Householder QR of an `R × ncols` matrix (`ncols ≤ C`).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct ColPivQr<const R: usize, const C: usize> {
-    /// Factored storage: `R` on/above the diagonal, reflector tails below.
+    /// `R` on/above the diagonal (zeros below), column-major.
     pub a: [[f64; R]; C],
-    /// Householder scalars τ_k (`H_k = I − τ_k v_k v_kᵀ`, `v_k[k] = 1`).
-    pub tau: [f64; C],
+    /// Reflector vectors: `H_k = I − w_k w_kᵀ` (`w_k = √τ_k v_k`, zero above row k).
+    pub w: [[f64; R]; C],
     /// `perm[k]` = original index of the column now in position `k`.
     pub perm: [usize; C],
     /// Number of reflectors applied (= numerical rank).
@@ -37,19 +37,30 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
         for (k, p) in perm.iter_mut().enumerate() {
             *p = k;
         }
-        let mut tau = [0.0; C];
+        let mut w = [[0.0; R]; C];
         let steps = R.min(ncols);
         let mut rank = 0;
         let mut first = 0.0;
         let mut last = 0.0;
+        // Squared column norms, downdated after each reflector (recomputed when cancellation
+        // has eaten most of the value, as in LAPACK dgeqp3).
+        let mut norm2 = [0.0f64; C];
+        let mut norm2_ref = [0.0f64; C];
+        for c in 0..ncols {
+            norm2[c] = a[c].iter().map(|v| v * v).sum();
+            norm2_ref[c] = norm2[c];
+        }
         for k in 0..steps {
-            // Pivot: largest remaining column norm (recomputed, robust for these sizes).
+            // Pivot: largest remaining column norm (ties → lowest index).
             let mut best = k;
             let mut best_norm2 = -1.0;
-            for (c, col) in a.iter().enumerate().take(ncols).skip(k) {
-                let n2: f64 = col[k..].iter().map(|v| v * v).sum();
-                if n2 > best_norm2 {
-                    best_norm2 = n2;
+            for c in k..ncols {
+                if norm2[c] < 1e-6 * norm2_ref[c] {
+                    norm2[c] = a[c][k..].iter().map(|v| v * v).sum();
+                    norm2_ref[c] = norm2[c];
+                }
+                if norm2[c] > best_norm2 {
+                    best_norm2 = norm2[c];
                     best = c;
                 }
             }
@@ -63,29 +74,32 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
             if best != k {
                 a.swap(best, k);
                 perm.swap(best, k);
+                norm2.swap(best, k);
+                norm2_ref.swap(best, k);
             }
-            // Householder reflector for column k, rows k.. .
+            // Householder reflector H_k = I − w wᵀ for column k (w = √τ v, zero above row k,
+            // stored at full length so that every application is a branch-free R-loop).
             let alpha = a[k][k];
             let beta = if alpha >= 0.0 { -norm } else { norm };
             let denom = alpha - beta;
-            tau[k] = (beta - alpha) / beta;
+            let tk = (beta - alpha) / beta;
+            let st = tk.sqrt();
+            let mut wk = [0.0; R];
+            wk[k] = st;
             for r in k + 1..R {
-                a[k][r] /= denom;
+                wk[r] = a[k][r] / denom * st;
+            }
+            for r in k + 1..R {
+                a[k][r] = 0.0;
             }
             a[k][k] = beta;
+            w[k] = wk;
             // Apply H_k to the remaining columns.
-            let (head, tail) = a.split_at_mut(k + 1);
-            let v = &head[k];
-            for col in tail.iter_mut().take(ncols - k - 1) {
-                let mut s = col[k];
-                for r in k + 1..R {
-                    s += v[r] * col[r];
-                }
-                s *= tau[k];
-                col[k] -= s;
-                for r in k + 1..R {
-                    col[r] -= s * v[r];
-                }
+            for col in a.iter_mut().take(ncols).skip(k + 1) {
+                reflect(&wk, col);
+            }
+            for c in k + 1..ncols {
+                norm2[c] -= a[c][k] * a[c][k];
             }
             rank = k + 1;
             last = norm;
@@ -93,7 +107,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
         let pivot_ratio = if first > 0.0 { last / first } else { 0.0 };
         Self {
             a,
-            tau,
+            w,
             perm,
             rank,
             pivot_ratio,
@@ -114,22 +128,26 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
         }
     }
 
+    #[inline]
     fn reflect(&self, k: usize, v: &mut [f64; R]) {
-        let h = &self.a[k];
-        let mut s = v[k];
-        for r in k + 1..R {
-            s += h[r] * v[r];
-        }
-        s *= self.tau[k];
-        v[k] -= s;
-        for r in k + 1..R {
-            v[r] -= s * h[r];
-        }
+        reflect(&self.w[k], v);
     }
 
     /// `R_{row,col}` (upper triangle of the factored storage).
     #[inline]
     pub fn r(&self, row: usize, col: usize) -> f64 {
         self.a[col][row]
+    }
+}
+
+/// `v ← (I − w wᵀ) v`.
+#[inline(always)]
+fn reflect<const R: usize>(w: &[f64; R], v: &mut [f64; R]) {
+    let mut s = 0.0;
+    for r in 0..R {
+        s += w[r] * v[r];
+    }
+    for r in 0..R {
+        v[r] -= s * w[r];
     }
 }

@@ -1,0 +1,142 @@
+//! Tension allocation: exact allocator vs Clarabel on the same problems, side by side.
+//!
+//! Sets (seeded, random 3-D layouts as in `tests/tension_random.rs`):
+//! - `feasible8`: 256 feasible 8-cable problems (mixed: about half with active bounds);
+//! - `active8`: the subset of feasible 8-cable problems whose optimum has ≥ 1 active bound;
+//! - `fallback10`: 256 feasible 10-cable problems (4-D null space, general active set).
+//!
+//! Besides Criterion's own estimates, a summary is printed: the median over rounds of the
+//! time per solve (each round solves the whole set once, time / set size), for both
+//! allocators, and the ratio Clarabel / exact. Target: exact ≤ 0.5 µs, ≥ 100× faster.
+
+#[path = "../tests/tension_support/mod.rs"]
+mod tension_support;
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::SMatrix;
+use omega_cable::model::Wrench;
+use omega_cable::model::tension::{
+    ActiveBound, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
+};
+use tension_support::*;
+
+type Problem<const M: usize> = (SMatrix<f64, 6, M>, Wrench, TensionBounds);
+
+fn problems<const M: usize>(seed: u64, count: usize, need_active: bool) -> Vec<Problem<M>> {
+    let mut rng = Rng::new(seed);
+    let mut exact = ExactAllocator::default();
+    let mut out = Vec::with_capacity(count);
+    let mut case = 0usize;
+    while out.len() < count {
+        let j = random_structure::<M>(&mut rng);
+        let b = random_bounds(&mut rng);
+        let bias = [0.0, 0.5, 0.9][case % 3];
+        case += 1;
+        let w = feasible_wrench(&mut rng, &j, &b, bias);
+        if need_active {
+            let s = exact.allocate(&j, &w, &b);
+            if s.active.iter().all(|a| *a == ActiveBound::Free) {
+                continue;
+            }
+        }
+        out.push((j, w, b));
+    }
+    out
+}
+
+fn solve_all<A: TensionAllocator, const M: usize>(alloc: &mut A, set: &[Problem<M>]) -> f64 {
+    let mut acc = 0.0;
+    for (j, w, b) in set {
+        let s = alloc.allocate(black_box(j), black_box(w), black_box(b));
+        acc += s.tensions[0];
+    }
+    acc
+}
+
+/// Median over `rounds` of (time to solve the set once) / set size.
+fn median_per_solve<A: TensionAllocator, const M: usize>(
+    alloc: &mut A,
+    set: &[Problem<M>],
+    rounds: usize,
+) -> Duration {
+    black_box(solve_all(alloc, set)); // warm-up
+    let mut samples: Vec<Duration> = (0..rounds)
+        .map(|_| {
+            let t0 = Instant::now();
+            black_box(solve_all(alloc, set));
+            t0.elapsed() / set.len() as u32
+        })
+        .collect();
+    samples.sort();
+    samples[samples.len() / 2]
+}
+
+fn bench_tension(c: &mut Criterion) {
+    let feasible8 = problems::<8>(0xBE4C_0001, 256, false);
+    let active8 = problems::<8>(0xBE4C_0002, 256, true);
+    let fallback10 = problems::<10>(0xBE4C_0003, 256, false);
+
+    let mut g = c.benchmark_group("tension");
+    g.sample_size(20)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    g.bench_function("exact/feasible8 (256 solves)", |bch| {
+        let mut a = ExactAllocator::default();
+        bch.iter(|| solve_all(&mut a, &feasible8))
+    });
+    g.bench_function("clarabel/feasible8 (256 solves)", |bch| {
+        let mut a = ClarabelAllocator::default();
+        bch.iter(|| solve_all(&mut a, &feasible8))
+    });
+    g.bench_function("exact/active8 (256 solves)", |bch| {
+        let mut a = ExactAllocator::default();
+        bch.iter(|| solve_all(&mut a, &active8))
+    });
+    g.bench_function("exact/fallback10 (256 solves)", |bch| {
+        let mut a = ExactAllocator::default();
+        bch.iter(|| solve_all(&mut a, &fallback10))
+    });
+    g.finish();
+
+    // Side-by-side summary on the same problems.
+    let mut exact = ExactAllocator::default();
+    let mut clarabel = ClarabelAllocator::default();
+    let rows: [(&str, Duration, Duration); 3] = [
+        (
+            "feasible8",
+            median_per_solve(&mut exact, &feasible8, 400),
+            median_per_solve(&mut clarabel, &feasible8, 15),
+        ),
+        (
+            "active8",
+            median_per_solve(&mut exact, &active8, 400),
+            median_per_solve(&mut clarabel, &active8, 15),
+        ),
+        (
+            "fallback10",
+            median_per_solve(&mut exact, &fallback10, 400),
+            median_per_solve(&mut clarabel, &fallback10, 15),
+        ),
+    ];
+    println!("\ntension allocation, median time per solve (same problems, same run):");
+    println!(
+        "{:<12} {:>14} {:>16} {:>14}",
+        "set", "exact", "clarabel", "ratio"
+    );
+    for (name, e, cl) in rows {
+        println!(
+            "{:<12} {:>11.1} ns {:>13.1} µs {:>13.0}×",
+            name,
+            e.as_secs_f64() * 1e9,
+            cl.as_secs_f64() * 1e6,
+            cl.as_secs_f64() / e.as_secs_f64()
+        );
+    }
+    println!("target: exact ≤ 500 ns on feasible8, ratio ≥ 100×");
+}
+
+criterion_group!(benches, bench_tension);
+criterion_main!(benches);
