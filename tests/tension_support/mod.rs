@@ -146,9 +146,15 @@ pub fn assert_kkt<const M: usize>(
     }
     let g = DVector::<f64>::from_iterator(M, s.tensions.iter().map(|f| f - b.target));
     let svd = a.clone().svd(true, true);
-    let x = svd.solve(&g, 1e-12).expect("svd solve");
-    let stat = (&a * &x - &g).norm();
+    let mut x = svd.solve(&g, 1e-12).expect("svd solve");
     let scale = g.norm() + b.max;
+    let negative = (0..at.len()).any(|k| x[6 + k] < -1e-7 * scale);
+    if negative {
+        // Multipliers are not unique (more active bounds than null-space dimensions): look for
+        // a non-negative set with Clarabel, min ½|A x − g|² s.t. μ ≥ 0.
+        x = nonnegative_multipliers(&a, &g, at.len());
+    }
+    let stat = (&a * &x - &g).norm();
     assert!(
         stat <= 1e-8 * scale,
         "{what}: stationarity residual {stat:e} (scale {scale:e}), active {at:?}"
@@ -164,4 +170,92 @@ pub fn assert_kkt<const M: usize>(
         );
     }
     min_mu
+}
+
+/// Non-negative multipliers when they are not unique: with `Z` an orthonormal basis of ker J
+/// (from nalgebra's SVD), `F − F* − Sμ ∈ range Jᵀ ⇔ Zᵀ S μ = Zᵀ (F − F*)`; solve that for
+/// `μ ≥ 0` by Lawson–Hanson NNLS, then recover ν by least squares.
+fn nonnegative_multipliers(a: &DMatrix<f64>, g: &DVector<f64>, n_mu: usize) -> DVector<f64> {
+    let m = a.nrows();
+    let jt = a.columns(0, 6).into_owned(); // M × 6 = Jᵀ
+    let svd = jt.clone().svd(true, false);
+    let u = svd.u.expect("svd u");
+    let smax = svd.singular_values.max();
+    let rank = svd
+        .singular_values
+        .iter()
+        .filter(|s| **s > 1e-10 * smax)
+        .count();
+    // Complete the range basis to R^M by Gram–Schmidt on the unit vectors: ker J.
+    let mut basis: Vec<DVector<f64>> = Vec::new();
+    let range: Vec<DVector<f64>> = (0..rank).map(|k| u.column(k).into_owned()).collect();
+    for e in 0..m {
+        let mut v = DVector::<f64>::zeros(m);
+        v[e] = 1.0;
+        for r in range.iter().chain(basis.iter()) {
+            let d = r.dot(&v);
+            v -= r * d;
+        }
+        let n = v.norm();
+        if n > 1e-8 {
+            basis.push(v / n);
+        }
+        if range.len() + basis.len() == m {
+            break;
+        }
+    }
+    let z = DMatrix::from_columns(&basis); // M × n
+    let s = a.columns(6, n_mu).into_owned();
+    let bm = z.transpose() * &s;
+    let c = z.transpose() * g;
+    let mu = nnls(&bm, &c);
+    // ν from Jᵀ ν = g − S μ.
+    let rhs = g - &s * &mu;
+    let nu = jt.svd(true, true).solve(&rhs, 1e-12).expect("svd solve");
+    let mut x = DVector::<f64>::zeros(6 + n_mu);
+    x.rows_mut(0, 6).copy_from(&nu);
+    x.rows_mut(6, n_mu).copy_from(&mu);
+    x
+}
+
+/// Lawson–Hanson NNLS: min |B x − c| s.t. x ≥ 0.
+fn nnls(b: &DMatrix<f64>, c: &DVector<f64>) -> DVector<f64> {
+    let n = b.ncols();
+    let mut x = DVector::<f64>::zeros(n);
+    let mut passive = vec![false; n];
+    let tol = 1e-12 * (b.norm() * c.norm()).max(1e-300);
+    for _ in 0..(10 * n + 10) {
+        let w = b.transpose() * (c - b * &x);
+        let t = (0..n)
+            .filter(|&j| !passive[j] && w[j] > tol)
+            .max_by(|&i, &j| w[i].total_cmp(&w[j]));
+        let Some(t) = t else { break };
+        passive[t] = true;
+        for _ in 0..(10 * n + 10) {
+            let idx: Vec<usize> = (0..n).filter(|&j| passive[j]).collect();
+            let bp = DMatrix::from_columns(&idx.iter().map(|&j| b.column(j)).collect::<Vec<_>>());
+            let zp = bp.svd(true, true).solve(c, 1e-14).expect("svd solve");
+            let mut z = DVector::<f64>::zeros(n);
+            for (k, &j) in idx.iter().enumerate() {
+                z[j] = zp[k];
+            }
+            if idx.iter().all(|&j| z[j] > 0.0) {
+                x = z;
+                break;
+            }
+            let alpha = idx
+                .iter()
+                .filter(|&&j| z[j] <= 0.0)
+                .map(|&j| x[j] / (x[j] - z[j]))
+                .fold(f64::INFINITY, f64::min);
+            x = &x + (&z - &x) * alpha;
+            for &j in &idx {
+                if x[j] <= 1e-15 * (1.0 + x.amax()) {
+                    x[j] = 0.0;
+                    passive[j] = false;
+                }
+            }
+        }
+    }
+    x
 }

@@ -311,10 +311,8 @@ impl<const M: usize> NullSpaceQp<'_, M> {
             xx[1] = x[1];
             let mut aa = [usize::MAX; M];
             let mut uu = [0.0; M];
-            for k in 0..q {
-                aa[k] = act[k];
-                uu[k] = u[k];
-            }
+            aa[..q].copy_from_slice(&act[..q]);
+            uu[..q].copy_from_slice(&u[..q]);
             QpResult {
                 exit,
                 x: xx,

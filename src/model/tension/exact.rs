@@ -73,6 +73,10 @@ use super::{
 /// Relative tolerance of the consistency test for rank-deficient `J_b`.
 const CONSISTENCY_TOL: f64 = 1e-9;
 
+/// Relative distance to a bound below which a tension is put exactly on the bound (1e-9 N at
+/// 1000 N: round-off of the null-space arithmetic, physically irrelevant).
+const SNAP_TOL: f64 = 1e-12;
+
 /// Solve Eq. 29 exactly; see the module documentation.
 pub fn solve_exact<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
@@ -175,7 +179,7 @@ pub fn solve_exact<const M: usize>(
         }
     }
     let gp2 = particular(&qr, &v);
-    let tensions = match null_space_qp(&basis, n, &gp2, l, u) {
+    let mut tensions = match null_space_qp(&basis, n, &gp2, l, u) {
         Some((g, iters, mult, _)) => {
             diag.iterations += iters;
             diag.bound_multipliers = mult;
@@ -183,6 +187,25 @@ pub fn solve_exact<const M: usize>(
         }
         None => assemble(&ls.x, target, fmin, fmax, &[0.0; M]),
     };
+    // Cables held at a bound with a non-zero least-squares gradient are at that bound in every
+    // minimiser (the gradient Jᵀ(w − J g) is the same for all of them): keep them exactly there,
+    // removing the round-off of the (degenerate) second QP.
+    let mut r = w;
+    for i in 0..6 {
+        r[i] -= v[i];
+    }
+    let r_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let threshold = 1e-8 * structure.norm() * r_norm;
+    for (j, col) in cols.iter().enumerate() {
+        let grad: f64 = (0..6).map(|i| col[i] * r[i]).sum();
+        if grad.abs() > threshold {
+            if ls.x[j] == l {
+                tensions[j] = fmin;
+            } else if ls.x[j] == u {
+                tensions[j] = fmax;
+            }
+        }
+    }
     let sol = finish(
         structure,
         wrench,
@@ -262,7 +285,8 @@ fn null_space_qp<const M: usize>(
     Some((g, res.iterations, mult, res.exit == QpExit::Optimal))
 }
 
-/// Tensions from deviations: active cables snapped onto their bound, all clamped.
+/// Tensions from deviations: active cables, and cables within round-off
+/// (`SNAP_TOL · max(|F_min|, |F_max|, |F*|)`) of a bound, are put exactly on it; all clamped.
 fn assemble<const M: usize>(
     g: &[f64; M],
     target: f64,
@@ -270,14 +294,16 @@ fn assemble<const M: usize>(
     fmax: f64,
     mult: &[f64; M],
 ) -> [f64; M] {
+    let snap = SNAP_TOL * fmin.abs().max(fmax.abs()).max(target.abs());
     let mut f = [0.0; M];
     for j in 0..M {
-        f[j] = if mult[j] > 0.0 {
+        let v = target + g[j];
+        f[j] = if mult[j] > 0.0 || v <= fmin + snap {
             fmin
-        } else if mult[j] < 0.0 {
+        } else if mult[j] < 0.0 || v >= fmax - snap {
             fmax
         } else {
-            (target + g[j]).clamp(fmin, fmax)
+            v
         };
     }
     f
