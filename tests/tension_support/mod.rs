@@ -259,3 +259,36 @@ fn nnls(b: &DMatrix<f64>, c: &DVector<f64>) -> DVector<f64> {
     }
     x
 }
+
+/// KKT conditions of min ½|J F − W|² over the box.
+pub fn assert_bounded_least_squares<const M: usize>(
+    j: &SMatrix<f64, 6, M>,
+    w: &Wrench,
+    b: &TensionBounds,
+    s: &TensionSolution<M>,
+    what: &str,
+) {
+    let f = nalgebra::SVector::<f64, M>::from_column_slice(&s.tensions);
+    let r = w - j * f;
+    let g = j.transpose() * r;
+    let tol = 1e-9 * j.norm() * (r.norm() + residual_scale(j, w, b));
+    for k in 0..M {
+        match s.active[k] {
+            ActiveBound::Free => assert!(
+                g[k].abs() <= tol,
+                "{what}: free cable {k} gradient {:e} (tol {tol:e})",
+                g[k]
+            ),
+            ActiveBound::Lower => assert!(
+                g[k] <= tol,
+                "{what}: cable {k} at F_min but gradient {:e} pulls it up",
+                g[k]
+            ),
+            ActiveBound::Upper => assert!(
+                g[k] >= -tol,
+                "{what}: cable {k} at F_max but gradient {:e} pushes it down",
+                g[k]
+            ),
+        }
+    }
+}

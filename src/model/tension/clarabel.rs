@@ -3,14 +3,15 @@
 //!
 //! Formulation (variables `F`, Clarabel's `min ½xᵀPx + qᵀx, Ax + s = b, s ∈ K`):
 //! scaled deviations `x = (F − F*)/s`, `s = max(|F_min|, |F_max|, |F*|, 1)`; `P = I`, `q = 0`,
-//! `A = [J_b; I; −I]`, `b = [(W − J_b F*·1)/s; (F_max − F*)/s·1; (F* − F_min)/s·1]`,
+//! `A = [D J_b; I; −I]`, `b = [D (W − J_b F*·1)/s; (F_max − F*)/s·1; (F* − F_min)/s·1]`,
+//! with `D` the inverse row norms of `J_b` (moment rows are O(radius) ≫ force rows),
 //! `K = {0}⁶ × R₊^{2M}`; tolerances `1e-12` (absolute/relative gap, feasibility).
 //!
 //! Status mapping: `Solved`/`AlmostSolved` → `Optimal` (`Degenerate` when the SVD rank of
 //! `J_b` is below 6); `PrimalInfeasible`/`AlmostPrimalInfeasible` → `Infeasible`, and then the
 //! bounded least-squares problem `min ½|J_b F − W|² + ½δ|F − F*|²` over the box is solved
-//! (δ = 1e-9·|J_b|²_F, a small regularisation that picks — approximately — the minimiser closest
-//! to the target); anything else (iteration limit, numerical error) → `Degenerate` with the
+//! in residual form (δ = 1e-12 in scaled units, a small regularisation that picks —
+//! approximately — the minimiser closest to the target); anything else (iteration limit, numerical error) → `Degenerate` with the
 //! target clamped to the bounds. Tensions within `1e-7·max(1, F_max)` of a bound are snapped
 //! onto it, then all are clamped, so bounds hold exactly. Non-finite input is handled as in
 //! the exact allocator.
@@ -111,6 +112,14 @@ pub fn solve_clarabel<const M: usize>(
     // Scaled deviations g = (F − F*)/s, s = max(|F_min|, |F_max|, |F*|, 1): O(1) data so that
     // Clarabel's tolerances are relative to the tensions.
     let s = fmin.abs().max(fmax.abs()).max(target.abs()).max(1.0);
+    // Equilibrated equality rows (force rows are O(1), moment rows O(radius)).
+    let mut row_scale = [1.0; 6];
+    for (i, rs) in row_scale.iter_mut().enumerate() {
+        let n = structure.row(i).norm();
+        if n > 0.0 {
+            *rs = 1.0 / n;
+        }
+    }
     let p = csc(M, M, |r, c| if r == c { 1.0 } else { 0.0 }, true);
     let q = vec![0.0; M];
     let a = csc(
@@ -118,7 +127,7 @@ pub fn solve_clarabel<const M: usize>(
         M,
         |r, c| {
             if r < 6 {
-                structure[(r, c)]
+                structure[(r, c)] * row_scale[r]
             } else if r < 6 + M && r - 6 == c {
                 1.0
             } else if r >= 6 + M && r - 6 - M == c {
@@ -130,7 +139,9 @@ pub fn solve_clarabel<const M: usize>(
         false,
     );
     let mut b: Vec<f64> = (0..6)
-        .map(|i| (wrench[i] - (0..M).map(|j| structure[(i, j)]).sum::<f64>() * target) / s)
+        .map(|i| {
+            (wrench[i] - (0..M).map(|j| structure[(i, j)]).sum::<f64>() * target) / s * row_scale[i]
+        })
         .collect();
     b.extend(std::iter::repeat_n((fmax - target) / s, M));
     b.extend(std::iter::repeat_n((target - fmin) / s, M));
@@ -173,8 +184,9 @@ pub fn solve_clarabel<const M: usize>(
     }
 }
 
-/// `min ½|J F − W|² + ½δ|F − F*|²` over the box, with Clarabel (same scaled deviations as
-/// the main problem).
+/// `min ½|J F − W|² + ½δ|F − F*|²` over the box, with Clarabel, in the well-conditioned
+/// residual form: variables `(g, r)` with `g = (F − F*)/s`, equality `J g − r = (W − J F*·1)/s`,
+/// objective `½|r|² + ½δ|g|²` (no `J_bᵀJ_b`, whose conditioning is the square of `J_b`'s).
 fn bounded_least_squares<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
     wrench: &Wrench,
@@ -183,25 +195,40 @@ fn bounded_least_squares<const M: usize>(
     target: f64,
 ) -> Option<Vec<f64>> {
     let s = fmin.abs().max(fmax.abs()).max(target.abs()).max(1.0);
-    let delta = 1e-9 * structure.norm_squared().max(f64::MIN_POSITIVE);
-    let jtj = structure.transpose() * structure;
+    let delta = 1e-12;
+    let n = M + 6;
     let p = csc(
-        M,
-        M,
-        |r, c| jtj[(r, c)] + if r == c { delta } else { 0.0 },
+        n,
+        n,
+        |r, c| {
+            if r != c {
+                0.0
+            } else if r < M {
+                delta
+            } else {
+                1.0
+            }
+        },
         true,
     );
-    let ones = nalgebra::SVector::<f64, M>::repeat(target);
-    let w = (wrench - structure * ones) / s;
-    let jtw = structure.transpose() * w;
-    let q: Vec<f64> = (0..M).map(|j| -jtw[j]).collect();
+    let q = vec![0.0; n];
     let a = csc(
-        2 * M,
-        M,
+        6 + 2 * M,
+        n,
         |r, c| {
-            if r == c {
+            if r < 6 {
+                if c < M {
+                    structure[(r, c)]
+                } else if c - M == r {
+                    -1.0
+                } else {
+                    0.0
+                }
+            } else if c >= M {
+                0.0
+            } else if r < 6 + M && r - 6 == c {
                 1.0
-            } else if r >= M && r - M == c {
+            } else if r >= 6 + M && r - 6 - M == c {
                 -1.0
             } else {
                 0.0
@@ -209,12 +236,18 @@ fn bounded_least_squares<const M: usize>(
         },
         false,
     );
-    let mut b = vec![(fmax - target) / s; M];
+    let mut b: Vec<f64> = (0..6)
+        .map(|i| (wrench[i] - (0..M).map(|j| structure[(i, j)]).sum::<f64>() * target) / s)
+        .collect();
+    b.extend(std::iter::repeat_n((fmax - target) / s, M));
     b.extend(std::iter::repeat_n((target - fmin) / s, M));
-    let cones = [SupportedConeT::NonnegativeConeT(2 * M)];
+    let cones = [
+        SupportedConeT::ZeroConeT(6),
+        SupportedConeT::NonnegativeConeT(2 * M),
+    ];
     match run(&p, &q, &a, &b, &cones)? {
         (SolverStatus::Solved | SolverStatus::AlmostSolved, x) => {
-            Some(x.iter().map(|v| target + s * v).collect())
+            Some(x.iter().take(M).map(|v| target + s * v).collect())
         }
         _ => None,
     }
