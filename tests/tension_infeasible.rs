@@ -12,8 +12,7 @@ mod tension_support;
 use nalgebra::SMatrix;
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{
-    ActiveBound, AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator,
-    TensionBounds, TensionSolution,
+    AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator, TensionBounds,
 };
 use tension_support::*;
 

@@ -415,3 +415,123 @@ impl<const M: usize> NullSpaceQp<'_, M> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// Brute force over all candidate active sets of the 2-D problem (origin, projections on
+    /// each line, all vertices): the feasible candidate of least norm is the optimum.
+    fn brute_force(basis: &[[f64; 8]; 8], lo: &[f64; 8], hi: &[f64; 8]) -> Option<[f64; 2]> {
+        let lines: Vec<([f64; 2], f64)> = (0..8)
+            .flat_map(|j| {
+                let a = [basis[0][j], basis[1][j]];
+                [(a, lo[j]), (a, hi[j])]
+            })
+            .collect();
+        let feasible = |x: [f64; 2]| {
+            (0..8).all(|j| {
+                let s = basis[0][j] * x[0] + basis[1][j] * x[1];
+                s >= lo[j] - 1e-9 && s <= hi[j] + 1e-9
+            })
+        };
+        let mut cands = vec![[0.0, 0.0]];
+        for (a, b) in &lines {
+            let n2 = a[0] * a[0] + a[1] * a[1];
+            cands.push([a[0] * b / n2, a[1] * b / n2]);
+        }
+        for (i, (a, b)) in lines.iter().enumerate() {
+            for (c, d) in lines.iter().skip(i + 1) {
+                let det = a[0] * c[1] - a[1] * c[0];
+                if det.abs() > 1e-12 {
+                    cands.push([(b * c[1] - a[1] * d) / det, (a[0] * d - b * c[0]) / det]);
+                }
+            }
+        }
+        cands
+            .into_iter()
+            .filter(|x| feasible(*x))
+            .min_by(|x, y| (x[0].hypot(x[1])).total_cmp(&y[0].hypot(y[1])))
+    }
+
+    #[test]
+    fn two_d_path_matches_general_path_and_brute_force() {
+        let mut s = 3u64;
+        let (mut feasible, mut infeasible) = (0, 0);
+        for _ in 0..2000 {
+            // Random orthonormal 2-column basis in R^8 and random bounds around it.
+            let mut basis = [[0.0; 8]; 8];
+            for k in 0..2 {
+                for r in 0..8 {
+                    basis[k][r] = lcg(&mut s);
+                }
+            }
+            let n0: f64 = basis[0].iter().map(|v| v * v).sum::<f64>().sqrt();
+            for r in 0..8 {
+                basis[0][r] /= n0;
+            }
+            let d: f64 = (0..8).map(|r| basis[0][r] * basis[1][r]).sum();
+            for r in 0..8 {
+                basis[1][r] -= d * basis[0][r];
+            }
+            let n1: f64 = basis[1].iter().map(|v| v * v).sum::<f64>().sqrt();
+            for r in 0..8 {
+                basis[1][r] /= n1;
+            }
+            let mut lo = [0.0; 8];
+            let mut hi = [0.0; 8];
+            for j in 0..8 {
+                let c = 3.0 * lcg(&mut s);
+                let w = 4.0 * (lcg(&mut s) + 1.0);
+                lo[j] = c - w;
+                hi[j] = c + w * 0.5;
+            }
+            let qp = NullSpaceQp {
+                n: 2,
+                basis: &basis,
+                lo: &lo,
+                hi: &hi,
+            };
+            let a = qp.solve_2d();
+            let g = qp.solve();
+            assert_eq!(a.exit, g.exit);
+            match brute_force(&basis, &lo, &hi) {
+                Some(x) => {
+                    feasible += 1;
+                    assert_eq!(a.exit, QpExit::Optimal);
+                    for k in 0..2 {
+                        assert!((a.x[k] - x[k]).abs() < 1e-8, "{:?} vs {:?}", a.x, x);
+                        assert!((a.x[k] - g.x[k]).abs() < 1e-10);
+                    }
+                    // Multipliers: non-negative and λ = Σ u_i a_i (stationarity).
+                    let mut lam = [0.0; 2];
+                    for (&i, &u) in a.active.iter().zip(&a.u).take(a.q) {
+                        assert!(u >= -1e-12);
+                        let sign = if i & 1 == 0 { 1.0 } else { -1.0 };
+                        for k in 0..2 {
+                            lam[k] += u * sign * basis[k][i >> 1];
+                        }
+                    }
+                    for k in 0..2 {
+                        assert!((lam[k] - a.x[k]).abs() < 1e-9);
+                    }
+                }
+                None => {
+                    infeasible += 1;
+                    assert_eq!(a.exit, QpExit::Infeasible);
+                }
+            }
+        }
+        assert!(
+            feasible > 200 && infeasible > 200,
+            "{feasible} / {infeasible}"
+        );
+    }
+}

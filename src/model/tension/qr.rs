@@ -151,3 +151,74 @@ fn reflect<const R: usize>(w: &[f64; R], v: &mut [f64; R]) {
         v[r] -= s * w[r];
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    #[test]
+    fn reconstructs_a_pi_and_q_is_orthogonal() {
+        let mut s = 7u64;
+        for _ in 0..200 {
+            let mut a = [[0.0; 8]; 6];
+            for col in a.iter_mut() {
+                for v in col.iter_mut() {
+                    *v = lcg(&mut s);
+                }
+            }
+            let qr = ColPivQr::<8, 6>::factor(a, 6);
+            assert_eq!(qr.rank, 6);
+            // Q R e_k = A e_{perm[k]}
+            for k in 0..6 {
+                let mut v = [0.0; 8];
+                for i in 0..=k {
+                    v[i] = qr.r(i, k);
+                }
+                qr.apply_q(&mut v);
+                for r in 0..8 {
+                    assert!((v[r] - a[qr.perm[k]][r]).abs() < 1e-13, "col {k} row {r}");
+                }
+            }
+            // Qᵀ Q = I on unit vectors.
+            for e in 0..8 {
+                let mut v = [0.0; 8];
+                v[e] = 1.0;
+                qr.apply_q(&mut v);
+                qr.apply_qt(&mut v);
+                for r in 0..8 {
+                    let want = if r == e { 1.0 } else { 0.0 };
+                    assert!((v[r] - want).abs() < 1e-13);
+                }
+            }
+            // Pivots are non-increasing in magnitude.
+            for k in 1..6 {
+                assert!(qr.r(k, k).abs() <= qr.r(k - 1, k - 1).abs() * (1.0 + 1e-12));
+            }
+        }
+    }
+
+    #[test]
+    fn reveals_rank_of_dependent_columns() {
+        let mut s = 11u64;
+        let mut a = [[0.0; 8]; 6];
+        for col in a.iter_mut().take(4) {
+            for v in col.iter_mut() {
+                *v = lcg(&mut s);
+            }
+        }
+        for r in 0..8 {
+            a[4][r] = a[0][r] - 2.0 * a[1][r];
+            a[5][r] = 0.5 * a[3][r];
+        }
+        let qr = ColPivQr::<8, 6>::factor(a, 6);
+        assert_eq!(qr.rank, 4);
+        assert_eq!(ColPivQr::<8, 6>::factor([[0.0; 8]; 6], 6).rank, 0);
+    }
+}
