@@ -217,7 +217,7 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                         if b0 == 0.0 {
                             continue;
                         }
-                        let h = a0.hypot(b0);
+                        let h = (a0 * a0 + b0 * b0).sqrt();
                         let (c, s) = (a0 / h, b0 / h);
                         d[k - 1] = h;
                         d[k] = 0.0;
@@ -248,7 +248,7 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                     if b0 == 0.0 {
                         continue;
                     }
-                    let h = a0.hypot(b0);
+                    let h = (a0 * a0 + b0 * b0).sqrt();
                     let (cs, sn) = (a0 / h, b0 / h);
                     for col in rm.iter_mut().take(q).skip(c) {
                         let (x0, x1) = (col[c], col[c + 1]);
@@ -264,5 +264,274 @@ impl<const M: usize> NullSpaceQp<'_, M> {
                 // After a pure dual step (t2 infinite) x is unchanged: keep trying to add p.
             }
         }
+    }
+}
+
+impl<const M: usize> NullSpaceQp<'_, M> {
+    /// The same Goldfarb–Idnani method written out for `n = 2` (the OMEGA case): the active
+    /// set is empty, one edge of the polygon, or one vertex; every step is a closed-form 2-D
+    /// formula (projection onto a line, intersection of two lines, 2 × 2 solve for the dual
+    /// direction). Same thresholds, same tie-breaking and same result as [`Self::solve`].
+    pub fn solve_2d(&self) -> QpResult<M> {
+        debug_assert_eq!(self.n, 2);
+        let (n0, n1) = (&self.basis[0], &self.basis[1]);
+        let mut scale = 0.0f64;
+        for j in 0..M {
+            scale = scale.max(self.lo[j].abs()).max(self.hi[j].abs());
+        }
+        let tol = 64.0 * f64::EPSILON * scale;
+        let cap = 10 * (2 * M + 2) + 20;
+        let normal = |i: usize| -> [f64; 2] {
+            let j = i >> 1;
+            if i & 1 == 0 {
+                [n0[j], n1[j]]
+            } else {
+                [-n0[j], -n1[j]]
+            }
+        };
+        let slack = |i: usize, x: [f64; 2]| -> f64 {
+            let j = i >> 1;
+            let s = n0[j] * x[0] + n1[j] * x[1];
+            if i & 1 == 0 {
+                s - self.lo[j]
+            } else {
+                self.hi[j] - s
+            }
+        };
+        let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+
+        let mut x = [0.0f64; 2];
+        let mut act = [usize::MAX; 2];
+        let mut u = [0.0f64; 2];
+        let mut q = 0usize;
+        let mut iterations = 0usize;
+        let pack = |exit, x: [f64; 2], act: [usize; 2], u: [f64; 2], q, iterations| {
+            let mut xx = [0.0; M];
+            xx[0] = x[0];
+            xx[1] = x[1];
+            let mut aa = [usize::MAX; M];
+            let mut uu = [0.0; M];
+            aa[..q].copy_from_slice(&act[..q]);
+            uu[..q].copy_from_slice(&u[..q]);
+            QpResult {
+                exit,
+                x: xx,
+                active: aa,
+                u: uu,
+                q,
+                iterations,
+            }
+        };
+        loop {
+            // Most violated half-plane (ties → lowest index).
+            let mut p = usize::MAX;
+            let mut sp = -tol;
+            for j in 0..M {
+                let s = n0[j] * x[0] + n1[j] * x[1];
+                let sl = s - self.lo[j];
+                if sl < sp {
+                    sp = sl;
+                    p = 2 * j;
+                }
+                let su = self.hi[j] - s;
+                if su < sp {
+                    sp = su;
+                    p = 2 * j + 1;
+                }
+            }
+            if p == usize::MAX {
+                return pack(QpExit::Optimal, x, act, u, q, iterations);
+            }
+            let ap = normal(p);
+            let ap2 = dot(ap, ap);
+            let mut up = 0.0;
+            loop {
+                iterations += 1;
+                if iterations > cap {
+                    return pack(QpExit::IterationLimit, x, act, u, q, iterations);
+                }
+                // Primal direction z (projection of a_p off the active normals) and dual
+                // direction r (a_p = Σ r_k a_k + z).
+                let (z, r): ([f64; 2], [f64; 2]) = match q {
+                    0 => (ap, [0.0; 2]),
+                    1 => {
+                        let a0 = normal(act[0]);
+                        let r0 = dot(ap, a0) / dot(a0, a0);
+                        ([ap[0] - r0 * a0[0], ap[1] - r0 * a0[1]], [r0, 0.0])
+                    }
+                    _ => {
+                        let (a0, a1) = (normal(act[0]), normal(act[1]));
+                        let det = a0[0] * a1[1] - a0[1] * a1[0];
+                        let r0 = (ap[0] * a1[1] - ap[1] * a1[0]) / det;
+                        let r1 = (a0[0] * ap[1] - a0[1] * ap[0]) / det;
+                        ([0.0; 2], [r0, r1])
+                    }
+                };
+                let mut t1 = f64::INFINITY;
+                let mut kdrop = usize::MAX;
+                for k in 0..q {
+                    if r[k] > 0.0 {
+                        let ratio = u[k] / r[k];
+                        if ratio < t1 {
+                            t1 = ratio;
+                            kdrop = k;
+                        }
+                    }
+                }
+                let zz = dot(z, z);
+                let t2 = if zz > 1e-24 * ap2 && ap2 > 0.0 {
+                    -sp / dot(z, ap)
+                } else {
+                    f64::INFINITY
+                };
+                let t = t1.min(t2);
+                if !t.is_finite() {
+                    return pack(QpExit::Infeasible, x, act, u, q, iterations);
+                }
+                for k in 0..q {
+                    u[k] -= t * r[k];
+                }
+                up += t;
+                if t2.is_finite() {
+                    x[0] += t * z[0];
+                    x[1] += t * z[1];
+                    sp = slack(p, x);
+                }
+                if t2 <= t1 {
+                    act[q] = p;
+                    u[q] = up;
+                    q += 1;
+                    break;
+                }
+                // Drop the blocking constraint, keep the order of the other one.
+                if kdrop == 0 && q == 2 {
+                    act[0] = act[1];
+                    u[0] = u[1];
+                }
+                q -= 1;
+                act[q] = usize::MAX;
+                u[q] = 0.0;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((*state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    }
+
+    /// Brute force over all candidate active sets of the 2-D problem (origin, projections on
+    /// each line, all vertices): the feasible candidate of least norm is the optimum.
+    fn brute_force(basis: &[[f64; 8]; 8], lo: &[f64; 8], hi: &[f64; 8]) -> Option<[f64; 2]> {
+        let lines: Vec<([f64; 2], f64)> = (0..8)
+            .flat_map(|j| {
+                let a = [basis[0][j], basis[1][j]];
+                [(a, lo[j]), (a, hi[j])]
+            })
+            .collect();
+        let feasible = |x: [f64; 2]| {
+            (0..8).all(|j| {
+                let s = basis[0][j] * x[0] + basis[1][j] * x[1];
+                s >= lo[j] - 1e-9 && s <= hi[j] + 1e-9
+            })
+        };
+        let mut cands = vec![[0.0, 0.0]];
+        for (a, b) in &lines {
+            let n2 = a[0] * a[0] + a[1] * a[1];
+            cands.push([a[0] * b / n2, a[1] * b / n2]);
+        }
+        for (i, (a, b)) in lines.iter().enumerate() {
+            for (c, d) in lines.iter().skip(i + 1) {
+                let det = a[0] * c[1] - a[1] * c[0];
+                if det.abs() > 1e-12 {
+                    cands.push([(b * c[1] - a[1] * d) / det, (a[0] * d - b * c[0]) / det]);
+                }
+            }
+        }
+        cands
+            .into_iter()
+            .filter(|x| feasible(*x))
+            .min_by(|x, y| (x[0].hypot(x[1])).total_cmp(&y[0].hypot(y[1])))
+    }
+
+    #[test]
+    fn two_d_path_matches_general_path_and_brute_force() {
+        let mut s = 3u64;
+        let (mut feasible, mut infeasible) = (0, 0);
+        for _ in 0..2000 {
+            // Random orthonormal 2-column basis in R^8 and random bounds around it.
+            let mut basis = [[0.0; 8]; 8];
+            for k in 0..2 {
+                for r in 0..8 {
+                    basis[k][r] = lcg(&mut s);
+                }
+            }
+            let n0: f64 = basis[0].iter().map(|v| v * v).sum::<f64>().sqrt();
+            for r in 0..8 {
+                basis[0][r] /= n0;
+            }
+            let d: f64 = (0..8).map(|r| basis[0][r] * basis[1][r]).sum();
+            for r in 0..8 {
+                basis[1][r] -= d * basis[0][r];
+            }
+            let n1: f64 = basis[1].iter().map(|v| v * v).sum::<f64>().sqrt();
+            for r in 0..8 {
+                basis[1][r] /= n1;
+            }
+            let mut lo = [0.0; 8];
+            let mut hi = [0.0; 8];
+            for j in 0..8 {
+                let c = 3.0 * lcg(&mut s);
+                let w = 4.0 * (lcg(&mut s) + 1.0);
+                lo[j] = c - w;
+                hi[j] = c + w * 0.5;
+            }
+            let qp = NullSpaceQp {
+                n: 2,
+                basis: &basis,
+                lo: &lo,
+                hi: &hi,
+            };
+            let a = qp.solve_2d();
+            let g = qp.solve();
+            assert_eq!(a.exit, g.exit);
+            match brute_force(&basis, &lo, &hi) {
+                Some(x) => {
+                    feasible += 1;
+                    assert_eq!(a.exit, QpExit::Optimal);
+                    for k in 0..2 {
+                        assert!((a.x[k] - x[k]).abs() < 1e-8, "{:?} vs {:?}", a.x, x);
+                        assert!((a.x[k] - g.x[k]).abs() < 1e-10);
+                    }
+                    // Multipliers: non-negative and λ = Σ u_i a_i (stationarity).
+                    let mut lam = [0.0; 2];
+                    for (&i, &u) in a.active.iter().zip(&a.u).take(a.q) {
+                        assert!(u >= -1e-12);
+                        let sign = if i & 1 == 0 { 1.0 } else { -1.0 };
+                        for k in 0..2 {
+                            lam[k] += u * sign * basis[k][i >> 1];
+                        }
+                    }
+                    for k in 0..2 {
+                        assert!((lam[k] - a.x[k]).abs() < 1e-9);
+                    }
+                }
+                None => {
+                    infeasible += 1;
+                    assert_eq!(a.exit, QpExit::Infeasible);
+                }
+            }
+        }
+        assert!(
+            feasible > 200 && infeasible > 200,
+            "{feasible} / {infeasible}"
+        );
     }
 }
