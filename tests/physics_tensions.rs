@@ -75,11 +75,8 @@ fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
 }
 
 /// The exact allocator against the Clarabel reference selected through
-/// `Parameters::allocator`, every 15 min, to the SPEC §8 tension tolerance 0.05 N.
-///
-/// KNOWN GAP (tension area): SPEC §8 asks for 1e-4 N against Clarabel "with tight tolerances";
-/// along this day the current `ClarabelAllocator` is ~1e-2 N away from the exact optimum, which
-/// the closed-form test above confirms independently to 1e-9. The worst deviation is printed.
+/// `Parameters::allocator`, every 15 min, to 1e-4 N (SPEC §8), including the near-singular
+/// instants 0 h and 12 h (σ_min(J_b) ≈ 0.019).
 #[test]
 fn exact_allocator_matches_clarabel_reference() {
     let mut exact = Model::new(Parameters::default()).unwrap();
@@ -101,7 +98,7 @@ fn exact_allocator_matches_clarabel_reference() {
                 worst = (d, t);
             }
             assert!(
-                d <= 0.05,
+                d <= 1e-4,
                 "t = {t}, cable {}: {} vs {}",
                 j + 1,
                 a.tensions[j],
