@@ -128,7 +128,15 @@ impl ConfigFile {
                 })?;
                 serde_path_to_error::deserialize(de).map_err(|e| {
                     let key = e.path().to_string();
-                    key_error(key, first_line(&e.inner().to_string()))
+                    let inner = e.inner();
+                    let at = inner
+                        .span()
+                        .map(|s| {
+                            let line = text[..s.start.min(text.len())].matches('\n').count() + 1;
+                            format!(" (line {line})")
+                        })
+                        .unwrap_or_default();
+                    key_error(key, format!("{}{at}", inner.message().trim()))
                 })
             }
             "json" => {
@@ -217,15 +225,6 @@ impl ConfigFile {
     }
 }
 
-fn first_line(s: &str) -> String {
-    // toml's messages carry a source snippet; keep the whole message but on one line each.
-    s.lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .collect::<Vec<_>>()
-        .join(" ")
-}
-
 /// The config key (and the CLI flag) of a [`Parameters`] field, plus whether it is an angle
 /// shown in degrees.
 pub fn key_of_field(field: &str) -> (&'static str, Option<&'static str>, bool) {
@@ -265,7 +264,7 @@ pub fn describe_parameter_error(e: &ParameterError) -> String {
                 ParameterError::InconsistentTensionBounds { .. } => f64::NAN,
             };
             let shown = if angle {
-                format!(" (= {}°)", value.to_degrees())
+                format!(" (= {}°)", tidy(value.to_degrees()))
             } else {
                 String::new()
             };
@@ -282,6 +281,6 @@ pub fn describe_parameter_error(e: &ParameterError) -> String {
 }
 
 /// Round a degree value converted from radians to 12 decimals (60.0 rather than 59.999…).
-fn tidy(deg: f64) -> f64 {
+pub(crate) fn tidy(deg: f64) -> f64 {
     format!("{deg:.12}").parse().unwrap_or(deg)
 }

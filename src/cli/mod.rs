@@ -56,10 +56,20 @@ pub enum Command {
 #[derive(Debug, Args)]
 pub struct ModelArgs {
     /// Time step between evaluations (s).
-    #[arg(long, default_value_t = 360.0, value_name = "S")]
+    #[arg(
+        long,
+        default_value_t = 360.0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
     pub step: f64,
     /// Duration (days).
-    #[arg(long, default_value_t = 1.0, value_name = "N")]
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "N",
+        allow_negative_numbers = true
+    )]
     pub days: f64,
     /// Gravity model (SPEC §5).
     #[arg(long, value_enum)]
@@ -290,9 +300,9 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
         let mut s = String::new();
         s.push_str(&format!(
             "omega-cable day: φ = {}°, θ = {}°, λ = {}°, {} steps of {} s, gravity {:?}, allocator {:?}\n\n",
-            p.phi.to_degrees(),
-            p.theta.to_degrees(),
-            p.latitude.to_degrees(),
+            config::tidy(p.phi.to_degrees()),
+            config::tidy(p.theta.to_degrees()),
+            config::tidy(p.latitude.to_degrees()),
             records.len(),
             args.model.step,
             p.gravity,
@@ -361,7 +371,7 @@ fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     let mut base = parameters(&args.model, None, None, None)?;
     let latitude = args
         .latitude
-        .unwrap_or_else(|| GridAxis::single(base.latitude.to_degrees()));
+        .unwrap_or_else(|| GridAxis::single(config::tidy(base.latitude.to_degrees())));
     let grid = SweepGrid::new(&args.phi, &args.theta, &latitude);
     if grid.len() > 10_000_000 {
         return Err(CliError::Argument {

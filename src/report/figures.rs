@@ -440,7 +440,11 @@ impl DayFigures {
                     r.quantity.to_string(),
                     r.paper.to_string(),
                     r.spec_exact.to_string(),
-                    format_figure(r.this_run),
+                    if r.quantity == "infeasible steps" {
+                        format!("{}", r.this_run)
+                    } else {
+                        format_figure(r.this_run)
+                    },
                     r.forward_difference.map(format_figure).unwrap_or_default(),
                 ]
             })
