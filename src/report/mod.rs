@@ -62,8 +62,9 @@ impl DayRecord {
     /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
     /// pushed into it (`monitor.push(&sample.tensions, &sample.lengths)`).
     ///
-    /// `feasible` is false only for [`AllocationStatus::Infeasible`] (a degenerate structure
-    /// matrix still yields a valid, documented answer; its residual is reported).
+    /// `feasible` is [`Sample::is_feasible`]: the allocation was `Optimal` (every bound
+    /// respected and J_b F = W); `Infeasible` and `Degenerate` outcomes count as infeasible,
+    /// like the FMU's `tensionFeasible`.
     pub fn from_sample(sample: &Sample, monitor: &CriteriaMonitor) -> Self {
         let mut wrench = [0.0; 6];
         wrench.copy_from_slice(sample.wrench.as_slice());
@@ -75,7 +76,7 @@ impl DayRecord {
             length_rates: sample.length_rates,
             tensions: sample.tensions,
             wrench,
-            feasible: is_feasible(sample.status),
+            feasible: sample.is_feasible(),
             residual: sample.residual,
             max_tension_step: monitor.max_tension_step(),
             max_tension_second_difference: monitor.max_tension_second_difference(),
@@ -85,9 +86,10 @@ impl DayRecord {
     }
 }
 
-/// Whether an allocation outcome counts as feasible in records, CSV and sweeps.
+/// Whether an allocation outcome counts as feasible in records, CSV and sweeps (only
+/// `Optimal`, as [`Sample::is_feasible`]).
 pub fn is_feasible(status: AllocationStatus) -> bool {
-    !matches!(status, AllocationStatus::Infeasible)
+    status == AllocationStatus::Optimal
 }
 
 /// Degrees per radian.
