@@ -495,36 +495,42 @@ fn sweep_summary(
 /// One heat map per criterion (and per λ when the grid has several).
 fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError> {
     type Pick = fn(&sweep::LayoutFigures) -> f64;
-    let criteria: [(&str, &str, &str, Pick); 5] = [
+    // (file stem, title, colour-bar label, value, meaningful for layouts infeasible somewhere)
+    let criteria: [(&str, &str, &str, Pick, bool); 5] = [
         (
             "lightweight",
             "lightweight (Eq. 33): reserved cable length",
             "Σ_j max_t L_j (m)",
             |f| f.reserved_cable_length_m,
+            true,
         ),
         (
             "max_tension_step",
             "continuity (Eq. 30): max tension step",
             "max |ΔF| per step (N)",
             |f| f.max_tension_step_n,
+            false,
         ),
         (
             "max_tension_second_difference",
             "continuity (Eq. 31): max tension second difference",
             "max |Δ²F| (N)",
             |f| f.max_tension_second_difference_n,
+            false,
         ),
         (
             "max_tension",
             "largest tension over the day",
             "max F (N)",
             |f| f.max_tension_n,
+            false,
         ),
         (
             "infeasible_steps",
             "tension feasibility: infeasible steps",
             "steps without a bounded solution",
             |f| f.infeasible_steps as f64,
+            true,
         ),
     ];
     let g = &report.grid;
@@ -537,7 +543,7 @@ fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError>
             .iter()
             .copied()
             .find(|&i| i % nl == il && report.layouts[i].figures.is_some());
-        for (name, title, desc, pick) in criteria {
+        for (name, title, desc, pick, infeasible_meaningful) in criteria {
             let file = if nl > 1 {
                 format!("sweep_{name}_lat{lat}.png")
             } else {
@@ -548,6 +554,7 @@ fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError>
                 .map(|k| {
                     let s = &report.layouts[k * nl + il];
                     match s.figures {
+                        Some(f) if !f.feasible && !infeasible_meaningful => HeatCell::Excluded,
                         Some(f) => HeatCell::Value {
                             value: pick(&f),
                             marked: !f.feasible,

@@ -29,6 +29,28 @@ fn register_font() -> Result<(), Box<dyn Error>> {
 
 type Fallible<T = ()> = Result<T, Box<dyn Error>>;
 
+/// Draw `title` centred in a band at the top of `root` and return the area below it
+/// (plotters' `titled` clips the ascenders of ab_glyph text at the very top edge).
+fn titled<'a>(
+    root: &DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>,
+    title: &str,
+    size: u32,
+) -> Fallible<DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>> {
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let band = size + 24;
+    let (top, rest) = root.split_vertically(band);
+    let (w, _) = top.dim_in_pixel();
+    let style = TextStyle::from((FONT, size).into_font())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    top.draw(&Text::new(
+        title.to_string(),
+        ((w / 2) as i32, (band / 2) as i32),
+        style,
+    ))?;
+    Ok(rest)
+}
+
 /// A named series of (time h, value) points.
 struct Series {
     label: String,
@@ -167,7 +189,7 @@ fn save_stacked(
 ) -> Fallible {
     let root = BitMapBackend::new(path, (1200, 380 * panels as u32 + 50)).into_drawing_area();
     root.fill(&WHITE)?;
-    let root = root.titled(title, (FONT, 26))?;
+    let root = titled(&root, title, 26)?;
     for (k, area) in root.split_evenly((panels, 1)).iter().enumerate() {
         draw(k, area)?;
     }
@@ -312,7 +334,10 @@ pub fn plot_day(dir: &Path, records: &[DayRecord]) -> Result<Vec<PathBuf>, Box<d
 pub enum HeatCell {
     /// A measured value, optionally marked (drawn with a cross: e.g. infeasible somewhere).
     Value { value: f64, marked: bool },
-    /// No value (layout rejected by the model): drawn grey.
+    /// Value not meaningful (e.g. a tension figure of a layout infeasible at some step): drawn
+    /// light grey with a cross, left out of the colour scale.
+    Excluded,
+    /// No value (layout rejected by the model): drawn dark grey.
     Missing,
 }
 
@@ -369,7 +394,7 @@ pub fn plot_heat_map(
 
     let root = BitMapBackend::new(path, (1100, 900)).into_drawing_area();
     root.fill(&WHITE)?;
-    let root = root.titled(title, (FONT, 24))?;
+    let root = titled(&root, title, 24)?;
     let (main, bar) = root.split_horizontally(930);
     let mut chart = ChartBuilder::on(&main)
         .margin(15)
@@ -397,7 +422,8 @@ pub fn plot_heat_map(
                 let c = ViridisRGB::get_color_normalized(norm(value), 0.0, 1.0);
                 RGBColor(c.0, c.1, c.2)
             }
-            _ => RGBColor(170, 170, 170),
+            HeatCell::Excluded => RGBColor(215, 215, 215),
+            _ => RGBColor(110, 110, 110),
         };
         Rectangle::new(
             [
@@ -407,13 +433,14 @@ pub fn plot_heat_map(
             color.filled(),
         )
     }))?;
+    let kind = |ix: usize, iy: usize| cells[ix * y.len() + iy];
     let marked: Vec<(f64, f64)> = rects
-        .filter(|&(ix, iy, _, _)| {
-            matches!(
-                cells[ix * y.len() + iy],
-                HeatCell::Value { marked: true, .. }
-            )
-        })
+        .clone()
+        .filter(|&(ix, iy, _, _)| matches!(kind(ix, iy), HeatCell::Value { marked: true, .. }))
+        .map(|(_, _, xv, yv)| (xv, yv))
+        .collect();
+    let excluded: Vec<(f64, f64)> = rects
+        .filter(|&(ix, iy, _, _)| kind(ix, iy) == HeatCell::Excluded)
         .map(|(_, _, xv, yv)| (xv, yv))
         .collect();
     let marker_px = ((800.0 / x.len().max(y.len()) as f64) * 0.35).clamp(2.0, 9.0) as i32;
@@ -426,6 +453,22 @@ pub fn plot_heat_map(
             )?
             .label("infeasible at some step")
             .legend(|(x, y)| Cross::new((x + 10, y), 5, BLACK.stroke_width(2)));
+    }
+    if !excluded.is_empty() {
+        let grey = RGBColor(215, 215, 215);
+        let dark = RGBColor(120, 120, 120);
+        chart
+            .draw_series(
+                excluded
+                    .iter()
+                    .map(|&p| Cross::new(p, marker_px, dark.stroke_width(2))),
+            )?
+            .label("infeasible at some step (figure not meaningful)")
+            .legend(move |(x, y)| {
+                EmptyElement::at((x, y))
+                    + Rectangle::new([(0, -7), (20, 7)], grey.filled())
+                    + Cross::new((10, 0), 5, dark.stroke_width(2))
+            });
     }
     for (k, (hx, hy, label)) in highlights.iter().enumerate() {
         let color = if k == 0 { RED } else { RGBColor(255, 140, 0) };
@@ -445,7 +488,7 @@ pub fn plot_heat_map(
             .legend(|(x, y)| {
                 Rectangle::new(
                     [(x, y - 6), (x + 20, y + 6)],
-                    RGBColor(170, 170, 170).filled(),
+                    RGBColor(110, 110, 110).filled(),
                 )
             });
     }
