@@ -445,14 +445,28 @@ pub fn plot_heat_map(
         .collect();
     let marker_px = ((800.0 / x.len().max(y.len()) as f64) * 0.35).clamp(2.0, 9.0) as i32;
     if !marked.is_empty() {
+        // Infeasible somewhere: the value's colour washed out, crossed on coarse grids.
+        let (hx, hy) = (dx / 2.0, dy / 2.0);
+        chart.draw_series(marked.iter().map(|&(px, py)| {
+            Rectangle::new(
+                [(px - hx, py - hy), (px + hx, py + hy)],
+                WHITE.mix(0.55).filled(),
+            )
+        }))?;
+        let crosses = x.len().max(y.len()) <= 24;
         chart
             .draw_series(
                 marked
                     .iter()
-                    .map(|&p| Cross::new(p, marker_px, WHITE.stroke_width(2))),
+                    .filter(|_| crosses)
+                    .map(|&p| Cross::new(p, marker_px, RGBColor(60, 60, 60).stroke_width(2))),
             )?
-            .label("infeasible at some step")
-            .legend(|(x, y)| Cross::new((x + 10, y), 5, BLACK.stroke_width(2)));
+            .label("infeasible at some step (washed out)")
+            .legend(|(x, y)| {
+                EmptyElement::at((x, y))
+                    + Rectangle::new([(0, -7), (20, 7)], RGBColor(150, 150, 200).filled())
+                    + Rectangle::new([(0, -7), (20, 7)], WHITE.mix(0.55).filled())
+            });
     }
     if !excluded.is_empty() {
         let grey = RGBColor(215, 215, 215);
