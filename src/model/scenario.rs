@@ -104,6 +104,22 @@ impl Allocator {
 }
 
 /// The OMEGA cable mechanism for one validated parameter set.
+///
+/// ```
+/// use omega_cable::model::{Model, Parameters, Wrench};
+///
+/// let mut model = Model::new(Parameters::default())?;
+/// // One instant, no external wrench.
+/// let sample = model.evaluate(3600.0, &Wrench::zeros());
+/// assert!(sample.is_feasible());
+/// // The paper's day: 0 … 24 h at 360 s, with the running design criteria (Eqs. 30–33).
+/// let mut criteria = model.criteria_monitor();
+/// for s in model.run(0.0, 86400.0, 360.0) {
+///     criteria.push_sample(&s);
+/// }
+/// assert!(criteria.max_tension_step() > 5.0); // SPEC §8: 5.25 N, so δ1 = 2 N is not met
+/// # Ok::<(), omega_cable::model::ParameterError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Model {
     parameters: Parameters,
@@ -199,6 +215,9 @@ impl Model {
     }
     /// Evaluate attitude, kinematics, wrench and tensions at time `t` (s) with the external
     /// wrench `external` (body frame, about O_b) acting on concentrator + PV.
+    ///
+    /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
+    /// does not validate them per call.
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
         let m = self.mechanics(t, external);
         let bounds = self.tension_bounds();
@@ -218,18 +237,36 @@ impl Model {
             residual: solution.residual,
         }
     }
-    /// Evaluate at t_k = start + k·step for k = 0 … n with n = round((stop − start)/step)
-    /// (times computed from k, not accumulated), without external wrench. The default day is
+    /// Evaluate at t_k = start + k·step for k = 0 … n, the largest n with t_n ≤ stop (to
+    /// 1e-9 of a step, so `stop` itself is included when it lies on the grid); times are
+    /// computed from k, not accumulated. No external wrench. The default day is
     /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
     /// `stop < start`, yields only the sample at `start`.
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
+        self.run_with(start, stop, step, |_| Wrench::zeros())
+    }
+    /// Like [`Model::run`], with the external wrench `external(t)` (body frame, about O_b)
+    /// applied at every sample time.
+    pub fn run_with<'a, F>(
+        &'a mut self,
+        start: f64,
+        stop: f64,
+        step: f64,
+        mut external: F,
+    ) -> impl Iterator<Item = Sample> + 'a
+    where
+        F: FnMut(f64) -> Wrench + 'a,
+    {
         let span = (stop - start) / step;
         let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
-            span.round() as u64
+            (span + 1e-9).floor() as u64
         } else {
             0
         };
-        let zero = Wrench::zeros();
-        (0..=count).map(move |k| self.evaluate(start + k as f64 * step, &zero))
+        (0..=count).map(move |k| {
+            let t = if k == 0 { start } else { start + k as f64 * step };
+            let w = external(t);
+            self.evaluate(t, &w)
+        })
     }
 }
