@@ -309,6 +309,15 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
             p.allocator
         ));
         s.push_str(&figures.table());
+        let reference = Parameters {
+            allocator: p.allocator,
+            ..Parameters::default()
+        };
+        if p != reference || args.model.step != 360.0 || args.model.days != 1.0 {
+            s.push_str(
+                "NOTE: this run differs from the SPEC §8 reference case (parameters, step or duration): compare the paper/SPEC columns with care.\n",
+            );
+        }
         if figures.max_tension_step_n > p.delta1 {
             s.push_str(&format!(
                 "Eq. 32 not met: max tension step {:.4} N > δ1 = {} N (SPEC §7: no layout meets δ1 = 2 N under these conventions).\n",
