@@ -3,8 +3,8 @@
 //!
 //! 1. The full 1° grid φ, θ ∈ [1°, 89°] (7 921 layouts × 241 steps of 360 s, λ = 60°) through
 //!    [`run_sweep`] on all cores — target under 5 s on the 2-core reference machine.
-//! 2. A 3 × 3 sub-grid (φ ∈ {40, 50, 60}°, θ ∈ {50, 60, 70}°) evaluated one layout at a time on one
-//!    thread, and the same sub-grid by the Python/numpy + Clarabel reference
+//! 2. A 3 × 3 sub-grid (φ ∈ {40, 50, 60}°, θ ∈ {50, 60, 70}°) through the same sweep code on a
+//!    one-thread pool, and the same sub-grid by the Python/numpy + Clarabel reference
 //!    (`benches/python/sweep_reference.py`) in the same run: per-layout ratio, target ≥ 200×. The
 //!    reference's figures are compared with ours (an independent implementation of SPEC §1–§7).
 //!
@@ -20,9 +20,7 @@ use std::process::Command;
 use std::time::Instant;
 
 use omega_cable::model::Parameters;
-use omega_cable::report::sweep::{
-    GridAxis, LayoutFigures, SweepGrid, SweepReport, evaluate_layout, run_sweep,
-};
+use omega_cable::report::sweep::{GridAxis, LayoutFigures, SweepGrid, SweepReport, run_sweep};
 
 const STEP: f64 = 360.0;
 
@@ -92,23 +90,38 @@ fn main() {
         );
     }
 
-    // 2. Sub-grid, one thread, one layout at a time.
-    let sub: Vec<(f64, f64, f64)> = [40.0, 50.0, 60.0]
-        .iter()
-        .flat_map(|&p| [50.0, 60.0, 70.0].map(|t| (p, t, 60.0)))
-        .collect();
+    // 2. Sub-grid, the same sweep code on a one-thread pool.
+    let sub_grid = SweepGrid::new(
+        &GridAxis {
+            start: 40.0,
+            stop: 60.0,
+            step: 10.0,
+        },
+        &GridAxis {
+            start: 50.0,
+            stop: 70.0,
+            step: 10.0,
+        },
+        &GridAxis::single(60.0),
+    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a one-thread pool");
     let repeats = 20;
-    let start = Instant::now();
     let mut ours: Vec<LayoutFigures> = Vec::new();
+    let start = Instant::now();
     for r in 0..repeats {
-        for (i, &l) in sub.iter().enumerate() {
-            let s = evaluate_layout(&base, i, l, STEP, 1.0);
-            if r == 0 {
-                ours.push(s.figures.expect("sub-grid layouts are valid"));
-            }
+        let layouts = pool.install(|| run_sweep(&base, &sub_grid, STEP, 1.0, &|| {}));
+        if r == 0 {
+            ours = layouts
+                .iter()
+                .map(|s| s.figures.expect("sub-grid layouts are valid"))
+                .collect();
         }
     }
-    let rust_per_layout = start.elapsed().as_secs_f64() / (repeats * sub.len()) as f64;
+    let sub_len = sub_grid.len();
+    let rust_per_layout = start.elapsed().as_secs_f64() / (repeats * sub_len) as f64;
     println!(
         "sub-grid 3×3, one thread: {:.1} µs per layout",
         rust_per_layout * 1e6
@@ -209,7 +222,7 @@ fn main() {
     );
     println!(
         "  agreement with the reference: feasibility on {feasibility_agrees}/{} layouts; on the {compared} feasible ones max |Δ| Eq.30 {:.2e} N, Eq.31 {:.2e} N, Eq.33 {:.2e} m, max F {:.2e} N",
-        sub.len(),
+        sub_len,
         worst[0],
         worst[1],
         worst[2],

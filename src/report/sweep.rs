@@ -1,7 +1,8 @@
 //! Design sweeps over the layout angles (φ, θ, λ) (Sec. 4.3, SPEC §7).
 //!
-//! Every layout is simulated over the day independently (its own [`Model`] and
-//! [`CriteriaMonitor`], zero external wrench) and reduced to a small [`LayoutSummary`]: no
+//! Every layout is simulated over the day independently (its own cable geometry, allocator and
+//! [`CriteriaMonitor`], zero external wrench; attitude and wrench, which do not depend on the
+//! layout, are shared through a [`SharedTimeline`]) and reduced to a small [`LayoutSummary`]: no
 //! trajectory is kept, so memory stays flat as the grid grows. [`run_sweep`] evaluates layouts in
 //! parallel with rayon and collects them in grid order, so results are bit-identical whatever the
 //! number of threads. Layouts that [`Model::new`] rejects are reported with the reason.
@@ -16,9 +17,16 @@
 use rayon::prelude::*;
 use serde::Serialize;
 
+use nalgebra::{Matrix3, Vector3};
+
 use super::{DayRecord, is_feasible};
+use crate::model::attitude::AttitudeModel;
 use crate::model::criteria::CriteriaMonitor;
-use crate::model::{Model, Parameters, Wrench};
+use crate::model::dynamics::WrenchModel;
+use crate::model::geometry::CableGeometry;
+use crate::model::kinematics::CableState;
+use crate::model::tension::{ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds};
+use crate::model::{AllocatorKind, Model, Parameters, Wrench};
 
 /// Seconds per day.
 pub const DAY_S: f64 = 86400.0;
@@ -208,13 +216,68 @@ pub struct LayoutSummary {
     pub rejected: Option<String>,
 }
 
-/// Simulate one layout over the run and summarise it.
+/// What every layout of a sweep shares at each instant: the concentrator attitude `A^(1b)`
+/// and the required wrench W depend on the orbit and the mass properties, not on the layout
+/// angles (φ, θ, λ), so a sweep computes them once per instant instead of once per layout.
+/// Each layout then runs exactly the cable kinematics and tension allocation that
+/// [`Model::evaluate`] runs (same functions, same order: bit-identical figures).
+#[derive(Debug, Clone)]
+pub struct SharedTimeline {
+    /// t_k (s).
+    pub times: Vec<f64>,
+    /// `A^(1b)(t_k)`.
+    pub concentrator_dcm: Vec<Matrix3<f64>>,
+    /// W(t_k) with zero external wrench (N, N·m).
+    pub wrench: Vec<Wrench>,
+}
+
+impl SharedTimeline {
+    /// The instants of [`time_grid`] for the non-layout parameters of `base`.
+    pub fn new(base: &Parameters, step: f64, days: f64) -> Self {
+        let attitude = AttitudeModel::from_parameters(base);
+        let dynamics = WrenchModel::from_parameters(base);
+        let zero = Wrench::zeros();
+        let times: Vec<f64> = time_grid(step, days).collect();
+        let mut concentrator_dcm = Vec::with_capacity(times.len());
+        let mut wrench = Vec::with_capacity(times.len());
+        for &t in &times {
+            let a = attitude.evaluate(t);
+            concentrator_dcm.push(a.concentrator_dcm);
+            wrench.push(dynamics.required_wrench(&a, &zero));
+        }
+        Self {
+            times,
+            concentrator_dcm,
+            wrench,
+        }
+    }
+}
+
+/// Simulate one layout over the run and summarise it (builds its own [`SharedTimeline`]; a
+/// sweep shares one with [`evaluate_layout_on`]).
 pub fn evaluate_layout(
     base: &Parameters,
     index: usize,
-    (phi_deg, theta_deg, latitude_deg): (f64, f64, f64),
+    angles_deg: (f64, f64, f64),
     step: f64,
     days: f64,
+) -> LayoutSummary {
+    evaluate_layout_on(
+        &SharedTimeline::new(base, step, days),
+        base,
+        index,
+        angles_deg,
+    )
+}
+
+/// Simulate one layout over the instants of `timeline` (built from `base`) and summarise it.
+/// The layout is validated like [`Model::new`] (parameter ranges, then the cable geometry);
+/// a rejected layout is returned with the reason.
+pub fn evaluate_layout_on(
+    timeline: &SharedTimeline,
+    base: &Parameters,
+    index: usize,
+    (phi_deg, theta_deg, latitude_deg): (f64, f64, f64),
 ) -> LayoutSummary {
     let mut p = *base;
     p.phi = phi_deg.to_radians();
@@ -229,15 +292,43 @@ pub fn evaluate_layout(
         figures: None,
         rejected: None,
     };
-    let mut model = match Model::new(p) {
-        Ok(m) => m,
+    let geometry = match p
+        .validate()
+        .and_then(|()| CableGeometry::from_parameters(&p))
+    {
+        Ok(g) => g,
         Err(e) => {
             summary.rejected = Some(e.to_string());
             return summary;
         }
     };
+    let f = match p.allocator {
+        AllocatorKind::Exact => run_layout(timeline, &p, &geometry, ExactAllocator::default()),
+        AllocatorKind::Clarabel => {
+            run_layout(timeline, &p, &geometry, ClarabelAllocator::default())
+        }
+    };
+    summary.class = match (f.feasible, f.continuous) {
+        (true, true) => LayoutClass::MeetsEq32,
+        (true, false) => LayoutClass::Feasible,
+        _ => LayoutClass::Infeasible,
+    };
+    summary.figures = Some(f);
+    summary
+}
+
+fn run_layout(
+    timeline: &SharedTimeline,
+    p: &Parameters,
+    geometry: &CableGeometry,
+    mut allocator: impl TensionAllocator,
+) -> LayoutFigures {
+    let bounds = TensionBounds {
+        min: p.tension_min,
+        target: p.tension_target,
+        max: p.tension_max,
+    };
     let mut monitor = CriteriaMonitor::new(p.delta1, p.delta2);
-    let zero = Wrench::zeros();
     let mut f = LayoutFigures {
         steps: 0,
         infeasible_steps: 0,
@@ -250,9 +341,11 @@ pub fn evaluate_layout(
         min_tension_n: f64::INFINITY,
         max_tension_n: f64::NEG_INFINITY,
     };
-    for t in time_grid(step, days) {
-        let s = model.evaluate(t, &zero);
-        monitor.push(&s.tensions, &s.lengths);
+    let origin = Vector3::zeros();
+    for (dcm, wrench) in timeline.concentrator_dcm.iter().zip(&timeline.wrench) {
+        let cables = CableState::new(geometry, dcm, &origin);
+        let s = allocator.allocate(&cables.structure, wrench, &bounds);
+        monitor.push(&s.tensions, &cables.lengths);
         f.steps += 1;
         if !is_feasible(s.status) {
             f.infeasible_steps += 1;
@@ -268,13 +361,7 @@ pub fn evaluate_layout(
     f.max_tension_second_difference_n = monitor.max_tension_second_difference();
     f.continuous = monitor.is_continuous();
     f.reserved_cable_length_m = monitor.reserved_cable_length();
-    summary.class = match (f.feasible, f.continuous) {
-        (true, true) => LayoutClass::MeetsEq32,
-        (true, false) => LayoutClass::Feasible,
-        _ => LayoutClass::Infeasible,
-    };
-    summary.figures = Some(f);
-    summary
+    f
 }
 
 /// Evaluate every layout of `grid` in parallel (rayon's global pool); results in grid order,
@@ -286,10 +373,11 @@ pub fn run_sweep(
     days: f64,
     progress: &(dyn Fn() + Sync),
 ) -> Vec<LayoutSummary> {
+    let timeline = SharedTimeline::new(base, step, days);
     (0..grid.len())
         .into_par_iter()
         .map(|i| {
-            let s = evaluate_layout(base, i, grid.layout(i), step, days);
+            let s = evaluate_layout_on(&timeline, base, i, grid.layout(i));
             progress();
             s
         })
