@@ -222,11 +222,7 @@ fn main() {
     );
     println!(
         "  agreement with the reference: feasibility on {feasibility_agrees}/{} layouts; on the {compared} feasible ones max |Δ| Eq.30 {:.2e} N, Eq.31 {:.2e} N, Eq.33 {:.2e} m, max F {:.2e} N",
-        sub_len,
-        worst[0],
-        worst[1],
-        worst[2],
-        worst[3]
+        sub_len, worst[0], worst[1], worst[2], worst[3]
     );
 }
 
