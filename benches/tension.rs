@@ -15,7 +15,7 @@ mod tension_support;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 use nalgebra::SMatrix;
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{
@@ -138,5 +138,28 @@ fn bench_tension(c: &mut Criterion) {
     println!("target: exact ≤ 500 ns on feasible8, ratio ≥ 100×");
 }
 
+/// Profiling aid: `TENSION_PROFILE=1 cargo bench --bench tension` runs only the exact allocator
+/// on `feasible8` (2000 rounds) and exits, e.g. under `perf stat -e cycles:u`.
+fn profile_only() -> bool {
+    if std::env::var_os("TENSION_PROFILE").is_none() {
+        return false;
+    }
+    let set = problems::<8>(0xBE4C_0001, 256, false);
+    let mut exact = ExactAllocator::default();
+    let t = median_per_solve(&mut exact, &set, 2000);
+    println!(
+        "exact/feasible8 median per solve: {:.1} ns",
+        t.as_secs_f64() * 1e9
+    );
+    true
+}
+
 criterion_group!(benches, bench_tension);
-criterion_main!(benches);
+
+fn main() {
+    if profile_only() {
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

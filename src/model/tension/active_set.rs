@@ -275,11 +275,11 @@ impl<const M: usize> NullSpaceQp<'_, M> {
     pub fn solve_2d(&self) -> QpResult<M> {
         debug_assert_eq!(self.n, 2);
         let (n0, n1) = (&self.basis[0], &self.basis[1]);
-        let mut scale = 0.0f64;
+        let mut scale = [0.0f64; 2];
         for j in 0..M {
-            scale = scale.max(self.lo[j].abs()).max(self.hi[j].abs());
+            scale[j & 1] = scale[j & 1].max(self.lo[j].abs().max(self.hi[j].abs()));
         }
-        let tol = 64.0 * f64::EPSILON * scale;
+        let tol = 64.0 * f64::EPSILON * scale[0].max(scale[1]);
         let cap = 10 * (2 * M + 2) + 20;
         let normal = |i: usize| -> [f64; 2] {
             let j = i >> 1;
@@ -324,19 +324,28 @@ impl<const M: usize> NullSpaceQp<'_, M> {
         };
         loop {
             // Most violated half-plane (ties → lowest index).
-            let mut p = usize::MAX;
-            let mut sp = -tol;
+            // Branch-free first pass (the common exit is "nothing violated").
+            let mut slacks = [0.0f64; M];
+            let mut worst = f64::INFINITY;
             for j in 0..M {
                 let s = n0[j] * x[0] + n1[j] * x[1];
-                let sl = s - self.lo[j];
-                if sl < sp {
-                    sp = sl;
-                    p = 2 * j;
-                }
-                let su = self.hi[j] - s;
-                if su < sp {
-                    sp = su;
-                    p = 2 * j + 1;
+                let m = (s - self.lo[j]).min(self.hi[j] - s);
+                slacks[j] = m;
+                worst = worst.min(m);
+            }
+            let mut p = usize::MAX;
+            let mut sp = -tol;
+            if worst < -tol {
+                for (j, &m) in slacks.iter().enumerate() {
+                    if m < sp {
+                        let s = n0[j] * x[0] + n1[j] * x[1];
+                        sp = m;
+                        p = if s - self.lo[j] <= self.hi[j] - s {
+                            2 * j
+                        } else {
+                            2 * j + 1
+                        };
+                    }
                 }
             }
             if p == usize::MAX {

@@ -134,14 +134,25 @@ pub fn solve_exact<const M: usize>(
         SolvePath::NullSpaceGeneral
     };
 
-    // Orthonormal null basis N = Q[:, r..M].
+    // Orthonormal null basis N = Q[:, r..M] and the particular solution g_p = Q [y; 0].
     let mut basis = [[0.0; M]; M];
-    for (k, b) in basis.iter_mut().enumerate().take(n) {
-        b[rank + k] = 1.0;
-        qr.apply_q(b);
-    }
-
-    let gp = particular(&qr, &w);
+    let gp = if n == 2 {
+        // Hot path: the three vectors in one pass over the reflectors.
+        let mut v = [[0.0; M]; 3];
+        v[0][rank] = 1.0;
+        v[1][rank + 1] = 1.0;
+        v[2] = particular_coefficients(&qr, &w);
+        qr.apply_q_many(&mut v, 3);
+        basis[0] = v[0];
+        basis[1] = v[1];
+        v[2]
+    } else {
+        for (k, b) in basis.iter_mut().enumerate().take(n) {
+            b[rank + k] = 1.0;
+        }
+        qr.apply_q_many(&mut basis, n);
+        particular(&qr, &w)
+    };
     let consistent = rank == 6 || {
         let scale = wrench.norm() + structure.norm() * fmin.abs().max(fmax.abs());
         residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * scale
@@ -219,6 +230,13 @@ pub fn solve_exact<const M: usize>(
 
 /// Minimum-norm solution of `J g = w` over the first `rank` pivoted rows.
 fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
+    let mut y = particular_coefficients(qr, w);
+    qr.apply_q(&mut y);
+    y
+}
+
+/// `y` with `R_{..r,..r}ᵀ y = (Πᵀ w)_{..r}` (zero beyond the rank): `g_p = Q y`.
+fn particular_coefficients<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
     let rank = qr.rank;
     let mut y = [0.0; M];
     for k in 0..rank {
@@ -226,9 +244,8 @@ fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
         for i in 0..k {
             s -= qr.r(i, k) * y[i];
         }
-        y[k] = s / qr.r(k, k);
+        y[k] = s * qr.inv_diag[k];
     }
-    qr.apply_q(&mut y);
     y
 }
 

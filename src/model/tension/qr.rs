@@ -22,6 +22,8 @@ pub(crate) struct ColPivQr<const R: usize, const C: usize> {
     pub a: [[f64; R]; C],
     /// Reflector vectors: `H_k = I − w_k w_kᵀ` (`w_k = √τ_k v_k`, zero above row k).
     pub w: [[f64; R]; C],
+    /// `1 / R_kk` for `k < rank`.
+    pub inv_diag: [f64; C],
     /// `perm[k]` = original index of the column now in position `k`.
     pub perm: [usize; C],
     /// Number of reflectors applied (= numerical rank).
@@ -38,6 +40,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
             *p = k;
         }
         let mut w = [[0.0; R]; C];
+        let mut inv_diag = [0.0; C];
         let steps = R.min(ncols);
         let mut rank = 0;
         let mut first = 0.0;
@@ -77,22 +80,20 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
                 norm2.swap(best, k);
                 norm2_ref.swap(best, k);
             }
-            // Householder reflector H_k = I − w wᵀ for column k (w = √τ v, zero above row k,
+            // Householder reflector H_k = I − w wᵀ for column k: u = x − β e_k with
+            // β = −sign(α)|x|, |u|² = 2β(β − α), so w = u / √(β(β − α)) (zero above row k,
             // stored at full length so that every application is a branch-free R-loop).
             let alpha = a[k][k];
             let beta = if alpha >= 0.0 { -norm } else { norm };
-            let denom = alpha - beta;
-            let tk = (beta - alpha) / beta;
-            let st = tk.sqrt();
+            let c = 1.0 / (beta * (beta - alpha)).sqrt();
             let mut wk = [0.0; R];
-            wk[k] = st;
+            wk[k] = (alpha - beta) * c;
             for r in k + 1..R {
-                wk[r] = a[k][r] / denom * st;
-            }
-            for r in k + 1..R {
+                wk[r] = a[k][r] * c;
                 a[k][r] = 0.0;
             }
             a[k][k] = beta;
+            inv_diag[k] = 1.0 / beta;
             w[k] = wk;
             // Apply H_k to the remaining columns.
             for col in a.iter_mut().take(ncols).skip(k + 1) {
@@ -108,6 +109,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
         Self {
             a,
             w,
+            inv_diag,
             perm,
             rank,
             pivot_ratio,
@@ -118,6 +120,23 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
     pub fn apply_qt(&self, v: &mut [f64; R]) {
         for k in 0..self.rank {
             self.reflect(k, v);
+        }
+    }
+
+    /// `v_i ← Q v_i` for the first `count` vectors, all in one pass over the reflectors (the
+    /// independent dot products overlap).
+    pub fn apply_q_many<const K: usize>(&self, v: &mut [[f64; R]; K], count: usize) {
+        for k in (0..self.rank).rev() {
+            let w = &self.w[k];
+            let mut s = [0.0f64; K];
+            for (si, vi) in s.iter_mut().zip(v.iter()).take(count) {
+                *si = dot(w, vi);
+            }
+            for (si, vi) in s.iter().zip(v.iter_mut()).take(count) {
+                for r in 0..R {
+                    vi[r] -= si * w[r];
+                }
+            }
         }
     }
 
@@ -140,13 +159,11 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
     }
 }
 
-/// `v ← (I − w wᵀ) v`.
+/// `v ← (I − w wᵀ) v`. The dot product uses four interleaved partial sums: the factorisation
+/// is a chain of short dot products whose latency, not their flops, sets the solve time.
 #[inline(always)]
 fn reflect<const R: usize>(w: &[f64; R], v: &mut [f64; R]) {
-    let mut s = 0.0;
-    for r in 0..R {
-        s += w[r] * v[r];
-    }
+    let s = dot(w, v);
     for r in 0..R {
         v[r] -= s * w[r];
     }
@@ -221,4 +238,14 @@ mod tests {
         assert_eq!(qr.rank, 4);
         assert_eq!(ColPivQr::<8, 6>::factor([[0.0; 8]; 6], 6).rank, 0);
     }
+}
+
+/// Dot product with four interleaved partial sums.
+#[inline(always)]
+fn dot<const R: usize>(w: &[f64; R], v: &[f64; R]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    for r in 0..R {
+        acc[r % 4] += w[r] * v[r];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
