@@ -2,8 +2,8 @@
 //!
 //! The matrix is stored column-major as `[[f64; R]; C]` (`a[c][r]` is row `r` of column `c`);
 //! only the first `ncols` columns are used. After [`ColPivQr::factor`], `A Π = Q R` with
-//! `Q = H_0 H_1 … H_{k-1}` (Householder reflectors `H_k = I − w_k w_kᵀ`, `w_k = √τ_k v_k` in
-//! LAPACK `dgeqp3` terms, `R` upper triangular) and `Π` the column permutation.
+//! `Q = H_0 H_1 … H_{k-1}` (Householder reflectors `H_k = I − τ_k w_k w_kᵀ` as in LAPACK
+//! `dgeqp3`, `R` upper triangular) and `Π` the column permutation.
 //!
 //! Pivoting picks, at each step, the remaining column of largest residual norm (ties → lowest
 //! index, so the factorisation is deterministic). The numerical rank is the number of steps whose
@@ -20,8 +20,10 @@ pub(crate) const RANK_TOL: f64 = 1e-10;
 pub(crate) struct ColPivQr<const R: usize, const C: usize> {
     /// `R` on/above the diagonal (zeros below), column-major.
     pub a: [[f64; R]; C],
-    /// Reflector vectors: `H_k = I − w_k w_kᵀ` (`w_k = √τ_k v_k`, zero above row k).
+    /// Reflector vectors: `H_k = I − τ_k w_k w_kᵀ` (`w_k = x − β e_k`, zero above row k).
     pub w: [[f64; R]; C],
+    /// `τ_k = 1 / (β_k (β_k − α_k)) = 2 / |w_k|²`.
+    pub tau: [f64; C],
     /// `1 / R_kk` for `k < rank`.
     pub inv_diag: [f64; C],
     /// `perm[k]` = original index of the column now in position `k`.
@@ -41,6 +43,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
         }
         let mut w = [[0.0; R]; C];
         let mut inv_diag = [0.0; C];
+        let mut tau = [0.0; C];
         let steps = R.min(ncols);
         let mut rank = 0;
         let mut first = 0.0;
@@ -80,24 +83,25 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
                 norm2.swap(best, k);
                 norm2_ref.swap(best, k);
             }
-            // Householder reflector H_k = I − w wᵀ for column k: u = x − β e_k with
-            // β = −sign(α)|x|, |u|² = 2β(β − α), so w = u / √(β(β − α)) (zero above row k,
-            // stored at full length so that every application is a branch-free R-loop).
+            // Householder reflector H_k = I − τ w wᵀ for column k: w = x − β e_k with
+            // β = −sign(α)|x|, |w|² = 2β(β − α), τ = 1/(β(β − α)) (w zero above row k, stored
+            // at full length so that every application is a branch-free R-loop).
             let alpha = a[k][k];
             let beta = if alpha >= 0.0 { -norm } else { norm };
-            let c = 1.0 / (beta * (beta - alpha)).sqrt();
+            let tk = 1.0 / (beta * (beta - alpha));
             let mut wk = [0.0; R];
-            wk[k] = (alpha - beta) * c;
+            wk[k] = alpha - beta;
             for r in k + 1..R {
-                wk[r] = a[k][r] * c;
+                wk[r] = a[k][r];
                 a[k][r] = 0.0;
             }
             a[k][k] = beta;
             inv_diag[k] = 1.0 / beta;
             w[k] = wk;
+            tau[k] = tk;
             // Apply H_k to the remaining columns.
             for col in a.iter_mut().take(ncols).skip(k + 1) {
-                reflect(&wk, col);
+                reflect(&wk, tk, col);
             }
             for c in k + 1..ncols {
                 norm2[c] -= a[c][k] * a[c][k];
@@ -110,6 +114,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
             a,
             w,
             inv_diag,
+            tau,
             perm,
             rank,
             pivot_ratio,
@@ -128,9 +133,10 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
     pub fn apply_q_many<const K: usize>(&self, v: &mut [[f64; R]; K], count: usize) {
         for k in (0..self.rank).rev() {
             let w = &self.w[k];
+            let t = self.tau[k];
             let mut s = [0.0f64; K];
             for (si, vi) in s.iter_mut().zip(v.iter()).take(count) {
-                *si = dot(w, vi);
+                *si = t * dot(w, vi);
             }
             for (si, vi) in s.iter().zip(v.iter_mut()).take(count) {
                 for r in 0..R {
@@ -149,7 +155,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
 
     #[inline]
     fn reflect(&self, k: usize, v: &mut [f64; R]) {
-        reflect(&self.w[k], v);
+        reflect(&self.w[k], self.tau[k], v);
     }
 
     /// `R_{row,col}` (upper triangle of the factored storage).
@@ -159,14 +165,24 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
     }
 }
 
-/// `v ← (I − w wᵀ) v`. The dot product uses four interleaved partial sums: the factorisation
+/// `v ← (I − τ w wᵀ) v`. The dot product uses four interleaved partial sums: the factorisation
 /// is a chain of short dot products whose latency, not their flops, sets the solve time.
 #[inline(always)]
-fn reflect<const R: usize>(w: &[f64; R], v: &mut [f64; R]) {
-    let s = dot(w, v);
+fn reflect<const R: usize>(w: &[f64; R], tau: f64, v: &mut [f64; R]) {
+    let s = tau * dot(w, v);
     for r in 0..R {
         v[r] -= s * w[r];
     }
+}
+
+/// Dot product with four interleaved partial sums.
+#[inline(always)]
+fn dot<const R: usize>(w: &[f64; R], v: &[f64; R]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    for r in 0..R {
+        acc[r % 4] += w[r] * v[r];
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
 
 #[cfg(test)]
@@ -238,14 +254,4 @@ mod tests {
         assert_eq!(qr.rank, 4);
         assert_eq!(ColPivQr::<8, 6>::factor([[0.0; 8]; 6], 6).rank, 0);
     }
-}
-
-/// Dot product with four interleaved partial sums.
-#[inline(always)]
-fn dot<const R: usize>(w: &[f64; R], v: &[f64; R]) -> f64 {
-    let mut acc = [0.0f64; 4];
-    for r in 0..R {
-        acc[r % 4] += w[r] * v[r];
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3])
 }
