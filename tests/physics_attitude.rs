@@ -217,3 +217,108 @@ fn pv_gamma_unwraps_over_several_days() {
         );
     }
 }
+
+/// γ2 stays continuous (no 2π jumps from the stateless unwrapping) for every admissible
+/// obliquity, up to 89.9°: steps of 60 s never exceed the largest exact rate times 60 s (+1%).
+#[test]
+fn pv_gamma_is_continuous_for_any_obliquity() {
+    let deg = std::f64::consts::PI / 180.0;
+    for eps_deg in [0.0, 10.0, 23.4333, 45.0, 60.0, 75.0, 85.0, 89.0, 89.9] {
+        let m = AttitudeModel::new(2.0 * std::f64::consts::PI / 86400.0, eps_deg * deg);
+        let day: Vec<_> = (0..=2 * 1440)
+            .map(|k| m.evaluate(k as f64 * 60.0))
+            .collect();
+        let max_rate = day.iter().map(|a| a.pv.rates[2].abs()).fold(0.0, f64::max);
+        for w in day.windows(2) {
+            let step = (w[1].pv.angles[2] - w[0].pv.angles[2]).abs();
+            assert!(
+                step <= 1.01 * max_rate * 60.0 + 1e-12,
+                "ε = {eps_deg}°: γ2 jumps by {step} rad (max rate {max_rate} rad/s)"
+            );
+        }
+        let total = day[day.len() - 1].pv.angles[2] - day[0].pv.angles[2];
+        assert!(
+            (total - 2.0 * std::f64::consts::TAU).abs() < 1e-9,
+            "ε = {eps_deg}°: {total}"
+        );
+    }
+}
+
+/// The closed forms against Eq. 3 solved from its factors as SPEC §2 prints them:
+/// A^(1b) = A^(1S) (A^(bE) A^(ES))ᵀ with Eq. 1, Eq. 4 and the corrected Eq. 5, and
+/// A^(2b) = A^(21) A^(1b) with A^(12) of Eq. 11 at Φ = ω_E t.
+#[test]
+fn closed_forms_match_eq3_and_eq14_products() {
+    let p = Parameters::default();
+    let m = model();
+    let (big_c, big_s) = (p.obliquity.cos(), p.obliquity.sin());
+    for t in times() {
+        let (s, c) = (p.orbit_rate * t).sin_cos();
+        let a_1s = Matrix3::new(c, s, 0.0, 0.0, 0.0, -1.0, -s, c, 0.0);
+        let a_es = Matrix3::new(1.0, 0.0, 0.0, 0.0, big_c, -big_s, 0.0, big_s, big_c);
+        let a_be = Matrix3::new(c, s, 0.0, 0.0, 0.0, -1.0, -s, c, 0.0);
+        let a_1b = a_1s * (a_be * a_es).transpose();
+        assert!(
+            (a_1b - m.concentrator_dcm(t)).norm() < 1e-14,
+            "A^(1b) at t = {t}"
+        );
+        let a_12 = Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c);
+        let a_2b = a_12.transpose() * a_1b;
+        assert!((a_2b - m.pv_dcm(t)).norm() < 1e-14, "A^(2b) at t = {t}");
+        // Satellite position R(sin ω_E t, −cos ω_E t, 0) in E is (0, 0, −R) in b
+        // (Z_b points to Earth's centre).
+        let r_e = Vector3::new(s, -c, 0.0);
+        assert!((a_be * r_e - Vector3::new(0.0, 0.0, -1.0)).norm() < 1e-15);
+        // X_b along the orbital velocity (cos ω_E t, sin ω_E t, 0) in E.
+        let v_e = Vector3::new(c, s, 0.0);
+        assert!((a_be * v_e - Vector3::x()).norm() < 1e-15);
+    }
+}
+
+/// Every angle, rate and acceleration is finite at every second of the day, including the
+/// instants 6 h and 18 h where γ2 = ±90° and b33 = cos γ2 cos β2 vanishes.
+#[test]
+fn euler_motion_is_finite_every_second() {
+    let m = model();
+    for k in 0..=86400 {
+        let a = m.evaluate(k as f64);
+        for v in [a.concentrator, a.pv] {
+            let all = v
+                .angles
+                .iter()
+                .chain(v.rates.iter())
+                .chain(v.accelerations.iter());
+            assert!(all.clone().all(|x| x.is_finite()), "t = {k}: {v:?}");
+        }
+    }
+    let six_hours = m.evaluate(21600.0);
+    println!("b33(6 h) = {:e}", six_hours.pv_dcm[(2, 2)]);
+}
+
+/// The time origin t_0 shifts the whole model in time: a model with t_0 evaluated at t equals
+/// the default model at t − t_0 (angles, rates, lengths, wrench, tensions).
+#[test]
+fn time_origin_shifts_the_model() {
+    use omega_cable::model::{Model, Wrench};
+    let t0 = 5000.0;
+    let mut shifted = Model::new(Parameters {
+        time_origin: t0,
+        ..Parameters::default()
+    })
+    .unwrap();
+    let mut plain = Model::new(Parameters::default()).unwrap();
+    for k in 0..48 {
+        let t = k as f64 * 1800.0 + 3.0;
+        let a = shifted.evaluate(t, &Wrench::zeros());
+        let b = plain.evaluate(t - t0, &Wrench::zeros());
+        assert!((a.concentrator.angles - b.concentrator.angles).norm() < 1e-12);
+        assert!((a.pv.angles - b.pv.angles).norm() < 1e-12);
+        assert!((a.pv.rates - b.pv.rates).norm() < 1e-15);
+        for j in 0..8 {
+            assert!((a.lengths[j] - b.lengths[j]).abs() < 1e-9);
+            assert!((a.tensions[j] - b.tensions[j]).abs() < 1e-9);
+        }
+    }
+    // γ2 = 0 at t = t_0.
+    assert!(shifted.evaluate(t0, &Wrench::zeros()).pv.angles[2].abs() < 1e-15);
+}

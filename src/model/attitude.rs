@@ -3,19 +3,20 @@
 //! # Conventions
 //! - Direction-cosine matrices are **passive**: `v^a = A^(ab) v^b`; the rows of `A^(ab)` are the
 //!   axes of frame a written in frame b. The elementary rotations [`rot_x`], [`rot_y`], [`rot_z`]
-//!   are passive too (`rot_x(α)` = [[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]).
-//! - Time origin (SPEC §1): at t = 0, X_b and X_1 lie on the equinox line, so
+//!   are passive too (`rot_x(α)` = `[[1,0,0],[0,cos α,sin α],[0,−sin α,cos α]]`).
+//! - Time origin (SPEC §1): at t = t_0 (parameter `time_origin`, default 0), X_b and X_1 lie on
+//!   the equinox line; below t stands for t − t_0. Then
 //!   `A^(1b)(0) = A^(2b)(0) = R_x(ε)`; the Sun's motion over the day is neglected (Φ = ω_E t,
 //!   Eq. 13).
 //! - With c = cos ω_E t, s = sin ω_E t, C = cos ε, S = sin ε (SPEC §2):
-//!   `A^(1b)` = [[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]] (Eq. 3 solved with
+//!   `A^(1b)` = `[[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]]` (Eq. 3 solved with
 //!   the corrected Eq. 5), `A^(2b) = A^(21) A^(1b)` with `A^(12)` of Eq. 11 (Eq. 14).
 //! - Concentrator Euler angles x-y-z: `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)` (Eq. 6), extracted with
 //!   α1 = atan2(−a32, a33), β1 = asin(a31), γ1 = atan2(−a21, a11) (Eq. 7).
 //! - PV Euler angles z-x-y: `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` (Eq. 15 corrected), extracted with
 //!   α2 = atan2(−b21, b22), β2 = asin(b23), γ2 = atan2(−b13, b33) (Eq. 16). γ2 is **unwrapped**:
-//!   it is the branch closest to ω_E t, so it runs continuously 0 → 2π per day and keeps growing
-//!   on multi-day runs (stateless, so evaluation order does not matter).
+//!   it is the branch closest to ω_E (t − t_0), so it runs continuously 0 → 2π per day and keeps
+//!   growing on multi-day runs (stateless, so evaluation order does not matter).
 //! - Euler-angle rates and accelerations are exact time derivatives, obtained by evaluating the
 //!   closed-form DCMs and the extraction formulas on second-order dual numbers
 //!   ([`num_dual::Dual2`]) — no finite differences.
@@ -68,6 +69,7 @@ pub struct Attitude {
 pub struct AttitudeModel {
     orbit_rate: f64,
     obliquity: f64,
+    time_origin: f64,
     cos_obliquity: f64,
     sin_obliquity: f64,
 }
@@ -78,20 +80,40 @@ type D2 = Dual2<f64>;
 type Mat3<T> = [[T; 3]; 3];
 
 impl AttitudeModel {
-    /// Attitude law for orbit rate ω_E (rad/s) and obliquity ε (rad). Inputs are not validated
-    /// here; [`Parameters::validate`] does that.
+    /// Attitude law for orbit rate ω_E (rad/s) and obliquity ε (rad), time origin t_0 = 0.
+    /// Inputs are not validated here; [`Parameters::validate`] does that.
     pub fn new(orbit_rate: f64, obliquity: f64) -> Self {
+        Self::with_time_origin(orbit_rate, obliquity, 0.0)
+    }
+
+    /// Attitude law with time origin t_0 (s): the law of SPEC §2 evaluated at t − t_0.
+    pub fn with_time_origin(orbit_rate: f64, obliquity: f64, time_origin: f64) -> Self {
         Self {
             orbit_rate,
             obliquity,
+            time_origin,
             cos_obliquity: obliquity.cos(),
             sin_obliquity: obliquity.sin(),
         }
     }
 
-    /// The attitude law of a parameter set (`orbit_rate`, `obliquity`).
+    /// The attitude law of a parameter set (`orbit_rate`, `obliquity`, `time_origin`).
     pub fn from_parameters(parameters: &Parameters) -> Self {
-        Self::new(parameters.orbit_rate, parameters.obliquity)
+        Self::with_time_origin(
+            parameters.orbit_rate,
+            parameters.obliquity,
+            parameters.time_origin,
+        )
+    }
+
+    /// t_0 (s).
+    pub fn time_origin(&self) -> f64 {
+        self.time_origin
+    }
+
+    /// Orbit phase ω_E (t − t_0) (rad).
+    fn phase(&self, t: f64) -> f64 {
+        self.orbit_rate * (t - self.time_origin)
     }
 
     /// ω_E (rad/s).
@@ -121,7 +143,7 @@ impl AttitudeModel {
     /// `A^(2b) = A^(21) A^(1b)` (Eq. 14) with `A^(21) = A^(12)ᵀ` of Eq. 11 and Φ = ω_E t (Eq. 13).
     fn pv_dcm_generic<T: DualNum<Primitive = f64> + Copy>(&self, c: T, s: T) -> Mat3<T> {
         let a = self.concentrator_dcm_generic(c, s);
-        // A^(21) = [[cΦ, 0, −sΦ], [0, 1, 0], [sΦ, 0, cΦ]] with Φ = ω_E t.
+        // A^(21) = `[[cΦ, 0, −sΦ], [0, 1, 0], [sΦ, 0, cΦ]]` with Φ = ω_E t.
         let mut b = a;
         for k in 0..3 {
             b[0][k] = c * a[0][k] - s * a[2][k];
@@ -132,13 +154,13 @@ impl AttitudeModel {
 
     /// `A^(1b)(t)`: concentrator frame relative to the body frame (Eq. 3 solved, SPEC §2).
     pub fn concentrator_dcm(&self, t: f64) -> Matrix3<f64> {
-        let (s, c) = (self.orbit_rate * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         to_matrix(&self.concentrator_dcm_generic(c, s))
     }
 
     /// `A^(2b)(t)`: PV frame relative to the body frame (Eq. 14).
     pub fn pv_dcm(&self, t: f64) -> Matrix3<f64> {
-        let (s, c) = (self.orbit_rate * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         to_matrix(&self.pv_dcm_generic(c, s))
     }
 
@@ -146,7 +168,7 @@ impl AttitudeModel {
     /// ω_1/b = ω_E (−S s, 1 − C, −S c), and its body-frame derivative ω_E² (−S c, 0, S s).
     pub fn concentrator_relative_rate(&self, t: f64) -> (Vector3<f64>, Vector3<f64>) {
         let w = self.orbit_rate;
-        let (s, c) = (w * t).sin_cos();
+        let (s, c) = self.phase(t).sin_cos();
         let big_s = self.sin_obliquity;
         (
             w * Vector3::new(-big_s * s, 1.0 - self.cos_obliquity, -big_s * c),
@@ -168,15 +190,15 @@ impl AttitudeModel {
     /// Everything about the attitudes at time `t` (s). Allocation free.
     pub fn evaluate(&self, t: f64) -> Attitude {
         let w = self.orbit_rate;
-        // Φ = ω_E t as a second-order dual number in t: dΦ/dt = ω_E, d²Φ/dt² = 0.
-        let phase = Dual2::new(w * t, w, 0.0);
+        // Φ = ω_E (t − t_0) as a second-order dual number in t: dΦ/dt = ω_E, d²Φ/dt² = 0.
+        let phase = Dual2::new(self.phase(t), w, 0.0);
         let (s, c) = phase.sin_cos();
         let a1 = self.concentrator_dcm_generic(c, s);
         let a2 = self.pv_dcm_generic(c, s);
 
         let concentrator = motion(concentrator_euler_generic(&a1));
         let mut pv_angles = pv_euler_generic(&a2);
-        pv_angles[2].re = unwrap_near(pv_angles[2].re, w * t);
+        pv_angles[2].re = unwrap_near(pv_angles[2].re, phase.re);
         let pv = motion(pv_angles);
 
         let (concentrator_rate, concentrator_rate_derivative) = self.concentrator_relative_rate(t);
@@ -217,38 +239,53 @@ fn motion(angles: [D2; 3]) -> EulerMotion {
     }
 }
 
-/// Eq. 7 on generic scalars: (α1, β1, γ1) = (atan2(−a32, a33), asin(a31), atan2(−a21, a11)).
-fn concentrator_euler_generic<T: DualNum<Primitive = f64> + Copy>(a: &Mat3<T>) -> [T; 3] {
+/// atan2(y, x) on second-order dual numbers, from θ' = n/r², n = x y' − y x', r² = x² + y²,
+/// θ'' = (n' r² − n (r²)')/r⁴ with n' = x y'' − y x''. Unlike num-dual's `atan2` (which goes
+/// through atan(y/x)) it stays finite when x = 0 exactly; only x = y = 0 is singular.
+fn atan2_d2(y: D2, x: D2) -> D2 {
+    let r2 = x.re * x.re + y.re * y.re;
+    let n = x.re * y.v1 - y.re * x.v1;
+    let n_dot = x.re * y.v2 - y.re * x.v2;
+    let r2_dot = 2.0 * (x.re * x.v1 + y.re * y.v1);
+    Dual2::new(
+        y.re.atan2(x.re),
+        n / r2,
+        (n_dot * r2 - n * r2_dot) / (r2 * r2),
+    )
+}
+
+/// Eq. 7 on dual numbers: (α1, β1, γ1) = (atan2(−a32, a33), asin(a31), atan2(−a21, a11)).
+fn concentrator_euler_generic(a: &Mat3<D2>) -> [D2; 3] {
     [
-        (-a[2][1]).atan2(a[2][2]),
+        atan2_d2(-a[2][1], a[2][2]),
         a[2][0].asin(),
-        (-a[1][0]).atan2(a[0][0]),
+        atan2_d2(-a[1][0], a[0][0]),
     ]
 }
 
-/// Eq. 16 on generic scalars: (α2, β2, γ2) = (atan2(−b21, b22), asin(b23), atan2(−b13, b33)),
+/// Eq. 16 on dual numbers: (α2, β2, γ2) = (atan2(−b21, b22), asin(b23), atan2(−b13, b33)),
 /// γ2 wrapped to (−π, π].
-fn pv_euler_generic<T: DualNum<Primitive = f64> + Copy>(b: &Mat3<T>) -> [T; 3] {
+fn pv_euler_generic(b: &Mat3<D2>) -> [D2; 3] {
     [
-        (-b[1][0]).atan2(b[1][1]),
+        atan2_d2(-b[1][0], b[1][1]),
         b[1][2].asin(),
-        (-b[0][2]).atan2(b[2][2]),
+        atan2_d2(-b[0][2], b[2][2]),
     ]
 }
 
-/// Passive elementary rotation about x: [[1,0,0],[0,c,s],[0,−s,c]].
+/// Passive elementary rotation about x: `[[1,0,0],[0,c,s],[0,−s,c]]`.
 pub fn rot_x(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
 }
 
-/// Passive elementary rotation about y: [[c,0,−s],[0,1,0],[s,0,c]].
+/// Passive elementary rotation about y: `[[c,0,−s],[0,1,0],[s,0,c]]`.
 pub fn rot_y(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
 }
 
-/// Passive elementary rotation about z: [[c,s,0],[−s,c,0],[0,0,1]].
+/// Passive elementary rotation about z: `[[c,s,0],[−s,c,0],[0,0,1]]`.
 pub fn rot_z(angle: f64) -> Matrix3<f64> {
     let (s, c) = angle.sin_cos();
     Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
@@ -296,6 +333,33 @@ mod tests {
         assert!((a.pv_dcm - rot_x(p.obliquity)).norm() < 1e-15);
         assert!((a.concentrator.angles - Vector3::new(p.obliquity, 0.0, 0.0)).norm() < 1e-15);
         assert!((a.pv.angles - Vector3::new(0.0, p.obliquity, 0.0)).norm() < 1e-15);
+    }
+
+    #[test]
+    fn dual_atan2_matches_num_dual_and_survives_x_zero() {
+        let cases = [
+            (0.3, -0.2, 0.05, 1.2, 0.4, -0.1),
+            (-2.0, 0.7, 0.3, -0.5, -1.1, 0.2),
+        ];
+        for (y0, y1, y2, x0, x1, x2) in cases {
+            let (y, x) = (Dual2::new(y0, y1, y2), Dual2::new(x0, x1, x2));
+            let ours = atan2_d2(y, x);
+            let theirs = y.atan2(x);
+            assert!((ours.re - theirs.re).abs() < 1e-15);
+            assert!((ours.v1 - theirs.v1).abs() < 1e-14);
+            assert!((ours.v2 - theirs.v2).abs() < 1e-14);
+        }
+        // x = 0 exactly (e.g. b33 = 0 at γ2 = 90°): θ = atan2(y, x) with y = 1 + ..., x = 0 + t.
+        // Then θ = π/2 − t + ..., θ' = −x'/y = −1, θ'' = 2 x' y'/y² − x''/y.
+        let (y, x) = (Dual2::new(1.0, 0.5, 0.0), Dual2::new(0.0, 1.0, 0.0));
+        let r = atan2_d2(y, x);
+        assert_eq!(r.re, std::f64::consts::FRAC_PI_2);
+        assert!((r.v1 + 1.0).abs() < 1e-15);
+        assert!((r.v2 - 1.0).abs() < 1e-15);
+        assert!(
+            y.atan2(x).v1.is_nan(),
+            "num-dual's atan2 is NaN here (why we have our own)"
+        );
     }
 
     #[test]
