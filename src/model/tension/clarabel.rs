@@ -1,5 +1,5 @@
-//! [`ClarabelAllocator`]: Eq. 29 solved by the Clarabel interior-point solver, the independent
-//! reference for [`super::ExactAllocator`] (it allocates; not for the hot path).
+//! [`ClarabelAllocator`](super::ClarabelAllocator): Eq. 29 solved by the Clarabel interior-point solver, the independent
+//! reference for [`ExactAllocator`](super::ExactAllocator) (it allocates; not for the hot path).
 //!
 //! Formulation (variables `F`, Clarabel's `min ½xᵀPx + qᵀx, Ax + s = b, s ∈ K`):
 //! scaled deviations `x = (F − F*)/s`, `s = max(|F_min|, |F_max|, |F*|, 1)`; `P = I`, `q = 0`,

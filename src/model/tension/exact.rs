@@ -1,4 +1,4 @@
-//! [`ExactAllocator`]: null-space reduction + exact active-set QP (SPEC §6).
+//! [`ExactAllocator`](super::ExactAllocator): null-space reduction + exact active-set QP (SPEC §6).
 //!
 //! # Problem (Eqs. 27–29)
 //!
@@ -20,7 +20,7 @@
 //! Every solution is `g = g_p + N λ`, and since `g_p ⟂ ker J_b`,
 //! `|g|² = |g_p|² + |λ|²`: the QP is exactly the closest point to the origin of the convex
 //! polygon (n = 2) / polytope `{λ : F_min − F* − g_p ≤ N λ ≤ F_max − F* − g_p}` (2M
-//! half-planes). It is solved by the finite dual active-set method of [`super::active_set`]
+//! half-planes). It is solved by the finite dual active-set method of `active_set` (private module)
 //! (Goldfarb–Idnani with identity Hessian), which for n = 2 is an exact 2-D polygon method and
 //! for other n (M ≠ 8, or rank-deficient `J_b`) the general small dense fallback; both use
 //! stack arrays only.
@@ -48,7 +48,7 @@
 //!   (`|J_b g_p − w| ≤ 1e-9 (|W| + |J_b|_F max(|F_min|,|F_max|))`) the status is
 //!   [`AllocationStatus::Degenerate`], otherwise the problem is infeasible (below).
 //! - Infeasible (empty polygon or inconsistent `w`): the bounded tension minimising
-//!   `|J_b F − W|` is computed exactly by bounded-variable least squares ([`super::bvls`]); its
+//!   `|J_b F − W|` is computed exactly by bounded-variable least squares (`bvls` (private module)); its
 //!   image `v* = J_b F` is unique, and among all minimisers the one closest to the target is
 //!   then the exact null-space QP with `W` replaced by `v*`. If that second QP reports its
 //!   (degenerate) polygon empty by round-off, the BVLS minimiser itself is returned. Status

@@ -8,7 +8,7 @@
 //!   method in the larger null space when `J_b` is rank deficient or M ≠ 8; exact bounded least
 //!   squares when infeasible. No heap allocation. See [`exact`].
 //! - [`ClarabelAllocator`]: the same QP by Clarabel (interior point), the independent reference.
-//!   See [`clarabel`](self::clarabel).
+//!   See [`clarabel`].
 //!
 //! Both allocators never return NaN, always respect the bounds exactly when `F_min ≤ F_max`, and
 //! report [`AllocationStatus`] and the residual `|J_b F − W|`.
@@ -179,7 +179,7 @@ impl TensionAllocator for ExactAllocator {
 }
 
 /// The same QP solved by Clarabel (interior point), the independent reference.
-/// See [`clarabel`](self::clarabel) for the formulation and the status mapping.
+/// See [`clarabel`] for the formulation and the status mapping.
 #[derive(Debug, Clone, Default)]
 pub struct ClarabelAllocator {
     _private: (),
