@@ -83,8 +83,8 @@ pub fn solve_exact<const M: usize>(
     wrench: &Wrench,
     bounds: &TensionBounds,
 ) -> (TensionSolution<M>, AllocationDiagnostics<M>) {
-    let finite = structure.iter().all(|v| v.is_finite())
-        && wrench.iter().all(|v| v.is_finite())
+    let finite = all_finite(structure.as_slice())
+        && all_finite(wrench.as_slice())
         && bounds.min.is_finite()
         && bounds.max.is_finite()
         && bounds.target.is_finite();
@@ -228,6 +228,17 @@ pub fn solve_exact<const M: usize>(
     (sol, diag)
 }
 
+/// No NaN or ±∞ in `v` (branch-free: an all-ones exponent marks both).
+#[inline]
+fn all_finite(v: &[f64]) -> bool {
+    const EXP: u64 = 0x7FF0_0000_0000_0000;
+    let mut bad = 0u64;
+    for x in v {
+        bad |= u64::from(x.to_bits() & EXP == EXP);
+    }
+    bad == 0
+}
+
 /// Minimum-norm solution of `J g = w` over the first `rank` pivoted rows.
 fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
     let mut y = particular_coefficients(qr, w);
@@ -337,7 +348,7 @@ fn finish<const M: usize>(
 ) -> TensionSolution<M> {
     let mut tensions = tensions;
     let mut status = status;
-    if tensions.iter().any(|v| !v.is_finite()) {
+    if !all_finite(&tensions) {
         tensions = [fmin.max(0.0).min(fmax); M];
         status = AllocationStatus::Degenerate;
     }
