@@ -147,3 +147,50 @@ fn force_along_xb_is_infeasible_near_0h_and_12h_but_not_at_6h() {
         }
     }
 }
+
+#[test]
+fn tension_path_over_a_day_has_no_jumps() {
+    // Method of the tension-allocation notes: sample the day every 360 s, then re-sample the
+    // largest steps 64× finer; a confirmed discontinuity would leave a sub-step larger than
+    // half the step. W ≡ 0 (uniform gravity, no external wrench): the tension path comes from
+    // the geometry alone. (With an external wrench the day is not feasible throughout: J_b is
+    // nearly singular — pivot ratio ≈ 1e-8 — near t ≈ 22.44 h, where even 0.05 N is too much.)
+    let model = model();
+    let b = model.tension_bounds();
+    let mut exact = ExactAllocator::default();
+    {
+        let ext = Wrench::zeros();
+        let mut solve = |t: f64| {
+            let m = model.mechanics(t, &ext);
+            let s = exact.allocate(&m.cables.structure, &m.wrench, &b);
+            assert_eq!(s.status, AllocationStatus::Optimal, "t={t} ext={ext:?}");
+            s.tensions
+        };
+        let dt = 360.0;
+        let path: Vec<[f64; 8]> = (0..=240).map(|k| solve(k as f64 * dt)).collect();
+        let step = |a: &[f64; 8], c: &[f64; 8]| {
+            a.iter()
+                .zip(c)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max)
+        };
+        let mut steps: Vec<(f64, usize)> = (0..240)
+            .map(|k| (step(&path[k], &path[k + 1]), k))
+            .collect();
+        steps.sort_by(|a, c| c.0.total_cmp(&a.0));
+        for &(jump, k) in steps.iter().take(6) {
+            let t0 = k as f64 * dt;
+            let mut prev = path[k];
+            let mut largest = 0.0f64;
+            for i in 1..=64 {
+                let cur = solve(t0 + dt * i as f64 / 64.0);
+                largest = largest.max(step(&prev, &cur));
+                prev = cur;
+            }
+            assert!(
+                largest <= 0.5 * jump,
+                "ext={ext:?}: step at t={t0} s of {jump} N has a sub-step of {largest} N"
+            );
+        }
+    }
+}
