@@ -251,3 +251,42 @@ fn rank_five_structure_is_degenerate_but_solved() {
         assert_eq!(exact.last_solve().rank, 5, "{what}");
     }
 }
+
+#[test]
+fn fewer_cables_than_dof_never_panic() {
+    // M < 6: J_b cannot have rank 6; a wrench in its range is solved (Degenerate), any other
+    // is Infeasible with the bounded least-squares answer.
+    fn run<const M: usize>(seed: u64) {
+        let mut rng = Rng::new(seed);
+        let mut exact = ExactAllocator::default();
+        for case in 0..100 {
+            let j = random_structure::<M>(&mut rng);
+            let b = random_bounds(&mut rng);
+            let w = if case % 2 == 0 {
+                feasible_wrench(&mut rng, &j, &b, 0.3)
+            } else {
+                Wrench::from_fn(|_, _| rng.range(-100.0, 100.0))
+            };
+            let what = format!("M={M} case={case}");
+            let e = exact.allocate(&j, &w, &b);
+            assert_bounded(&e, &b, &what);
+            let c = ClarabelAllocator::default().allocate(&j, &w, &b);
+            assert_bounded(&c, &b, &what);
+            if case % 2 == 0 {
+                assert_eq!(e.status, AllocationStatus::Degenerate, "{what}");
+                assert!(e.residual < 1e-9 * residual_scale(&j, &w, &b), "{what}");
+                assert_kkt(&j, &b, &e, &what);
+            } else {
+                assert_eq!(e.status, AllocationStatus::Infeasible, "{what}");
+                assert!(
+                    e.residual <= c.residual + 1e-6 * residual_scale(&j, &w, &b),
+                    "{what}"
+                );
+            }
+        }
+    }
+    run::<1>(1);
+    run::<3>(3);
+    run::<4>(4);
+    run::<5>(5);
+}
