@@ -264,7 +264,11 @@ impl Model {
             0
         };
         (0..=count).map(move |k| {
-            let t = if k == 0 { start } else { start + k as f64 * step };
+            let t = if k == 0 {
+                start
+            } else {
+                start + k as f64 * step
+            };
             let w = external(t);
             self.evaluate(t, &w)
         })
