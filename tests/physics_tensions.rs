@@ -75,11 +75,8 @@ fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
 }
 
 /// The exact allocator against the Clarabel reference selected through
-/// `Parameters::allocator`, every 15 min, to the SPEC §8 tension tolerance 0.05 N.
-///
-/// KNOWN GAP (tension area): SPEC §8 asks for 1e-4 N against Clarabel "with tight tolerances";
-/// along this day the current `ClarabelAllocator` is ~1e-2 N away from the exact optimum, which
-/// the closed-form test above confirms independently to 1e-9. The worst deviation is printed.
+/// `Parameters::allocator`, every 15 min, to 1e-4 N (SPEC §8), including the near-singular
+/// instants 0 h and 12 h (σ_min(J_b) ≈ 0.019).
 #[test]
 fn exact_allocator_matches_clarabel_reference() {
     let mut exact = Model::new(Parameters::default()).unwrap();
@@ -101,7 +98,7 @@ fn exact_allocator_matches_clarabel_reference() {
                 worst = (d, t);
             }
             assert!(
-                d <= 0.05,
+                d <= 1e-4,
                 "t = {t}, cable {}: {} vs {}",
                 j + 1,
                 a.tensions[j],
@@ -113,4 +110,26 @@ fn exact_allocator_matches_clarabel_reference() {
         "max |F_exact - F_clarabel| = {} N at t = {} s",
         worst.0, worst.1
     );
+}
+
+/// An external wrench (here a small constant torque and force) is carried by the cables:
+/// W = −W_ext under uniform gravity, J_b F = W to 1e-9 relative, tensions change.
+#[test]
+fn external_wrench_is_carried_by_the_cables() {
+    let external = Wrench::new(0.0, 0.5, 0.2, 100.0, -50.0, 30.0);
+    let mut loaded = Model::new(Parameters::default()).unwrap();
+    let mut free = Model::new(Parameters::default()).unwrap();
+    let free_day: Vec<_> = free.run(0.0, 86400.0, 3600.0).collect();
+    for (s, f) in loaded
+        .run_with(0.0, 86400.0, 3600.0, move |_| external)
+        .zip(&free_day)
+    {
+        assert!((s.wrench + external).norm() < 1e-9, "t = {}", s.time);
+        assert!(s.is_feasible(), "t = {}: {:?}", s.time, s.status);
+        let jf = s.structure * nalgebra::SVector::<f64, 8>::from(s.tensions);
+        let scale: f64 = s.tensions.iter().map(|f| f.abs()).sum();
+        assert!((jf - s.wrench).norm() <= 1e-9 * scale, "t = {}", s.time);
+        let change: f64 = (0..8).map(|j| (s.tensions[j] - f.tensions[j]).abs()).sum();
+        assert!(change > 1e-3, "t = {}: tensions unchanged", s.time);
+    }
 }

@@ -56,10 +56,20 @@ pub enum Command {
 #[derive(Debug, Args)]
 pub struct ModelArgs {
     /// Time step between evaluations (s).
-    #[arg(long, default_value_t = 360.0, value_name = "S")]
+    #[arg(
+        long,
+        default_value_t = 360.0,
+        value_name = "S",
+        allow_negative_numbers = true
+    )]
     pub step: f64,
     /// Duration (days).
-    #[arg(long, default_value_t = 1.0, value_name = "N")]
+    #[arg(
+        long,
+        default_value_t = 1.0,
+        value_name = "N",
+        allow_negative_numbers = true
+    )]
     pub days: f64,
     /// Gravity model (SPEC §5).
     #[arg(long, value_enum)]
@@ -290,15 +300,24 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
         let mut s = String::new();
         s.push_str(&format!(
             "omega-cable day: φ = {}°, θ = {}°, λ = {}°, {} steps of {} s, gravity {:?}, allocator {:?}\n\n",
-            p.phi.to_degrees(),
-            p.theta.to_degrees(),
-            p.latitude.to_degrees(),
+            config::tidy(p.phi.to_degrees()),
+            config::tidy(p.theta.to_degrees()),
+            config::tidy(p.latitude.to_degrees()),
             records.len(),
             args.model.step,
             p.gravity,
             p.allocator
         ));
         s.push_str(&figures.table());
+        let reference = Parameters {
+            allocator: p.allocator,
+            ..Parameters::default()
+        };
+        if p != reference || args.model.step != 360.0 || args.model.days != 1.0 {
+            s.push_str(
+                "NOTE: this run differs from the SPEC §8 reference case (parameters, step or duration): compare the paper/SPEC columns with care.\n",
+            );
+        }
         if figures.max_tension_step_n > p.delta1 {
             s.push_str(&format!(
                 "Eq. 32 not met: max tension step {:.4} N > δ1 = {} N (SPEC §7: no layout meets δ1 = 2 N under these conventions).\n",
@@ -361,7 +380,7 @@ fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     let mut base = parameters(&args.model, None, None, None)?;
     let latitude = args
         .latitude
-        .unwrap_or_else(|| GridAxis::single(base.latitude.to_degrees()));
+        .unwrap_or_else(|| GridAxis::single(config::tidy(base.latitude.to_degrees())));
     let grid = SweepGrid::new(&args.phi, &args.theta, &latitude);
     if grid.len() > 10_000_000 {
         return Err(CliError::Argument {
@@ -485,36 +504,42 @@ fn sweep_summary(
 /// One heat map per criterion (and per λ when the grid has several).
 fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError> {
     type Pick = fn(&sweep::LayoutFigures) -> f64;
-    let criteria: [(&str, &str, &str, Pick); 5] = [
+    // (file stem, title, colour-bar label, value, meaningful for layouts infeasible somewhere)
+    let criteria: [(&str, &str, &str, Pick, bool); 5] = [
         (
             "lightweight",
             "lightweight (Eq. 33): reserved cable length",
             "Σ_j max_t L_j (m)",
             |f| f.reserved_cable_length_m,
+            true,
         ),
         (
             "max_tension_step",
             "continuity (Eq. 30): max tension step",
             "max |ΔF| per step (N)",
             |f| f.max_tension_step_n,
+            false,
         ),
         (
             "max_tension_second_difference",
             "continuity (Eq. 31): max tension second difference",
             "max |Δ²F| (N)",
             |f| f.max_tension_second_difference_n,
+            false,
         ),
         (
             "max_tension",
             "largest tension over the day",
             "max F (N)",
             |f| f.max_tension_n,
+            false,
         ),
         (
             "infeasible_steps",
             "tension feasibility: infeasible steps",
             "steps without a bounded solution",
             |f| f.infeasible_steps as f64,
+            true,
         ),
     ];
     let g = &report.grid;
@@ -527,7 +552,7 @@ fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError>
             .iter()
             .copied()
             .find(|&i| i % nl == il && report.layouts[i].figures.is_some());
-        for (name, title, desc, pick) in criteria {
+        for (name, title, desc, pick, infeasible_meaningful) in criteria {
             let file = if nl > 1 {
                 format!("sweep_{name}_lat{lat}.png")
             } else {
@@ -538,6 +563,7 @@ fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError>
                 .map(|k| {
                     let s = &report.layouts[k * nl + il];
                     match s.figures {
+                        Some(f) if !f.feasible && !infeasible_meaningful => HeatCell::Excluded,
                         Some(f) => HeatCell::Value {
                             value: pick(&f),
                             marked: !f.feasible,

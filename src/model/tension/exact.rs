@@ -1,4 +1,4 @@
-//! [`ExactAllocator`]: null-space reduction + exact active-set QP (SPEC §6).
+//! [`ExactAllocator`](super::ExactAllocator): null-space reduction + exact active-set QP (SPEC §6).
 //!
 //! # Problem (Eqs. 27–29)
 //!
@@ -20,7 +20,7 @@
 //! Every solution is `g = g_p + N λ`, and since `g_p ⟂ ker J_b`,
 //! `|g|² = |g_p|² + |λ|²`: the QP is exactly the closest point to the origin of the convex
 //! polygon (n = 2) / polytope `{λ : F_min − F* − g_p ≤ N λ ≤ F_max − F* − g_p}` (2M
-//! half-planes). It is solved by the finite dual active-set method of [`super::active_set`]
+//! half-planes). It is solved by the finite dual active-set method of `active_set` (private module)
 //! (Goldfarb–Idnani with identity Hessian), which for n = 2 is an exact 2-D polygon method and
 //! for other n (M ≠ 8, or rank-deficient `J_b`) the general small dense fallback; both use
 //! stack arrays only.
@@ -48,7 +48,7 @@
 //!   (`|J_b g_p − w| ≤ 1e-9 (|W| + |J_b|_F max(|F_min|,|F_max|))`) the status is
 //!   [`AllocationStatus::Degenerate`], otherwise the problem is infeasible (below).
 //! - Infeasible (empty polygon or inconsistent `w`): the bounded tension minimising
-//!   `|J_b F − W|` is computed exactly by bounded-variable least squares ([`super::bvls`]); its
+//!   `|J_b F − W|` is computed exactly by bounded-variable least squares (`bvls` (private module)); its
 //!   image `v* = J_b F` is unique, and among all minimisers the one closest to the target is
 //!   then the exact null-space QP with `W` replaced by `v*`. If that second QP reports its
 //!   (degenerate) polygon empty by round-off, the BVLS minimiser itself is returned. Status
@@ -73,14 +73,18 @@ use super::{
 /// Relative tolerance of the consistency test for rank-deficient `J_b`.
 const CONSISTENCY_TOL: f64 = 1e-9;
 
+/// Relative distance to a bound below which a tension is put exactly on the bound (1e-9 N at
+/// 1000 N: round-off of the null-space arithmetic, physically irrelevant).
+const SNAP_TOL: f64 = 1e-12;
+
 /// Solve Eq. 29 exactly; see the module documentation.
 pub fn solve_exact<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
     wrench: &Wrench,
     bounds: &TensionBounds,
 ) -> (TensionSolution<M>, AllocationDiagnostics<M>) {
-    let finite = structure.iter().all(|v| v.is_finite())
-        && wrench.iter().all(|v| v.is_finite())
+    let finite = all_finite(structure.as_slice())
+        && all_finite(wrench.as_slice())
         && bounds.min.is_finite()
         && bounds.max.is_finite()
         && bounds.target.is_finite();
@@ -130,20 +134,29 @@ pub fn solve_exact<const M: usize>(
         SolvePath::NullSpaceGeneral
     };
 
-    // Orthonormal null basis N = Q[:, r..M].
+    // Orthonormal null basis N = Q[:, r..M] and the particular solution g_p = Q [y; 0].
     let mut basis = [[0.0; M]; M];
-    for (k, b) in basis.iter_mut().enumerate().take(n) {
-        b[rank + k] = 1.0;
-        qr.apply_q(b);
-    }
-
-    let scale_j = structure.norm();
-    let w_norm = wrench.norm();
-    let consistency_scale = w_norm + scale_j * fmin.abs().max(fmax.abs());
-
-    let gp = particular(&qr, &w);
-    let consistent =
-        rank == 6 || residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * consistency_scale;
+    let gp = if n == 2 {
+        // Hot path: the three vectors in one pass over the reflectors.
+        let mut v = [[0.0; M]; 3];
+        v[0][rank] = 1.0;
+        v[1][rank + 1] = 1.0;
+        v[2] = particular_coefficients(&qr, &w);
+        qr.apply_q_many(&mut v, 3);
+        basis[0] = v[0];
+        basis[1] = v[1];
+        v[2]
+    } else {
+        for (k, b) in basis.iter_mut().enumerate().take(n) {
+            b[rank + k] = 1.0;
+        }
+        qr.apply_q_many(&mut basis, n);
+        particular(&qr, &w)
+    };
+    let consistent = rank == 6 || {
+        let scale = wrench.norm() + structure.norm() * fmin.abs().max(fmax.abs());
+        residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * scale
+    };
 
     if consistent && let Some((g, iters, mult, certified)) = null_space_qp(&basis, n, &gp, l, u) {
         diag.iterations = iters;
@@ -177,7 +190,7 @@ pub fn solve_exact<const M: usize>(
         }
     }
     let gp2 = particular(&qr, &v);
-    let tensions = match null_space_qp(&basis, n, &gp2, l, u) {
+    let mut tensions = match null_space_qp(&basis, n, &gp2, l, u) {
         Some((g, iters, mult, _)) => {
             diag.iterations += iters;
             diag.bound_multipliers = mult;
@@ -185,6 +198,25 @@ pub fn solve_exact<const M: usize>(
         }
         None => assemble(&ls.x, target, fmin, fmax, &[0.0; M]),
     };
+    // Cables held at a bound with a non-zero least-squares gradient are at that bound in every
+    // minimiser (the gradient Jᵀ(w − J g) is the same for all of them): keep them exactly there,
+    // removing the round-off of the (degenerate) second QP.
+    let mut r = w;
+    for i in 0..6 {
+        r[i] -= v[i];
+    }
+    let r_norm = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let threshold = 1e-8 * structure.norm() * r_norm;
+    for (j, col) in cols.iter().enumerate() {
+        let grad: f64 = (0..6).map(|i| col[i] * r[i]).sum();
+        if grad.abs() > threshold {
+            if ls.x[j] == l {
+                tensions[j] = fmin;
+            } else if ls.x[j] == u {
+                tensions[j] = fmax;
+            }
+        }
+    }
     let sol = finish(
         structure,
         wrench,
@@ -196,8 +228,26 @@ pub fn solve_exact<const M: usize>(
     (sol, diag)
 }
 
+/// No NaN or ±∞ in `v` (branch-free: an all-ones exponent marks both).
+#[inline]
+fn all_finite(v: &[f64]) -> bool {
+    const EXP: u64 = 0x7FF0_0000_0000_0000;
+    let mut bad = 0u64;
+    for x in v {
+        bad |= u64::from(x.to_bits() & EXP == EXP);
+    }
+    bad == 0
+}
+
 /// Minimum-norm solution of `J g = w` over the first `rank` pivoted rows.
 fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
+    let mut y = particular_coefficients(qr, w);
+    qr.apply_q(&mut y);
+    y
+}
+
+/// `y` with `R_{..r,..r}ᵀ y = (Πᵀ w)_{..r}` (zero beyond the rank): `g_p = Q y`.
+fn particular_coefficients<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
     let rank = qr.rank;
     let mut y = [0.0; M];
     for k in 0..rank {
@@ -205,9 +255,8 @@ fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
         for i in 0..k {
             s -= qr.r(i, k) * y[i];
         }
-        y[k] = s / qr.r(k, k);
+        y[k] = s * qr.inv_diag[k];
     }
-    qr.apply_q(&mut y);
     y
 }
 
@@ -246,7 +295,7 @@ fn null_space_qp<const M: usize>(
         lo: &lo,
         hi: &hi,
     };
-    let res = qp.solve();
+    let res = if n == 2 { qp.solve_2d() } else { qp.solve() };
     if res.exit == QpExit::Infeasible {
         return None;
     }
@@ -264,7 +313,8 @@ fn null_space_qp<const M: usize>(
     Some((g, res.iterations, mult, res.exit == QpExit::Optimal))
 }
 
-/// Tensions from deviations: active cables snapped onto their bound, all clamped.
+/// Tensions from deviations: active cables, and cables within round-off
+/// (`SNAP_TOL · max(|F_min|, |F_max|, |F*|)`) of a bound, are put exactly on it; all clamped.
 fn assemble<const M: usize>(
     g: &[f64; M],
     target: f64,
@@ -272,14 +322,16 @@ fn assemble<const M: usize>(
     fmax: f64,
     mult: &[f64; M],
 ) -> [f64; M] {
+    let snap = SNAP_TOL * fmin.abs().max(fmax.abs()).max(target.abs());
     let mut f = [0.0; M];
     for j in 0..M {
-        f[j] = if mult[j] > 0.0 {
+        let v = target + g[j];
+        f[j] = if mult[j] > 0.0 || v <= fmin + snap {
             fmin
-        } else if mult[j] < 0.0 {
+        } else if mult[j] < 0.0 || v >= fmax - snap {
             fmax
         } else {
-            (target + g[j]).clamp(fmin, fmax)
+            v
         };
     }
     f
@@ -296,7 +348,7 @@ fn finish<const M: usize>(
 ) -> TensionSolution<M> {
     let mut tensions = tensions;
     let mut status = status;
-    if tensions.iter().any(|v| !v.is_finite()) {
+    if !all_finite(&tensions) {
         tensions = [fmin.max(0.0).min(fmax); M];
         status = AllocationStatus::Degenerate;
     }
