@@ -11,15 +11,21 @@
 //! - [`report`] — day/sweep records, the SPEC §8 figure table, CSV and plots (uses `model`).
 //! - [`fmi`] — the FMI 2.0 co-simulation C ABI; only translates between C and [`model`].
 //! - [`cli`] — the `omega-cable` command line (uses `model` and `report`).
+//!
+//! `report` and `cli` sit behind the default feature `cli`; the FMU is built without it
+//! (`fmu-build` passes `--no-default-features`), so the shared library links only the
+//! physics and FMI dependencies.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 #[forbid(unsafe_code)]
 pub mod model;
 
+#[cfg(feature = "cli")]
 #[forbid(unsafe_code)]
 pub mod report;
 
 pub mod fmi;
 
+#[cfg(feature = "cli")]
 #[forbid(unsafe_code)]
 pub mod cli;

@@ -1,8 +1,10 @@
 //! `cargo run --release -p fmu-build`: builds the cdylib and writes `target/fmu/OmegaCable.fmu`.
 //!
 //! Steps (each one fails loudly, telling what to do):
-//! 1. `cargo build --release --lib -p omega-cable -p fmu-build` (xtask pattern; `-p fmu-build`
-//!    only unifies features with this binary's build so nothing is compiled twice) → `target/release/libomega_cable.so`.
+//! 1. `cargo build --release --lib -p omega-cable -p fmu-build --no-default-features` (xtask
+//!    pattern; `-p fmu-build` only unifies features with this binary's build so nothing is
+//!    compiled twice; without the default `cli` feature the FMU links only the physics and FMI
+//!    dependencies) → `target/release/libomega_cable.so`.
 //! 2. `modelDescription.xml` = [`omega_cable::fmi::model_description::render`]; it must equal the
 //!    checked-in `modelDescription/modelDescription.xml` byte for byte (run with
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
@@ -140,7 +142,9 @@ fn run() -> Result<(), Error> {
     // 1. Build the cdylib.
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        println!("fmu-build: cargo build --release --lib -p omega-cable -p fmu-build");
+        println!(
+            "fmu-build: cargo build --release --lib -p omega-cable -p fmu-build --no-default-features"
+        );
         let status = Command::new(&cargo)
             // `-p fmu-build` too: cargo then unifies features exactly as for
             // `cargo run --release -p fmu-build`, so the dependencies already compiled for this
@@ -153,6 +157,8 @@ fn run() -> Result<(), Error> {
                 "omega-cable",
                 "-p",
                 "fmu-build",
+                // The FMU links only the physics and FMI dependencies, not the CLI's.
+                "--no-default-features",
             ])
             .current_dir(&paths.root)
             .status()
@@ -185,7 +191,7 @@ fn run() -> Result<(), Error> {
     let md = check_model_description(&xml, &checked_in_path, &paths.target)?;
 
     // 3. Binary checks.
-    let binary_report = check_binary(&so_path, &binary)?;
+    let binary_report = check_binary(&so_path)?;
 
     // 4. Documentation and licenses.
     let index_html = documentation_index(&md, &binary_report);
@@ -254,6 +260,8 @@ fn cargo_metadata() -> Result<serde_json::Value, Error> {
             "1",
             "--filter-platform",
             &host,
+            // The resolve graph of the FMU build (without the CLI feature).
+            "--no-default-features",
         ])
         .arg("--manifest-path")
         .arg(&manifest)
@@ -400,7 +408,7 @@ fn tool_output(tool: &str, args: &[&str], file: &Path) -> Result<String, Error> 
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-fn check_binary(so_path: &Path, binary: &[u8]) -> Result<BinaryReport, Error> {
+fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
     // Exported symbols.
     let defined = tool_output("nm", &["-D", "--defined-only", "--format=posix"], so_path)?;
     let exported: Vec<String> = defined
