@@ -12,6 +12,11 @@
 #[path = "../../fmu-build/src/model_description.rs"]
 pub mod model_description;
 
+#[path = "../../fmu-build/src/fmi2_functions.rs"]
+mod fmi2_functions;
+#[allow(unused_imports)] // not every example uses them
+pub use fmi2_functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
+
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -30,62 +35,6 @@ pub const FMI2_ERROR: c_int = 3;
 pub const FMI2_FATAL: c_int = 4;
 /// `fmi2CoSimulation` (fmi2Type).
 pub const FMI2_COSIMULATION: c_int = 1;
-
-/// The 25 common FMI 2 functions.
-pub const COMMON_FUNCTIONS: [&str; 25] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-];
-
-/// The 9 co-simulation functions.
-pub const CS_FUNCTIONS: [&str; 9] = [
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
-/// The 10 model-exchange functions (stubs in a CS-only FMU).
-pub const ME_FUNCTIONS: [&str; 10] = [
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-];
 
 type Component = *mut c_void;
 /// `fmi2CallbackLogger` with its five fixed parameters.

@@ -19,6 +19,7 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/release/libomega_cable.so`).
 
+mod fmi2_functions;
 #[allow(dead_code)] // shared with the importer of tests and examples
 mod model_description;
 
@@ -28,6 +29,7 @@ use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+use fmi2_functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
 use model_description::ModelDescription;
 use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
 use quick_xml::escape::escape;
@@ -35,62 +37,6 @@ use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
 type Error = Box<dyn std::error::Error>;
-
-/// The 25 common FMI 2.0 functions (fmi2Functions.h).
-pub const COMMON_FUNCTIONS: [&str; 25] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-];
-
-/// The 9 co-simulation functions.
-pub const CS_FUNCTIONS: [&str; 9] = [
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
-/// The 10 model-exchange functions (recommended as stubs returning fmi2Error).
-pub const ME_FUNCTIONS: [&str; 10] = [
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetNominalsOfContinuousStates",
-];
 
 /// Shared libraries the FMU may depend on: glibc's own libraries and libgcc_s.
 const ALLOWED_NEEDED: [&str; 7] = [
