@@ -481,37 +481,33 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> c_int 
     }
 }
 
-/// Status of a finished evaluation (start sample or step): Warning / Error on infeasible.
+/// Status of a finished evaluation (start sample or step): Warning / Error when the tensions do
+/// not solve the problem (`tensionFeasible = false`, [`crate::model::tension::is_feasible`]).
 fn allocation_outcome(
     inst: &mut Instance,
     status: AllocationStatus,
     t: f64,
 ) -> Result<Status, Failure> {
-    match status {
-        AllocationStatus::Optimal => Ok(Status::Ok),
-        AllocationStatus::Degenerate => {
-            if inst.logger.enabled(Category::Tension) {
-                inst.logger.log(
-                    Status::Ok,
-                    Category::Tension,
-                    &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
-                );
-            }
-            Ok(Status::Ok)
-        }
-        AllocationStatus::Infeasible => {
-            let residual = inst.data.outputs.residual;
-            let msg = format!(
-                "tension distribution infeasible at t = {t} s: no tension within \
-                 [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
+    if inst.data.outputs.feasible {
+        if status == AllocationStatus::Degenerate && inst.logger.enabled(Category::Tension) {
+            inst.logger.log(
+                Status::Ok,
+                Category::Tension,
+                &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
             );
-            if inst.data.fail_on_infeasible {
-                Err(fail(format!("{msg} (failOnInfeasible = true)")))
-            } else {
-                inst.log(Status::Warning, &msg);
-                Ok(Status::Warning)
-            }
         }
+        return Ok(Status::Ok);
+    }
+    let residual = inst.data.outputs.residual;
+    let msg = format!(
+        "tension distribution infeasible at t = {t} s: no tension within \
+         [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
+    );
+    if inst.data.fail_on_infeasible {
+        Err(fail(format!("{msg} (failOnInfeasible = true)")))
+    } else {
+        inst.log(Status::Warning, &msg);
+        Ok(Status::Warning)
     }
 }
 

@@ -14,7 +14,7 @@ use super::variables::{Accessor, Causality, VarType, Variability, Variable};
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::tension::{AllocationStatus, TensionBounds};
 use crate::model::{
-    AllocatorKind, CABLE_COUNT, GravityModel, Model, ParameterError, Parameters, Sample, Wrench,
+    AllocatorKind, DayRecord, EulerMotion, GravityModel, Model, ParameterError, Parameters, Wrench,
 };
 
 /// A model parameter as the FMI layer sees it.
@@ -59,58 +59,6 @@ pub enum OutputId {
     MaxTensionSecondDifference,
     TensionContinuous,
     ReservedCableLength,
-}
-
-/// All output values at the current communication point (plain data, serialisable).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct Outputs {
-    /// [body][0 angle, 1 rate, 2 acceleration][α, β, γ]
-    pub euler: [[[f64; 3]; 3]; 2],
-    pub lengths: [f64; CABLE_COUNT],
-    pub length_rates: [f64; CABLE_COUNT],
-    pub tensions: [f64; CABLE_COUNT],
-    pub wrench: [f64; 6],
-    pub feasible: bool,
-    pub residual: f64,
-    pub max_tension_step: f64,
-    pub max_tension_second_difference: f64,
-    pub tension_continuous: bool,
-    pub reserved_cable_length: f64,
-}
-
-impl Outputs {
-    fn from_sample(sample: &Sample, criteria: &CriteriaMonitor) -> Self {
-        let mut euler = [[[0.0; 3]; 3]; 2];
-        for (b, motion) in [&sample.concentrator, &sample.pv].into_iter().enumerate() {
-            for (k, (a, (r, c))) in motion
-                .angles
-                .iter()
-                .zip(motion.rates.iter().zip(motion.accelerations.iter()))
-                .enumerate()
-            {
-                euler[b][0][k] = *a;
-                euler[b][1][k] = *r;
-                euler[b][2][k] = *c;
-            }
-        }
-        let mut wrench = [0.0; 6];
-        for (k, w) in wrench.iter_mut().enumerate() {
-            *w = sample.wrench[k];
-        }
-        Self {
-            euler,
-            lengths: sample.lengths,
-            length_rates: sample.length_rates,
-            tensions: sample.tensions,
-            wrench,
-            feasible: sample.status != AllocationStatus::Infeasible,
-            residual: sample.residual,
-            max_tension_step: criteria.max_tension_step(),
-            max_tension_second_difference: criteria.max_tension_second_difference(),
-            tension_continuous: criteria.is_continuous(),
-            reserved_cable_length: criteria.reserved_cable_length(),
-        }
-    }
 }
 
 /// Why a parameter set is not usable, with the FMI variable name.
@@ -195,7 +143,7 @@ pub struct InstanceData {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     pub tolerance: Option<f64>,
-    pub outputs: Outputs,
+    pub outputs: DayRecord,
     /// False when parameters/inputs changed in instantiated/initialization mode since the
     /// outputs were computed.
     pub outputs_valid: bool,
@@ -220,7 +168,7 @@ impl InstanceData {
             start_time: 0.0,
             stop_time: None,
             tolerance: None,
-            outputs: Outputs::default(),
+            outputs: DayRecord::default(),
             outputs_valid: false,
             tunables_pending: false,
             criteria: None,
@@ -279,7 +227,7 @@ impl InstanceData {
         let sample = model.evaluate(t, &external);
         let mut criteria = CriteriaMonitor::new(d1, d2);
         criteria.push(&sample.tensions, &sample.lengths);
-        self.outputs = Outputs::from_sample(&sample, &criteria);
+        self.outputs = DayRecord::from_sample(&sample, &criteria);
         self.criteria = Some(criteria);
         self.outputs_valid = true;
         Ok(sample.status)
@@ -331,7 +279,7 @@ impl InstanceData {
             .criteria
             .get_or_insert_with(|| CriteriaMonitor::new(d1, d2));
         criteria.push(&sample.tensions, &sample.lengths);
-        self.outputs = Outputs::from_sample(&sample, criteria);
+        self.outputs = DayRecord::from_sample(&sample, criteria);
         self.time = t_end;
         self.last_successful_time = t_end;
         Ok(sample.status)
@@ -399,9 +347,9 @@ impl InstanceData {
             Accessor::Parameter(id) => self.parameter_real(id),
             Accessor::ExternalWrench(i) => self.inputs.get(i).copied(),
             Accessor::Output(id) => match id {
-                OutputId::Angle(b, k) => Some(o.euler[b % 2][0][k % 3]),
-                OutputId::Rate(b, k) => Some(o.euler[b % 2][1][k % 3]),
-                OutputId::Acc(b, k) => Some(o.euler[b % 2][2][k % 3]),
+                OutputId::Angle(b, k) => body_motion(o, b).angles.get(k).copied(),
+                OutputId::Rate(b, k) => body_motion(o, b).rates.get(k).copied(),
+                OutputId::Acc(b, k) => body_motion(o, b).accelerations.get(k).copied(),
                 OutputId::Length(j) => o.lengths.get(j).copied(),
                 OutputId::LengthRate(j) => o.length_rates.get(j).copied(),
                 OutputId::Tension(j) => o.tensions.get(j).copied(),
@@ -601,4 +549,9 @@ pub fn wrong_type_name(v: &Variable, requested: &str) -> String {
         v.vr,
         v.var_type.xml_name(),
     )
+}
+
+/// The Euler motion of body `b` of an `OutputId` (0 concentrator, 1 PV).
+fn body_motion(o: &DayRecord, b: usize) -> &EulerMotion {
+    if b == 0 { &o.concentrator } else { &o.pv }
 }

@@ -40,6 +40,7 @@ pub mod dynamics;
 pub mod geometry;
 pub mod kinematics;
 pub mod parameters;
+pub mod record;
 pub mod scenario;
 pub mod tension;
 
@@ -49,6 +50,7 @@ pub use dynamics::WrenchModel;
 pub use geometry::CableGeometry;
 pub use kinematics::{CableState, StructureMatrix};
 pub use parameters::{AllocatorKind, GravityModel, ParameterError, Parameters, RigidBody};
+pub use record::DayRecord;
 pub use scenario::{Mechanics, Model, Sample};
 
 /// Number of cables of the OMEGA layout (four up, four down).

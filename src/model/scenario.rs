@@ -52,9 +52,16 @@ pub struct Sample {
 }
 
 impl Sample {
-    /// The tension problem was solved with every bound respected (status `Optimal`).
+    /// The tensions solve the problem: bounds respected and J_b F = W
+    /// ([`super::tension::is_feasible`]: `Optimal`, or `Degenerate` with a consistent wrench).
     pub fn is_feasible(&self) -> bool {
-        self.status == AllocationStatus::Optimal
+        super::tension::is_feasible(
+            self.status,
+            self.residual,
+            &self.tensions,
+            &self.structure,
+            &self.wrench,
+        )
     }
 }
 

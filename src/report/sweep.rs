@@ -19,7 +19,7 @@ use serde::Serialize;
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::{DayRecord, is_feasible};
+use super::DayRecord;
 use crate::model::attitude::AttitudeModel;
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::dynamics::WrenchModel;
@@ -347,7 +347,7 @@ fn run_layout(
         let s = allocator.allocate(&cables.structure, wrench, &bounds);
         monitor.push(&s.tensions, &cables.lengths);
         f.steps += 1;
-        if !is_feasible(s.status) {
+        if !s.is_feasible(&cables.structure, wrench) {
             f.infeasible_steps += 1;
         }
         f.max_residual_n = f.max_residual_n.max(s.residual);

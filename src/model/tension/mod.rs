@@ -71,6 +71,46 @@ pub struct TensionSolution<const M: usize> {
     pub active: [ActiveBound; M],
 }
 
+/// Relative tolerance of "J_b F = W holds" (SPEC §8: |J_b F − W| < 1e-9 relative), relative to
+/// |W| + ‖J_b‖_F · max_j |F_j|.
+pub const EQUALITY_TOLERANCE: f64 = 1e-9;
+
+/// Whether an allocation outcome is a solution of the tension problem: every bound holds (always
+/// true of an allocator's answer) and J_b F = W within [`EQUALITY_TOLERANCE`]. `Optimal` always
+/// is, `Infeasible` never; `Degenerate` (rank-deficient J_b with a consistent wrench, or a
+/// reference solver that stopped early) is when its residual passes the tolerance. This one rule
+/// defines the FMU's `tensionFeasible`, the records' and the sweep's feasibility.
+pub fn is_feasible<const M: usize>(
+    status: AllocationStatus,
+    residual: f64,
+    tensions: &[f64; M],
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+) -> bool {
+    match status {
+        AllocationStatus::Optimal => true,
+        AllocationStatus::Infeasible => false,
+        AllocationStatus::Degenerate => {
+            let largest = tensions.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+            let scale = wrench.norm() + structure.norm() * largest;
+            residual.is_finite() && residual <= EQUALITY_TOLERANCE * scale
+        }
+    }
+}
+
+impl<const M: usize> TensionSolution<M> {
+    /// [`is_feasible`] for this solution of the problem (`structure`, `wrench`).
+    pub fn is_feasible(&self, structure: &SMatrix<f64, 6, M>, wrench: &Wrench) -> bool {
+        is_feasible(
+            self.status,
+            self.residual,
+            &self.tensions,
+            structure,
+            wrench,
+        )
+    }
+}
+
 /// A solver of Eq. 29: min (1/m) Σ (F_j − F*)² s.t. J_b F = W, F_min ≤ F ≤ F_max.
 pub trait TensionAllocator {
     /// Solve for M cables with structure matrix `structure` (6 × M) and required wrench `wrench`.
