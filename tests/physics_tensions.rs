@@ -133,3 +133,41 @@ fn external_wrench_is_carried_by_the_cables() {
         assert!(change > 1e-3, "t = {}: tensions unchanged", s.time);
     }
 }
+
+/// The layout passes through a singularity of J_b at t ≈ 5609.18 s (and 80790.82 s; found by
+/// an independent SVD of J_b, README). There the allocator falls back (`Degenerate`), the zero
+/// wrench is still met exactly, the sample counts as feasible, and the tensions join those a
+/// second away continuously; an external force along X_b cannot be carried nearby.
+#[test]
+fn singular_instants_stay_feasible_and_continuous_with_zero_wrench() {
+    let mut model = Model::new(Parameters::default()).unwrap();
+    for t in [5609.18, 80790.82] {
+        let s = model.evaluate(t, &Wrench::zeros());
+        assert_eq!(
+            s.status,
+            omega_cable::model::tension::AllocationStatus::Degenerate,
+            "t = {t}"
+        );
+        assert!(s.is_feasible(), "t = {t}: residual {:e}", s.residual);
+        let f = SVector::<f64, 8>::from(s.tensions);
+        assert!(
+            (s.structure * f).norm() < 1e-9 * s.structure.norm() * f.amax(),
+            "t = {t}"
+        );
+        for dt in [-1.0, 1.0] {
+            let n = model.evaluate(t + dt, &Wrench::zeros());
+            assert!(n.is_feasible());
+            for j in 0..8 {
+                assert!(
+                    (n.tensions[j] - s.tensions[j]).abs() < 0.02,
+                    "t = {t}, cable {j}"
+                );
+            }
+        }
+        let pushed = model.evaluate(t, &Wrench::new(0.05, 0.0, 0.0, 0.0, 0.0, 0.0));
+        assert!(
+            !pushed.is_feasible(),
+            "t = {t}: 0.05 N along X_b at a singular instant"
+        );
+    }
+}
