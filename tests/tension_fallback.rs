@@ -7,50 +7,11 @@
 
 mod tension_support;
 
-use nalgebra::SMatrix;
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{
-    AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator, TensionBounds,
+    AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator,
 };
 use tension_support::*;
-
-fn check<const M: usize>(
-    j: &SMatrix<f64, 6, M>,
-    w: &Wrench,
-    b: &TensionBounds,
-    status: AllocationStatus,
-    path: SolvePath,
-    what: &str,
-) {
-    let mut exact = ExactAllocator::default();
-    let e = exact.allocate(j, w, b);
-    let c = ClarabelAllocator::default().allocate(j, w, b);
-    assert_eq!(
-        e.status,
-        status,
-        "{what}: exact status ({:?})",
-        exact.last_solve()
-    );
-    assert_eq!(c.status, status, "{what}: clarabel status");
-    assert_eq!(exact.last_solve().path, path, "{what}: path");
-    assert_bounded(&e, b, what);
-    assert_bounded(&c, b, what);
-    let scale = residual_scale(j, w, b);
-    assert!(
-        e.residual < 1e-9 * scale,
-        "{what}: residual {:e}",
-        e.residual
-    );
-    for k in 0..M {
-        assert!(
-            (e.tensions[k] - c.tensions[k]).abs() <= 1e-4,
-            "{what}: cable {k}: exact {} vs clarabel {}",
-            e.tensions[k],
-            c.tensions[k]
-        );
-    }
-    assert_kkt(j, b, &e, what);
-}
 
 fn random_cases<const M: usize>(seed: u64, count: usize) {
     let mut rng = Rng::new(seed);
@@ -59,7 +20,7 @@ fn random_cases<const M: usize>(seed: u64, count: usize) {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, [0.0, 0.5, 0.9][case % 3]);
         let what = format!("M={M} case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -99,7 +60,7 @@ fn six_cables_unique_solution() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, 0.0);
         let what = format!("M=6 case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -124,7 +85,7 @@ fn duplicate_columns_rank_deficient() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, [0.0, 0.5][case % 2]);
         let what = format!("duplicate columns case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -161,7 +122,7 @@ fn one_duplicate_column_keeps_rank_six() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, [0.0, 0.5][case % 2]);
         let what = format!("one duplicate case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -185,7 +146,7 @@ fn zero_column_cable_sits_at_target_clamped() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, 0.5);
         let what = format!("zero column case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -211,7 +172,7 @@ fn three_zero_columns_rank_five() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, 0.5);
         let what = format!("three zero columns case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,
@@ -238,7 +199,7 @@ fn rank_five_structure_is_degenerate_but_solved() {
         let b = random_bounds(&mut rng);
         let w = feasible_wrench(&mut rng, &j, &b, [0.0, 0.5][case % 2]);
         let what = format!("rank 5 case={case}");
-        check(
+        check_against_clarabel(
             &j,
             &w,
             &b,

@@ -7,15 +7,11 @@
 
 mod tension_support;
 
-use omega_cable::model::tension::{
-    AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator, solve_exact,
-};
+use omega_cable::model::tension::{AllocationStatus, SolvePath, solve_exact};
 use tension_support::*;
 
 fn compare_random<const M: usize>(seed: u64, count: usize, expected_path: SolvePath) -> usize {
     let mut rng = Rng::new(seed);
-    let mut exact = ExactAllocator::default();
-    let mut clarabel = ClarabelAllocator::default();
     let mut with_active = 0;
     for case in 0..count {
         let j = random_structure::<M>(&mut rng);
@@ -23,32 +19,7 @@ fn compare_random<const M: usize>(seed: u64, count: usize, expected_path: SolveP
         let bias = [0.0, 0.5, 0.9][case % 3];
         let w = feasible_wrench(&mut rng, &j, &b, bias);
         let what = format!("M={M} seed={seed} case={case}");
-        let e = exact.allocate(&j, &w, &b);
-        let c = clarabel.allocate(&j, &w, &b);
-        assert_eq!(e.status, AllocationStatus::Optimal, "{what}: exact status");
-        assert_eq!(
-            c.status,
-            AllocationStatus::Optimal,
-            "{what}: clarabel status"
-        );
-        assert_eq!(exact.last_solve().path, expected_path, "{what}");
-        assert_bounded(&e, &b, &what);
-        assert_bounded(&c, &b, &what);
-        let scale = residual_scale(&j, &w, &b);
-        assert!(
-            e.residual < 1e-9 * scale,
-            "{what}: residual {:e} vs scale {scale:e}",
-            e.residual
-        );
-        for k in 0..M {
-            assert!(
-                (e.tensions[k] - c.tensions[k]).abs() <= 1e-4,
-                "{what}: cable {k}: exact {} vs clarabel {}",
-                e.tensions[k],
-                c.tensions[k]
-            );
-        }
-        assert_kkt(&j, &b, &e, &what);
+        let e = check_against_clarabel(&j, &w, &b, AllocationStatus::Optimal, expected_path, &what);
         // The allocator's own multipliers agree in sign with the flagged bounds.
         let (_, d) = solve_exact(&j, &w, &b);
         for k in 0..M {

@@ -4,7 +4,10 @@
 
 use nalgebra::{DMatrix, DVector, SMatrix, SVector, Vector3};
 use omega_cable::model::Wrench;
-use omega_cable::model::tension::{ActiveBound, TensionBounds, TensionSolution};
+use omega_cable::model::tension::{
+    ActiveBound, AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator,
+    TensionBounds, TensionSolution,
+};
 
 /// SplitMix64: a tiny, well-known, seeded generator (deterministic tests, no extra crate).
 pub struct Rng(u64);
@@ -291,4 +294,46 @@ pub fn assert_bounded_least_squares<const M: usize>(
             ),
         }
     }
+}
+
+/// Exact vs Clarabel on one problem: both report `status`, the exact one took `path`; bounds hold
+/// exactly, relative residual < 1e-9, same tensions to 1e-4 N, independent KKT certificate.
+/// Returns the exact solution.
+pub fn check_against_clarabel<const M: usize>(
+    j: &SMatrix<f64, 6, M>,
+    w: &Wrench,
+    b: &TensionBounds,
+    status: AllocationStatus,
+    path: SolvePath,
+    what: &str,
+) -> TensionSolution<M> {
+    let mut exact = ExactAllocator::default();
+    let e = exact.allocate(j, w, b);
+    let c = ClarabelAllocator::default().allocate(j, w, b);
+    assert_eq!(
+        e.status,
+        status,
+        "{what}: exact status ({:?})",
+        exact.last_solve()
+    );
+    assert_eq!(c.status, status, "{what}: clarabel status");
+    assert_eq!(exact.last_solve().path, path, "{what}: path");
+    assert_bounded(&e, b, what);
+    assert_bounded(&c, b, what);
+    let scale = residual_scale(j, w, b);
+    assert!(
+        e.residual < 1e-9 * scale,
+        "{what}: residual {:e}",
+        e.residual
+    );
+    for k in 0..M {
+        assert!(
+            (e.tensions[k] - c.tensions[k]).abs() <= 1e-4,
+            "{what}: cable {k}: exact {} vs clarabel {}",
+            e.tensions[k],
+            c.tensions[k]
+        );
+    }
+    assert_kkt(j, b, &e, what);
+    e
 }
