@@ -197,6 +197,28 @@ fn attr_dependencies(deps: &[usize]) -> String {
         .join(" ")
 }
 
+/// One `ModelStructure` list (`Outputs` or `InitialUnknowns`): an `Unknown` per variable with
+/// its 1-based index and `dependencies` (M13).
+fn write_unknowns(
+    w: &mut Writer<Vec<u8>>,
+    list: &str,
+    unknowns: &[&Variable],
+    dependencies: fn(&Variable) -> Vec<usize>,
+) -> io::Result<()> {
+    w.create_element(list).write_inner_content(|w| {
+        for v in unknowns {
+            let index = index_of(v).to_string();
+            let deps = attr_dependencies(&dependencies(v));
+            w.create_element("Unknown")
+                .with_attribute(("index", index.as_str()))
+                .with_attribute(("dependencies", deps.as_str()))
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
 fn write_variable(
     w: &mut Writer<Vec<u8>>,
     v: &Variable,
@@ -347,17 +369,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
                     .iter()
                     .filter(|v| v.causality == Causality::Output)
                     .collect();
-                w.create_element("Outputs").write_inner_content(|w| {
-                    for v in &outputs {
-                        let index = index_of(v).to_string();
-                        let deps = attr_dependencies(&output_dependencies(v));
-                        w.create_element("Unknown")
-                            .with_attribute(("index", index.as_str()))
-                            .with_attribute(("dependencies", deps.as_str()))
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
+                write_unknowns(w, "Outputs", &outputs, output_dependencies)?;
                 // InitialUnknowns = outputs with initial calculated (no calculatedParameters, no
                 // Derivatives), ascending by index (M12)
                 let mut initial: Vec<&Variable> = outputs
@@ -366,18 +378,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
                     .filter(|v| v.initial == Some(super::variables::Initial::Calculated))
                     .collect();
                 initial.sort_by_key(|v| index_of(v));
-                w.create_element("InitialUnknowns")
-                    .write_inner_content(|w| {
-                        for v in &initial {
-                            let index = index_of(v).to_string();
-                            let deps = attr_dependencies(&initial_dependencies(v));
-                            w.create_element("Unknown")
-                                .with_attribute(("index", index.as_str()))
-                                .with_attribute(("dependencies", deps.as_str()))
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
+                write_unknowns(w, "InitialUnknowns", &initial, initial_dependencies)?;
                 Ok(())
             })?;
         Ok(())
