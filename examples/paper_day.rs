@@ -49,6 +49,9 @@ fn record(o: &Outputs) -> DayRecord {
         lengths: cable(Outputs::length),
         length_rates: cable(Outputs::length_rate),
         tensions: cable(Outputs::tension),
+        unstretched_lengths: std::array::from_fn(|j| {
+            o.get(&format!("cable[{}].unstretchedLength", j + 1))
+        }),
         wrench,
         feasible: o.feasible,
         residual: o.get("tensionResidual"),

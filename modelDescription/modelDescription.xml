@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{2f96488f-bff4-8a29-a1a3-01e2e7d1361a}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{5c7c9520-9bf8-8040-b05a-a48165fd17f2}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -58,55 +58,55 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="phi" valueReference="1" description="Antenna attachment angle phi from +Y_b (SPEC 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="0.8726646259971648"/>
+      <Real unit="rad" displayUnit="deg" min="5E-324" max="1.5707963267948963" start="0.8726646259971648"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="theta" valueReference="2" description="Concentrator attachment azimuth theta (SPEC 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="1.0471975511965976"/>
+      <Real unit="rad" displayUnit="deg" min="5E-324" max="1.5707963267948963" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="latitude" valueReference="3" description="Concentrator attachment latitude lambda (SPEC 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948966" start="1.0471975511965976"/>
+      <Real unit="rad" displayUnit="deg" min="5E-324" max="1.5707963267948963" start="1.0471975511965976"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="concentratorRadius" valueReference="4" description="Concentrator sphere radius R_1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1500"/>
+      <Real unit="m" min="5E-324" start="1500"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="antennaRadius" valueReference="5" description="Antenna disc radius R_B" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="500"/>
+      <Real unit="m" min="5E-324" start="500"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="concentratorMass" valueReference="6" description="Concentrator mass M_1 (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="3.53E6"/>
+      <Real unit="kg" min="5E-324" start="3.53E6"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="concentratorInertia[1]" valueReference="7" description="Concentrator principal inertia I_xx in frame 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="1.68E13"/>
+      <Real unit="kg.m2" min="5E-324" start="1.68E13"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="concentratorInertia[2]" valueReference="8" description="Concentrator principal inertia I_yy in frame 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="1.96E13"/>
+      <Real unit="kg.m2" min="5E-324" start="1.96E13"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="concentratorInertia[3]" valueReference="9" description="Concentrator principal inertia I_zz in frame 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="1.68E13"/>
+      <Real unit="kg.m2" min="5E-324" start="1.68E13"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="pvMass" valueReference="10" description="PV array mass M_2 (Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="2.01E6"/>
+      <Real unit="kg" min="5E-324" start="2.01E6"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="pvInertia[1]" valueReference="11" description="PV array principal inertia I_xx in frame 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="8.61E6"/>
+      <Real unit="kg.m2" min="5E-324" start="8.61E6"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="pvInertia[2]" valueReference="12" description="PV array principal inertia I_yy in frame 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="27300"/>
+      <Real unit="kg.m2" min="5E-324" start="27300"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="pvInertia[3]" valueReference="13" description="PV array principal inertia I_zz in frame 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="8.61E6"/>
+      <Real unit="kg.m2" min="5E-324" start="8.61E6"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="pvOffset" valueReference="14" description="Offset d2 of the PV centre of mass along -Z_2" causality="parameter" variability="fixed" initial="exact">
@@ -114,15 +114,15 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="orbitRate" valueReference="15" description="Orbit (= Earth rotation) rate omega_E" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/h" min="0" start="7.27220521664304E-5"/>
+      <Real unit="rad/s" displayUnit="deg/h" min="5E-324" start="7.27220521664304E-5"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="obliquity" valueReference="16" description="Obliquity of the ecliptic epsilon" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.40898882138400455"/>
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5707963267948963" start="0.40898882138400455"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="mu" valueReference="17" description="Gravitational parameter mu of the Earth" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s2" min="0" start="3.986004418E14"/>
+      <Real unit="m3/s2" min="5E-324" start="3.986004418E14"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="gravityModel" valueReference="18" description="Gravity model: 1 uniform, 2 gradient (SPEC 5)" causality="parameter" variability="fixed" initial="exact">
@@ -138,269 +138,307 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="tensionTarget" valueReference="21" description="Target tension F* (Eq. 29)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="200"/>
+      <Real unit="N" min="5E-324" start="200"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="tensionMin" valueReference="22" description="Minimum tension F_min (pretension, Eq. 28)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="1"/>
+      <Real unit="N" min="5E-324" start="1"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="tensionMax" valueReference="23" description="Maximum tension F_max (Eq. 28)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="1E3"/>
+      <Real unit="N" min="5E-324" start="1E3"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="delta1" valueReference="24" description="Bound delta1 on the tension step (Eq. 32)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="2"/>
+      <Real unit="N" min="5E-324" start="2"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="delta2" valueReference="25" description="Bound delta2 on the tension second difference (Eq. 32)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="2"/>
+      <Real unit="N" min="5E-324" start="2"/>
     </ScalarVariable>
     <!-- index 27 -->
+    <ScalarVariable name="timeOrigin" valueReference="26" description="Time t_0 at which X_b and X_1 lie on the equinox line; the attitude law is evaluated at t - t_0 (SPEC 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" displayUnit="h" start="0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="cableStiffness" valueReference="27" description="Axial stiffness EA of each cable for the unstretched length L0 = L/(1 + F/EA); the default (largest double) is a rigid cable (SPEC 12)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="5E-324" start="1.7976931348623157E308"/>
+    </ScalarVariable>
+    <!-- index 29 -->
     <ScalarVariable name="externalForce[1]" valueReference="100" description="External force on concentrator + PV, X_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 30 -->
     <ScalarVariable name="externalForce[2]" valueReference="101" description="External force on concentrator + PV, Y_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 31 -->
     <ScalarVariable name="externalForce[3]" valueReference="102" description="External force on concentrator + PV, Z_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 32 -->
     <ScalarVariable name="externalTorque[1]" valueReference="103" description="External torque about O_b, X_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 33 -->
     <ScalarVariable name="externalTorque[2]" valueReference="104" description="External torque about O_b, Y_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 34 -->
     <ScalarVariable name="externalTorque[3]" valueReference="105" description="External torque about O_b, Z_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 35 -->
     <ScalarVariable name="concentrator.alpha" valueReference="200" description="Concentrator x-y-z Euler angle alpha relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 36 -->
     <ScalarVariable name="concentrator.beta" valueReference="201" description="Concentrator x-y-z Euler angle beta relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 37 -->
     <ScalarVariable name="concentrator.gamma" valueReference="202" description="Concentrator x-y-z Euler angle gamma relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 38 -->
     <ScalarVariable name="concentrator.alphaRate" valueReference="203" description="Time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 39 -->
     <ScalarVariable name="concentrator.betaRate" valueReference="204" description="Time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 40 -->
     <ScalarVariable name="concentrator.gammaRate" valueReference="205" description="Time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 41 -->
     <ScalarVariable name="concentrator.alphaAcc" valueReference="206" description="Second time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 42 -->
     <ScalarVariable name="concentrator.betaAcc" valueReference="207" description="Second time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 43 -->
     <ScalarVariable name="concentrator.gammaAcc" valueReference="208" description="Second time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 44 -->
     <ScalarVariable name="pv.alpha" valueReference="210" description="PV array z-x-y Euler angle alpha relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 45 -->
     <ScalarVariable name="pv.beta" valueReference="211" description="PV array z-x-y Euler angle beta relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 46 -->
     <ScalarVariable name="pv.gamma" valueReference="212" description="PV array z-x-y Euler angle gamma relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 47 -->
     <ScalarVariable name="pv.alphaRate" valueReference="213" description="Time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 48 -->
     <ScalarVariable name="pv.betaRate" valueReference="214" description="Time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="pv.gammaRate" valueReference="215" description="Time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="pv.alphaAcc" valueReference="216" description="Second time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="pv.betaAcc" valueReference="217" description="Second time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="pv.gammaAcc" valueReference="218" description="Second time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="cable[1].length" valueReference="300" description="Length L_1 of cable 1 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="cable[1].lengthRate" valueReference="301" description="Length rate of cable 1 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 55 -->
     <ScalarVariable name="cable[1].tension" valueReference="302" description="Tension F_1 of cable 1 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 56 -->
+    <ScalarVariable name="cable[1].unstretchedLength" valueReference="303" description="Unstretched length L0 = L/(1 + F/EA) winch 1 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
     <ScalarVariable name="cable[2].length" valueReference="310" description="Length L_2 of cable 2 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 58 -->
     <ScalarVariable name="cable[2].lengthRate" valueReference="311" description="Length rate of cable 2 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 59 -->
     <ScalarVariable name="cable[2].tension" valueReference="312" description="Tension F_2 of cable 2 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="cable[3].length" valueReference="320" description="Length L_3 of cable 3 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" min="0"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="cable[3].lengthRate" valueReference="321" description="Length rate of cable 3 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="m/h"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="cable[3].tension" valueReference="322" description="Tension F_3 of cable 3 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" min="0"/>
-    </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="cable[4].length" valueReference="330" description="Length L_4 of cable 4 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cable[2].unstretchedLength" valueReference="313" description="Unstretched length L0 = L/(1 + F/EA) winch 2 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
     <!-- index 61 -->
+    <ScalarVariable name="cable[3].length" valueReference="320" description="Length L_3 of cable 3 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="cable[3].lengthRate" valueReference="321" description="Length rate of cable 3 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="m/h"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="cable[3].tension" valueReference="322" description="Tension F_3 of cable 3 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="cable[3].unstretchedLength" valueReference="323" description="Unstretched length L0 = L/(1 + F/EA) winch 3 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="cable[4].length" valueReference="330" description="Length L_4 of cable 4 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
     <ScalarVariable name="cable[4].lengthRate" valueReference="331" description="Length rate of cable 4 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 67 -->
     <ScalarVariable name="cable[4].tension" valueReference="332" description="Tension F_4 of cable 4 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 68 -->
+    <ScalarVariable name="cable[4].unstretchedLength" valueReference="333" description="Unstretched length L0 = L/(1 + F/EA) winch 4 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
     <ScalarVariable name="cable[5].length" valueReference="340" description="Length L_5 of cable 5 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 70 -->
     <ScalarVariable name="cable[5].lengthRate" valueReference="341" description="Length rate of cable 5 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 71 -->
     <ScalarVariable name="cable[5].tension" valueReference="342" description="Tension F_5 of cable 5 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="cable[6].length" valueReference="350" description="Length L_6 of cable 6 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" min="0"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="cable[6].lengthRate" valueReference="351" description="Length rate of cable 6 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="m/h"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="cable[6].tension" valueReference="352" description="Tension F_6 of cable 6 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" min="0"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="cable[7].length" valueReference="360" description="Length L_7 of cable 7 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m" min="0"/>
-    </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="cable[7].lengthRate" valueReference="361" description="Length rate of cable 7 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="m/h"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="cable[7].tension" valueReference="362" description="Tension F_7 of cable 7 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" min="0"/>
-    </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="cable[8].length" valueReference="370" description="Length L_8 of cable 8 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cable[5].unstretchedLength" valueReference="343" description="Unstretched length L0 = L/(1 + F/EA) winch 5 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
     <!-- index 73 -->
+    <ScalarVariable name="cable[6].length" valueReference="350" description="Length L_6 of cable 6 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="cable[6].lengthRate" valueReference="351" description="Length rate of cable 6 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="m/h"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="cable[6].tension" valueReference="352" description="Tension F_6 of cable 6 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="cable[6].unstretchedLength" valueReference="353" description="Unstretched length L0 = L/(1 + F/EA) winch 6 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="cable[7].length" valueReference="360" description="Length L_7 of cable 7 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="cable[7].lengthRate" valueReference="361" description="Length rate of cable 7 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="m/h"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="cable[7].tension" valueReference="362" description="Tension F_7 of cable 7 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="cable[7].unstretchedLength" valueReference="363" description="Unstretched length L0 = L/(1 + F/EA) winch 7 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="cable[8].length" valueReference="370" description="Length L_8 of cable 8 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
     <ScalarVariable name="cable[8].lengthRate" valueReference="371" description="Length rate of cable 8 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 83 -->
     <ScalarVariable name="cable[8].tension" valueReference="372" description="Tension F_8 of cable 8 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 84 -->
+    <ScalarVariable name="cable[8].unstretchedLength" valueReference="373" description="Unstretched length L0 = L/(1 + F/EA) winch 8 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m" min="0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
     <ScalarVariable name="wrench.force[1]" valueReference="400" description="Force the cables must supply, X_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 86 -->
     <ScalarVariable name="wrench.force[2]" valueReference="401" description="Force the cables must supply, Y_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 87 -->
     <ScalarVariable name="wrench.force[3]" valueReference="402" description="Force the cables must supply, Z_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 88 -->
     <ScalarVariable name="wrench.torque[1]" valueReference="403" description="Torque about O_b the cables must supply, X_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 89 -->
     <ScalarVariable name="wrench.torque[2]" valueReference="404" description="Torque about O_b the cables must supply, Y_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 90 -->
     <ScalarVariable name="wrench.torque[3]" valueReference="405" description="Torque about O_b the cables must supply, Z_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 91 -->
     <ScalarVariable name="tensionFeasible" valueReference="410" description="A tension within the bounds supplies the required wrench" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 92 -->
     <ScalarVariable name="tensionResidual" valueReference="411" description="Equality residual |J_b F - W|" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 93 -->
     <ScalarVariable name="maxTensionStep" valueReference="412" description="Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 94 -->
     <ScalarVariable name="maxTensionSecondDifference" valueReference="413" description="Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 95 -->
     <ScalarVariable name="tensionContinuous" valueReference="414" description="Eq. 32 holds so far (steps &lt;= delta1, second differences &lt;= delta2)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 96 -->
     <ScalarVariable name="reservedCableLength" valueReference="415" description="Running sum over cables of max_t L_j (Eq. 33)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
@@ -419,96 +457,114 @@
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="55" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="56" dependencies="29 30 31 32 33 34"/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="60" dependencies=""/>
+      <Unknown index="59" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="60" dependencies="29 30 31 32 33 34"/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="64" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="27 28 29 30 31 32"/>
+      <Unknown index="67" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="68" dependencies="29 30 31 32 33 34"/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="72" dependencies=""/>
+      <Unknown index="71" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="72" dependencies="29 30 31 32 33 34"/>
       <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="75" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="76" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="77" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="78" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="79" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="80" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="81" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="82" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="83" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="84" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="85" dependencies="27 28 29 30 31 32"/>
-      <Unknown index="86" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="76" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="80" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="84" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="85" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="86" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="87" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="88" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="89" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="90" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="91" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="92" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="93" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="94" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="95" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="96" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33" dependencies="16 17"/>
-      <Unknown index="34" dependencies="16 17"/>
-      <Unknown index="35" dependencies="16 17"/>
-      <Unknown index="36" dependencies="16 17"/>
-      <Unknown index="37" dependencies="16 17"/>
-      <Unknown index="38" dependencies="16 17"/>
-      <Unknown index="39" dependencies="16 17"/>
-      <Unknown index="40" dependencies="16 17"/>
-      <Unknown index="41" dependencies="16 17"/>
-      <Unknown index="42" dependencies="16 17"/>
-      <Unknown index="43" dependencies="16 17"/>
-      <Unknown index="44" dependencies="16 17"/>
-      <Unknown index="45" dependencies="16 17"/>
-      <Unknown index="46" dependencies="16 17"/>
-      <Unknown index="47" dependencies="16 17"/>
-      <Unknown index="48" dependencies="16 17"/>
-      <Unknown index="49" dependencies="16 17"/>
-      <Unknown index="50" dependencies="16 17"/>
-      <Unknown index="51" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="52" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="53" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="54" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="55" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="57" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="58" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="60" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="61" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="62" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="63" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="64" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="66" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="67" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="69" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="70" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="72" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="73" dependencies="2 3 4 5 6 16 17"/>
-      <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="77" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="81" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="82" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="83" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="86" dependencies="2 3 4 5 6 16 17"/>
+      <Unknown index="35" dependencies="16 17 27"/>
+      <Unknown index="36" dependencies="16 17 27"/>
+      <Unknown index="37" dependencies="16 17 27"/>
+      <Unknown index="38" dependencies="16 17 27"/>
+      <Unknown index="39" dependencies="16 17 27"/>
+      <Unknown index="40" dependencies="16 17 27"/>
+      <Unknown index="41" dependencies="16 17 27"/>
+      <Unknown index="42" dependencies="16 17 27"/>
+      <Unknown index="43" dependencies="16 17 27"/>
+      <Unknown index="44" dependencies="16 17 27"/>
+      <Unknown index="45" dependencies="16 17 27"/>
+      <Unknown index="46" dependencies="16 17 27"/>
+      <Unknown index="47" dependencies="16 17 27"/>
+      <Unknown index="48" dependencies="16 17 27"/>
+      <Unknown index="49" dependencies="16 17 27"/>
+      <Unknown index="50" dependencies="16 17 27"/>
+      <Unknown index="51" dependencies="16 17 27"/>
+      <Unknown index="52" dependencies="16 17 27"/>
+      <Unknown index="53" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="54" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="55" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="56" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="57" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="58" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="59" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="60" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="61" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="62" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="63" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="64" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="65" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="66" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="69" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="70" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="73" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="74" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="76" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="77" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="78" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="81" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="82" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="83" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="87" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="88" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="89" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="90" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="91" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="92" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="93" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="96" dependencies="2 3 4 5 6 16 17 27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

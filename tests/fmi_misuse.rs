@@ -480,7 +480,7 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
     f.setup(0.0, None);
     f.enter_init(); // GetXXX is legal from initialization mode on
     let mut checked = 0;
-    for v in omega_cable::fmi::variables::VARIABLES.iter() {
+    for v in omega_cable::fmi::variables::variables().iter() {
         // find `name="<name>"` ... `start="<x>"` in the XML text
         let at = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
         let close = xml[at..].find("</ScalarVariable>").unwrap();

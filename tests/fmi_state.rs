@@ -306,8 +306,6 @@ fn crafted_states_violating_invariants_are_rejected() {
     let mut data = decode(&good).unwrap();
     // postcard encodes a struct as the tuple of its fields
     let fields = (
-        2.0f64,
-        2.0f64,
         u64::MAX,
         [0.0f64; 8],
         [0.0f64; 8],
@@ -317,7 +315,7 @@ fn crafted_states_violating_invariants_are_rejected() {
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
-    data.criteria = Some(monitor);
+    data.criteria = monitor;
     let g = Fmu::new("target");
     g.sink.clear();
     assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);

@@ -8,7 +8,7 @@ use omega_cable::model::{CriteriaMonitor, Model, Parameters, Wrench};
 fn incremental_monitor_matches_batch_computation() {
     let mut model = Model::new(Parameters::default()).unwrap();
     let samples: Vec<_> = model.run(0.0, 86400.0, 360.0).collect();
-    let mut monitor = model.criteria_monitor();
+    let mut monitor = omega_cable::model::CriteriaMonitor::new();
     let (mut step, mut second) = (0.0f64, 0.0f64);
     for (k, s) in samples.iter().enumerate() {
         monitor.push_sample(s);
@@ -30,7 +30,7 @@ fn incremental_monitor_matches_batch_computation() {
         );
         assert_eq!(monitor.max_tension_second_difference(), second, "Eq. 31");
         let continuous = step <= 2.0 && second <= 2.0;
-        assert_eq!(monitor.is_continuous(), continuous, "Eq. 32");
+        assert_eq!(monitor.is_continuous(2.0, 2.0), continuous, "Eq. 32");
     }
     let reserved: f64 = (0..8)
         .map(|j| {
@@ -42,15 +42,14 @@ fn incremental_monitor_matches_batch_computation() {
         .sum();
     assert_eq!(monitor.reserved_cable_length(), reserved, "Eq. 33");
     // δ1 = 6 N would be met by the default layout (max step 5.25 N).
-    monitor.set_thresholds(6.0, 2.0);
-    assert!(monitor.is_continuous());
+    assert!(monitor.is_continuous(6.0, 2.0));
 }
 
 #[test]
 fn serde_round_trip_continues_identically() {
     let mut model = Model::new(Parameters::default()).unwrap();
     let zero = Wrench::zeros();
-    let mut original = model.criteria_monitor();
+    let mut original = omega_cable::model::CriteriaMonitor::new();
     for k in 0..100 {
         original.push_sample(&model.evaluate(k as f64 * 360.0, &zero));
     }

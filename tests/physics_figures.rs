@@ -258,9 +258,7 @@ fn tension_figures() {
     let min = tensions.fold(f64::INFINITY, f64::min);
     check("min tension over 8 cables (N)", min, 16.37, 0.05);
     check("max tension over 8 cables (N)", max, 289.30, 0.05);
-    let mut monitor = Model::new(Parameters::default())
-        .unwrap()
-        .criteria_monitor();
+    let mut monitor = omega_cable::model::CriteriaMonitor::new();
     for x in &s {
         monitor.push_sample(x);
     }
@@ -277,7 +275,7 @@ fn tension_figures() {
         0.05,
     );
     // SPEC §7: no layout meets δ1 = 2 N; the default one does not either.
-    assert!(!monitor.is_continuous());
+    assert!(!monitor.is_continuous(2.0, 2.0));
     let reserved: f64 = (0..8)
         .map(|j| {
             s.iter()

@@ -41,7 +41,7 @@ fn allocations() -> u64 {
 #[test]
 fn evaluation_does_not_allocate() {
     let mut model = Model::new(Parameters::default()).unwrap();
-    let mut monitor = model.criteria_monitor();
+    let mut monitor = omega_cable::model::CriteriaMonitor::new();
     let external = Wrench::new(0.1, 0.0, -0.2, 5.0, 0.0, 1.0);
     // Warm up (first calls may initialise thread-locals etc.).
     let _ = model.evaluate(0.0, &external);

@@ -12,6 +12,7 @@ fn error_name(e: &ParameterError) -> &'static str {
     match e {
         ParameterError::NonFinite { name, .. } | ParameterError::OutOfRange { name, .. } => name,
         ParameterError::InconsistentTensionBounds { .. } => "tension bounds",
+        ParameterError::UnknownChoice { name, .. } | ParameterError::WrongKind { name, .. } => name,
     }
 }
 
@@ -21,6 +22,8 @@ fn error_value(e: &ParameterError) -> f64 {
             *value
         }
         ParameterError::InconsistentTensionBounds { min, .. } => *min,
+        ParameterError::UnknownChoice { code, .. } => f64::from(*code),
+        ParameterError::WrongKind { .. } => f64::NAN,
     }
 }
 
@@ -154,7 +157,7 @@ fn every_non_finite_parameter_is_named() {
             let mut p = Parameters::default();
             set(&mut p, bad);
             match p.validate() {
-                Err(ParameterError::NonFinite { name: n, value }) => {
+                Err(ParameterError::NonFinite { name: n, value, .. }) => {
                     assert_eq!(n, name);
                     assert!(same_bits_or_nan(value, bad));
                 }

@@ -12,7 +12,7 @@ use omega_cable::model::{AllocatorKind, Model, Parameters, Wrench};
 fn exact_tensions_are_continuous_at_one_second_resolution() {
     let mut model = Model::new(Parameters::default()).unwrap();
     let coarse: Vec<_> = model.run(0.0, 86400.0, 360.0).collect();
-    let mut monitor = model.criteria_monitor();
+    let mut monitor = omega_cable::model::CriteriaMonitor::new();
     for s in &coarse {
         monitor.push_sample(s);
     }

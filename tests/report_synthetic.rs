@@ -34,6 +34,7 @@ fn synthetic(step: f64) -> Vec<DayRecord> {
                 lengths: [1000.0 + 100.0 * s; 8],
                 length_rates: [100.0 * W * c; 8],
                 tensions,
+                unstretched_lengths: [1000.0 + 100.0 * s; 8],
                 wrench: [0.0; 6],
                 feasible: k != 7,
                 residual: if k == 7 { 0.5 } else { 0.0 },

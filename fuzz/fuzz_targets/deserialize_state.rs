@@ -82,7 +82,7 @@ fuzz_target!(|data: &[u8]| {
             let _ = fmi2GetReal(c, &r, 1, &mut t);
             let st = fmi2DoStep(c, t, 360.0, 1);
             assert!((0..=4).contains(&st));
-            let vrs: Vec<u32> = omega_cable::fmi::variables::VARIABLES
+            let vrs: Vec<u32> = omega_cable::fmi::variables::variables()
                 .iter()
                 .map(|v| v.vr)
                 .collect();

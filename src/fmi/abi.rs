@@ -459,7 +459,6 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             d.time = startTime;
             d.last_successful_time = startTime;
             d.stop_time = stop;
-            d.tolerance = (toleranceDefined != 0).then_some(tolerance);
             d.outputs_valid = false;
             Ok(Status::Ok)
         })
@@ -503,7 +502,7 @@ fn allocation_outcome(
         "tension distribution infeasible at t = {t} s: no tension within \
          [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
     );
-    if inst.data.fail_on_infeasible {
+    if inst.data.parameters.fail_on_infeasible {
         Err(fail(format!("{msg} (failOnInfeasible = true)")))
     } else {
         inst.log(Status::Warning, &msg);
@@ -1184,13 +1183,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ) -> c_int {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::GetBooleanStatus, |inst| {
+        guard(c, Function::GetBooleanStatus, |_inst| {
             let kind = status_kind_name(s)?;
             if value.is_null() {
                 return Err(reject("value is NULL"));
             }
             if s == FMI2_TERMINATED {
-                *value = c_int::from(inst.data.terminated);
+                // The FMU never asks the master to stop the simulation.
+                *value = 0;
                 Ok(Status::Ok)
             } else {
                 Err(discard(format!("{kind} is not available as fmi2Boolean")))

@@ -24,7 +24,9 @@ use super::state::State;
 /// Magic bytes at the start of a serialized state.
 pub const MAGIC: [u8; 8] = *b"OMGCABLE";
 /// Version of the serialized layout and payload schema.
-pub const FORMAT_VERSION: u32 = 1;
+/// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
+/// criteria monitor without thresholds, unstretched lengths in the record.
+pub const FORMAT_VERSION: u32 = 2;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
@@ -131,11 +133,7 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
     if data.inputs.iter().any(|x| !x.is_finite()) {
         return Err("corrupted state: non-finite input".to_string());
     }
-    if data
-        .criteria
-        .as_ref()
-        .is_some_and(|c| c.sample_count() > MAX_SAMPLES)
-    {
+    if data.criteria.sample_count() > MAX_SAMPLES {
         return Err("corrupted state: implausible number of criteria samples".to_string());
     }
     if matches!(data.state, State::Fatal | State::StepInProgress) {

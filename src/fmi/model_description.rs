@@ -1,4 +1,4 @@
-//! modelDescription.xml generated from the variable table ([`super::variables::VARIABLES`]).
+//! modelDescription.xml generated from the variable table ([`super::variables::variables`]).
 //!
 //! Written with quick-xml's `Writer` (no string concatenation of markup). The GUID is derived
 //! from the content: SHA-256 of the canonical XML rendered with an empty `guid`, formatted as a
@@ -16,121 +16,16 @@ use sha2::{Digest, Sha256};
 
 use super::instance::InstanceData;
 use super::variables::{
-    Causality, VARIABLES, Variable, format_real, index_of, initial_dependencies,
-    output_dependencies, start_value_text,
+    Causality, Variable, format_real, index_of, initial_dependencies, output_dependencies,
+    variables,
 };
+use crate::model::units::Unit;
 
 /// The model identifier (binary base name, `CoSimulation/@modelIdentifier`).
 pub const MODEL_IDENTIFIER: &str = "OmegaCable";
 
 /// The model name.
 pub const MODEL_NAME: &str = "OmegaCable";
-
-/// Degrees per radian (display unit factor).
-pub const DEG_PER_RAD: f64 = 57.29577951308232;
-
-/// One unit of `UnitDefinitions`: name, SI base-unit exponents (kg, m, s, rad), display units
-/// (name, factor).
-pub struct UnitDef {
-    pub name: &'static str,
-    pub kg: i32,
-    pub m: i32,
-    pub s: i32,
-    pub rad: i32,
-    pub display: &'static [(&'static str, f64)],
-}
-
-/// Every unit used by a variable.
-pub const UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "s",
-        kg: 0,
-        m: 0,
-        s: 1,
-        rad: 0,
-        display: &[("h", 1.0 / 3600.0)],
-    },
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        rad: 0,
-        display: &[("m/h", 3600.0)],
-    },
-    UnitDef {
-        name: "kg",
-        kg: 1,
-        m: 0,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg.m2",
-        kg: 1,
-        m: 2,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m",
-        kg: 1,
-        m: 2,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m3/s2",
-        kg: 0,
-        m: 3,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-        display: &[("deg", DEG_PER_RAD)],
-    },
-    UnitDef {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-        display: &[("deg/h", DEG_PER_RAD * 3600.0)],
-    },
-    UnitDef {
-        name: "rad/s2",
-        kg: 0,
-        m: 0,
-        s: -2,
-        rad: 1,
-        display: &[("deg/h2", DEG_PER_RAD * 3600.0 * 3600.0)],
-    },
-];
 
 /// Log categories (standard names first, then project ones) with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -227,10 +122,10 @@ fn write_variable(
     let vr = v.vr.to_string();
     let mut sv = w
         .create_element("ScalarVariable")
-        .with_attribute(("name", v.name))
+        .with_attribute(("name", v.name.as_str()))
         .with_attribute(("valueReference", vr.as_str()));
     if !v.description.is_empty() {
-        sv = sv.with_attribute(("description", v.description));
+        sv = sv.with_attribute(("description", v.description.as_str()));
     }
     sv = sv.with_attribute(("causality", v.causality.xml_name()));
     // explicit variability everywhere (M7); the independent variable is continuous
@@ -239,7 +134,7 @@ fn write_variable(
         sv = sv.with_attribute(("initial", initial.xml_name()));
     }
     sv.write_inner_content(|w| {
-        let start = start_value_text(v, defaults);
+        let start = defaults.start_value_text(v);
         let min = v.min.map(format_real);
         let max = v.max.map(format_real);
         let mut t = w.create_element(v.var_type.xml_name());
@@ -304,30 +199,26 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             .write_empty()?;
         w.create_element("UnitDefinitions")
             .write_inner_content(|w| {
-                for u in UNITS {
+                for u in Unit::ALL {
+                    let Some(name) = u.fmi_name() else { continue };
                     w.create_element("Unit")
-                        .with_attribute(("name", u.name))
+                        .with_attribute(("name", name))
                         .write_inner_content(|w| {
-                            let kg = u.kg.to_string();
-                            let m = u.m.to_string();
-                            let s = u.s.to_string();
-                            let rad = u.rad.to_string();
                             let mut b = w.create_element("BaseUnit");
-                            for (k, val, raw) in [
-                                ("kg", &kg, u.kg),
-                                ("m", &m, u.m),
-                                ("s", &s, u.s),
-                                ("rad", &rad, u.rad),
-                            ] {
-                                if raw != 0 {
-                                    b = b.with_attribute((k, val.as_str()));
-                                }
+                            let exponents: Vec<(&str, String)> = ["kg", "m", "s", "rad"]
+                                .into_iter()
+                                .zip(u.base_exponents())
+                                .filter(|(_, e)| *e != 0)
+                                .map(|(k, e)| (k, e.to_string()))
+                                .collect();
+                            for (k, e) in &exponents {
+                                b = b.with_attribute((*k, e.as_str()));
                             }
                             b.write_empty()?;
-                            for (name, factor) in u.display {
-                                let f = format_real(*factor);
+                            for d in u.display_units() {
+                                let f = format_real(d.factor());
                                 w.create_element("DisplayUnit")
-                                    .with_attribute(("name", *name))
+                                    .with_attribute(("name", d.fmi_name()))
                                     .with_attribute(("factor", f.as_str()))
                                     .write_empty()?;
                             }
@@ -354,7 +245,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             .write_empty()?;
         w.create_element("ModelVariables")
             .write_inner_content(|w| {
-                for v in VARIABLES.iter() {
+                for v in variables() {
                     let index = index_of(v).to_string();
                     w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
                         " index {index} "
@@ -365,7 +256,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             })?;
         w.create_element("ModelStructure")
             .write_inner_content(|w| {
-                let outputs: Vec<&Variable> = VARIABLES
+                let outputs: Vec<&Variable> = variables()
                     .iter()
                     .filter(|v| v.causality == Causality::Output)
                     .collect();

@@ -1,23 +1,28 @@
-//! The FMU's variable table: the single source of truth for value references, names,
-//! causality/variability/initial, units, ranges, get/set dispatch and `modelDescription.xml`.
+//! The FMU's variable table, **derived** from the model's tables: [`PARAMETERS`],
+//! [`INPUTS`] and [`OUTPUTS`]. Nothing about a variable is declared here; this module only
+//! maps each table entry to FMI attributes (causality, variability, initial, value reference,
+//! type, unit, range). Value references, get/set dispatch and `modelDescription.xml` all
+//! follow from [`variables`].
 //!
-//! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7):
-//! `0` time, `1..=25` parameters, `100..=105` inputs, `200..` outputs. Start values are not
-//! written here: they are read through the accessor from a freshly instantiated instance, so the
-//! XML start values are by construction the values the binary has after `fmi2Instantiate`
+//! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7),
+//! taken from the tables: `0` time, `1..` parameters, `100..105` inputs, `200..` outputs.
+//! Start values are not written here: they are read from a freshly instantiated instance, so
+//! the XML start values are by construction the values the binary has after `fmi2Instantiate`
 //! (fmi2-rules M18).
 //!
 //! Dependencies (ModelStructure), documented choice:
-//! - `Outputs` (communication points): outputs computed from the required wrench — `wrench.*`,
-//!   `cable[j].tension`, `tensionFeasible`, `tensionResidual`, `maxTensionStep`,
-//!   `maxTensionSecondDifference`, `tensionContinuous` — list the six external-wrench inputs;
-//!   attitude, length and length-rate outputs and `reservedCableLength` depend on time only and
-//!   list none (`dependencies=""`).
-//! - `InitialUnknowns` (initialization mode, where parameters are knowns too): the same inputs
-//!   plus the exact parameters each output is computed from ([`DependencyClass`]); this is an
-//!   honest over-approximation at the granularity attitude / geometry / everything.
+//! - `Outputs` (communication points): outputs whose table entry depends on the wrench
+//!   ([`Influence::Wrench`]) list the six external-wrench inputs; attitude, length and
+//!   length-rate outputs and `reservedCableLength` depend on time only and list none.
+//! - `InitialUnknowns` (initialization mode, parameters are knowns too): the same inputs plus
+//!   every parameter whose [`Influence`] reaches the output (attitude ⊂ geometry ⊂ wrench) —
+//!   an honest over-approximation at that granularity.
 
-use super::instance::{InstanceData, OutputId, ParameterId};
+use std::sync::OnceLock;
+
+use crate::model::parameters::{Influence, ParameterKind, ParameterSpec, Value};
+use crate::model::record::{InputSpec, OutputKind, OutputSpec, fmi_order};
+use crate::model::{INPUTS, PARAMETERS};
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -94,48 +99,37 @@ impl Initial {
     }
 }
 
-/// How the FMI layer reads/writes a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Where a variable's value lives.
+#[derive(Debug, Clone, Copy)]
 pub enum Accessor {
     /// The independent variable (read only).
     Time,
-    /// A model parameter.
-    Parameter(ParameterId),
-    /// `externalForce[i+1]` (i = 0..3) or `externalTorque[i-2]` (i = 3..6): W_ext component i.
-    ExternalWrench(usize),
-    /// An output.
-    Output(OutputId),
-}
-
-/// Which knowns an initial unknown depends on (see the module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DependencyClass {
-    /// Attitude: orbitRate, obliquity.
-    Attitude,
-    /// Cable lengths and rates: attitude + layout parameters.
-    Geometry,
-    /// Everything computed from the required wrench: all parameters and the inputs.
-    Wrench,
+    /// Component `k` of a parameter.
+    Parameter(&'static ParameterSpec, usize),
+    /// Component `i` of W_ext = [externalForce; externalTorque].
+    Input(usize),
+    /// Component `k` of an output.
+    Output(&'static OutputSpec, usize),
 }
 
 /// One scalar variable of the FMU.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Variable {
-    pub name: &'static str,
+    pub name: String,
     pub vr: u32,
     pub var_type: VarType,
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Option<Initial>,
-    /// Unit name (must be declared in the unit table of `model_description`).
+    /// Unit name (declared in `UnitDefinitions`).
     pub unit: Option<&'static str>,
     pub display_unit: Option<&'static str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
-    pub description: &'static str,
+    pub description: String,
     pub accessor: Accessor,
-    /// For outputs: dependency class (ModelStructure).
-    pub dependencies: Option<DependencyClass>,
+    /// For outputs: what it depends on (ModelStructure).
+    pub depends_on: Option<Influence>,
 }
 
 impl Variable {
@@ -145,485 +139,199 @@ impl Variable {
     }
 }
 
-const fn base(name: &'static str, vr: u32, accessor: Accessor) -> Variable {
-    Variable {
-        name,
-        vr,
+fn parameter_variables(spec: &'static ParameterSpec) -> impl Iterator<Item = Variable> {
+    (0..spec.len()).map(move |k| {
+        let (var_type, unit, display_unit, min, max) = match spec.kind {
+            ParameterKind::Real {
+                unit,
+                display,
+                range,
+            } => (
+                VarType::Real,
+                unit.fmi_name(),
+                display.map(|d| d.fmi_name()),
+                range.inclusive_min(),
+                range.inclusive_max(),
+            ),
+            ParameterKind::Choice(choices) => (
+                VarType::Integer,
+                None,
+                None,
+                choices.iter().map(|c| f64::from(c.code)).reduce(f64::min),
+                choices.iter().map(|c| f64::from(c.code)).reduce(f64::max),
+            ),
+            ParameterKind::Flag => (VarType::Boolean, None, None, None, None),
+        };
+        Variable {
+            name: spec.fmi_component_name(k),
+            vr: spec.value_reference + k as u32,
+            var_type,
+            causality: Causality::Parameter,
+            variability: if spec.tunable {
+                Variability::Tunable
+            } else {
+                Variability::Fixed
+            },
+            initial: Some(Initial::Exact),
+            unit,
+            display_unit,
+            min,
+            max,
+            description: spec.component_description(k),
+            accessor: Accessor::Parameter(spec, k),
+            depends_on: None,
+        }
+    })
+}
+
+fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
+    (0..spec.len).map(move |k| Variable {
+        name: spec.fmi_name.replace('#', &(k + 1).to_string()),
+        vr: spec.value_reference + k as u32,
         var_type: VarType::Real,
-        causality: Causality::Output,
+        causality: Causality::Input,
         variability: Variability::Continuous,
-        initial: Some(Initial::Calculated),
-        unit: None,
+        initial: None,
+        unit: spec.unit.fmi_name(),
         display_unit: None,
         min: None,
         max: None,
-        description: "",
-        accessor,
-        dependencies: None,
+        description: crate::model::record::component_text(spec.description, k),
+        accessor: Accessor::Input(spec.offset + k),
+        depends_on: None,
+    })
+}
+
+fn output_variable(spec: &'static OutputSpec, k: usize) -> Variable {
+    let var_type = match spec.kind {
+        OutputKind::Real => VarType::Real,
+        OutputKind::Boolean => VarType::Boolean,
+    };
+    Variable {
+        name: spec.fmi_component_name(k),
+        vr: spec.component_value_reference(k),
+        var_type,
+        causality: Causality::Output,
+        variability: if var_type == VarType::Real && !spec.discrete {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        },
+        initial: Some(Initial::Calculated),
+        unit: spec.unit.fmi_name(),
+        display_unit: spec.display.map(|d| d.fmi_name()),
+        min: spec.min,
+        max: None,
+        description: spec.component_description(k),
+        accessor: Accessor::Output(spec, k),
+        depends_on: Some(spec.depends_on),
     }
 }
 
-const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
-
-/// A parameter; `tunable` selects the variability.
-#[allow(clippy::too_many_arguments)]
-const fn param(
-    name: &'static str,
-    vr: u32,
-    id: ParameterId,
-    var_type: VarType,
-    tunable: bool,
-    unit: Option<&'static str>,
-    display_unit: Option<&'static str>,
-    min: Option<f64>,
-    max: Option<f64>,
-    description: &'static str,
-) -> Variable {
-    let mut v = base(name, vr, Accessor::Parameter(id));
-    v.var_type = var_type;
-    v.causality = Causality::Parameter;
-    v.variability = if tunable {
-        Variability::Tunable
-    } else {
-        Variability::Fixed
-    };
-    v.initial = Some(Initial::Exact);
-    v.unit = unit;
-    v.display_unit = display_unit;
-    v.min = min;
-    v.max = max;
-    v.description = description;
-    v
+struct Table {
+    variables: Vec<Variable>,
+    /// Position in `variables` by value reference (dense; `u16::MAX` = none).
+    by_vr: Vec<u16>,
 }
 
-const fn input(
-    name: &'static str,
-    vr: u32,
-    i: usize,
-    unit: &'static str,
-    d: &'static str,
-) -> Variable {
-    let mut v = base(name, vr, Accessor::ExternalWrench(i));
-    v.causality = Causality::Input;
-    v.initial = None;
-    v.unit = Some(unit);
-    v.description = d;
-    v
-}
-
-#[allow(clippy::too_many_arguments)]
-const fn output(
-    name: &'static str,
-    vr: u32,
-    id: OutputId,
-    var_type: VarType,
-    unit: Option<&'static str>,
-    display_unit: Option<&'static str>,
-    min: Option<f64>,
-    dependencies: DependencyClass,
-    description: &'static str,
-) -> Variable {
-    let mut v = base(name, vr, Accessor::Output(id));
-    v.var_type = var_type;
-    v.variability = match (var_type, id) {
-        (VarType::Real, OutputId::MaxTensionStep)
-        | (VarType::Real, OutputId::MaxTensionSecondDifference)
-        | (VarType::Real, OutputId::ReservedCableLength) => Variability::Discrete,
-        (VarType::Real, _) => Variability::Continuous,
-        _ => Variability::Discrete,
-    };
-    v.unit = unit;
-    v.display_unit = display_unit;
-    v.min = min;
-    v.dependencies = Some(dependencies);
-    v.description = description;
-    v
-}
-
-use DependencyClass as D;
-use OutputId as O;
-use ParameterId as P;
-use VarType::{Boolean, Integer, Real};
-
-const RAD: Option<&str> = Some("rad");
-const DEG: Option<&str> = Some("deg");
-const RAD_S: Option<&str> = Some("rad/s");
-const DEG_H: Option<&str> = Some("deg/h");
-const RAD_S2: Option<&str> = Some("rad/s2");
-const DEG_H2: Option<&str> = Some("deg/h2");
-
-macro_rules! euler {
-    ($body:literal, $which:expr, $vr:expr, $desc:literal) => {
-        [
-            output(
-                concat!($body, ".alpha"),
-                $vr,
-                O::Angle($which, 0),
-                Real,
-                RAD,
-                DEG,
-                None,
-                D::Attitude,
-                concat!($desc, " Euler angle alpha relative to the body frame b"),
-            ),
-            output(
-                concat!($body, ".beta"),
-                $vr + 1,
-                O::Angle($which, 1),
-                Real,
-                RAD,
-                DEG,
-                None,
-                D::Attitude,
-                concat!($desc, " Euler angle beta relative to the body frame b"),
-            ),
-            output(
-                concat!($body, ".gamma"),
-                $vr + 2,
-                O::Angle($which, 2),
-                Real,
-                RAD,
-                DEG,
-                None,
-                D::Attitude,
-                concat!($desc, " Euler angle gamma relative to the body frame b"),
-            ),
-            output(
-                concat!($body, ".alphaRate"),
-                $vr + 3,
-                O::Rate($which, 0),
-                Real,
-                RAD_S,
-                DEG_H,
-                None,
-                D::Attitude,
-                "Time derivative of alpha",
-            ),
-            output(
-                concat!($body, ".betaRate"),
-                $vr + 4,
-                O::Rate($which, 1),
-                Real,
-                RAD_S,
-                DEG_H,
-                None,
-                D::Attitude,
-                "Time derivative of beta",
-            ),
-            output(
-                concat!($body, ".gammaRate"),
-                $vr + 5,
-                O::Rate($which, 2),
-                Real,
-                RAD_S,
-                DEG_H,
-                None,
-                D::Attitude,
-                "Time derivative of gamma",
-            ),
-            output(
-                concat!($body, ".alphaAcc"),
-                $vr + 6,
-                O::Acc($which, 0),
-                Real,
-                RAD_S2,
-                DEG_H2,
-                None,
-                D::Attitude,
-                "Second time derivative of alpha",
-            ),
-            output(
-                concat!($body, ".betaAcc"),
-                $vr + 7,
-                O::Acc($which, 1),
-                Real,
-                RAD_S2,
-                DEG_H2,
-                None,
-                D::Attitude,
-                "Second time derivative of beta",
-            ),
-            output(
-                concat!($body, ".gammaAcc"),
-                $vr + 8,
-                O::Acc($which, 2),
-                Real,
-                RAD_S2,
-                DEG_H2,
-                None,
-                D::Attitude,
-                "Second time derivative of gamma",
-            ),
-        ]
-    };
-}
-
-macro_rules! cable {
-    ($j:literal) => {
-        [
-            output(
-                concat!("cable[", stringify!($j), "].length"),
-                300 + 10 * ($j - 1),
-                O::Length($j - 1),
-                Real,
-                Some("m"),
-                None,
-                Some(0.0),
-                D::Geometry,
-                concat!(
-                    "Length L_",
-                    stringify!($j),
-                    " of cable ",
-                    stringify!($j),
-                    " (Eq. 17)"
-                ),
-            ),
-            output(
-                concat!("cable[", stringify!($j), "].lengthRate"),
-                301 + 10 * ($j - 1),
-                O::LengthRate($j - 1),
-                Real,
-                Some("m/s"),
-                Some("m/h"),
-                None,
-                D::Geometry,
-                concat!(
-                    "Length rate of cable ",
-                    stringify!($j),
-                    " (Eq. 23 corrected)"
-                ),
-            ),
-            output(
-                concat!("cable[", stringify!($j), "].tension"),
-                302 + 10 * ($j - 1),
-                O::Tension($j - 1),
-                Real,
-                Some("N"),
-                None,
-                Some(0.0),
-                D::Wrench,
-                concat!(
-                    "Tension F_",
-                    stringify!($j),
-                    " of cable ",
-                    stringify!($j),
-                    " (Eq. 29)"
-                ),
-            ),
-        ]
-    };
-}
-
-const fn concat_tables<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
-    let mut out = [base("", 0, Accessor::Time); N];
-    let mut k = 0;
-    let mut p = 0;
-    while p < parts.len() {
-        let mut i = 0;
-        while i < parts[p].len() {
-            out[k] = parts[p][i];
-            k += 1;
-            i += 1;
+fn table() -> &'static Table {
+    static TABLE: OnceLock<Table> = OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut variables = vec![Variable {
+            name: "time".to_string(),
+            vr: 0,
+            var_type: VarType::Real,
+            causality: Causality::Independent,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: Some("s"),
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "Simulation time t".to_string(),
+            accessor: Accessor::Time,
+            depends_on: None,
+        }];
+        variables.extend(PARAMETERS.iter().flat_map(parameter_variables));
+        variables.extend(INPUTS.iter().flat_map(input_variables));
+        variables.extend(
+            fmi_order()
+                .into_iter()
+                .map(|c| output_variable(c.spec, c.index)),
+        );
+        let top = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        let mut by_vr = vec![u16::MAX; top + 1];
+        for (i, v) in variables.iter().enumerate() {
+            by_vr[v.vr as usize] = i as u16;
         }
-        p += 1;
-    }
-    assert!(k == N, "variable table length mismatch");
-    out
+        Table { variables, by_vr }
+    })
 }
 
-const TIME: [Variable; 1] = [{
-    let mut v = base("time", 0, Accessor::Time);
-    v.causality = Causality::Independent;
-    v.initial = None;
-    v.unit = Some("s");
-    v.description = "Simulation time t";
-    v
-}];
-
-#[rustfmt::skip]
-const PARAMETERS: [Variable; 25] = [
-    param("phi", 1, P::Phi, Real, false, RAD, DEG, Some(0.0), Some(HALF_PI), "Antenna attachment angle phi from +Y_b (SPEC 3)"),
-    param("theta", 2, P::Theta, Real, false, RAD, DEG, Some(0.0), Some(HALF_PI), "Concentrator attachment azimuth theta (SPEC 3)"),
-    param("latitude", 3, P::Latitude, Real, false, RAD, DEG, Some(0.0), Some(HALF_PI), "Concentrator attachment latitude lambda (SPEC 3)"),
-    param("concentratorRadius", 4, P::ConcentratorRadius, Real, false, Some("m"), None, Some(0.0), None, "Concentrator sphere radius R_1"),
-    param("antennaRadius", 5, P::AntennaRadius, Real, false, Some("m"), None, Some(0.0), None, "Antenna disc radius R_B"),
-    param("concentratorMass", 6, P::ConcentratorMass, Real, false, Some("kg"), None, Some(0.0), None, "Concentrator mass M_1 (Table 1)"),
-    param("concentratorInertia[1]", 7, P::ConcentratorInertia(0), Real, false, Some("kg.m2"), None, Some(0.0), None, "Concentrator principal inertia I_xx in frame 1"),
-    param("concentratorInertia[2]", 8, P::ConcentratorInertia(1), Real, false, Some("kg.m2"), None, Some(0.0), None, "Concentrator principal inertia I_yy in frame 1"),
-    param("concentratorInertia[3]", 9, P::ConcentratorInertia(2), Real, false, Some("kg.m2"), None, Some(0.0), None, "Concentrator principal inertia I_zz in frame 1"),
-    param("pvMass", 10, P::PvMass, Real, false, Some("kg"), None, Some(0.0), None, "PV array mass M_2 (Table 1)"),
-    param("pvInertia[1]", 11, P::PvInertia(0), Real, false, Some("kg.m2"), None, Some(0.0), None, "PV array principal inertia I_xx in frame 2"),
-    param("pvInertia[2]", 12, P::PvInertia(1), Real, false, Some("kg.m2"), None, Some(0.0), None, "PV array principal inertia I_yy in frame 2"),
-    param("pvInertia[3]", 13, P::PvInertia(2), Real, false, Some("kg.m2"), None, Some(0.0), None, "PV array principal inertia I_zz in frame 2"),
-    param("pvOffset", 14, P::PvOffset, Real, false, Some("m"), None, None, None, "Offset d2 of the PV centre of mass along -Z_2"),
-    param("orbitRate", 15, P::OrbitRate, Real, false, RAD_S, DEG_H, Some(0.0), None, "Orbit (= Earth rotation) rate omega_E"),
-    param("obliquity", 16, P::Obliquity, Real, false, RAD, DEG, None, None, "Obliquity of the ecliptic epsilon"),
-    param("mu", 17, P::Mu, Real, false, Some("m3/s2"), None, Some(0.0), None, "Gravitational parameter mu of the Earth"),
-    param("gravityModel", 18, P::GravityModel, Integer, false, None, None, Some(1.0), Some(2.0), "Gravity model: 1 uniform, 2 gradient (SPEC 5)"),
-    param("allocator", 19, P::Allocator, Integer, false, None, None, Some(1.0), Some(2.0), "Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)"),
-    param("failOnInfeasible", 20, P::FailOnInfeasible, Boolean, false, None, None, None, None, "Return fmi2Error instead of fmi2Warning when the tension problem is infeasible"),
-    param("tensionTarget", 21, P::TensionTarget, Real, true, Some("N"), None, Some(0.0), None, "Target tension F* (Eq. 29)"),
-    param("tensionMin", 22, P::TensionMin, Real, true, Some("N"), None, Some(0.0), None, "Minimum tension F_min (pretension, Eq. 28)"),
-    param("tensionMax", 23, P::TensionMax, Real, true, Some("N"), None, Some(0.0), None, "Maximum tension F_max (Eq. 28)"),
-    param("delta1", 24, P::Delta1, Real, true, Some("N"), None, Some(0.0), None, "Bound delta1 on the tension step (Eq. 32)"),
-    param("delta2", 25, P::Delta2, Real, true, Some("N"), None, Some(0.0), None, "Bound delta2 on the tension second difference (Eq. 32)"),
-];
-
-#[rustfmt::skip]
-const INPUTS: [Variable; 6] = [
-    input("externalForce[1]", 100, 0, "N", "External force on concentrator + PV, X_b component"),
-    input("externalForce[2]", 101, 1, "N", "External force on concentrator + PV, Y_b component"),
-    input("externalForce[3]", 102, 2, "N", "External force on concentrator + PV, Z_b component"),
-    input("externalTorque[1]", 103, 3, "N.m", "External torque about O_b, X_b component"),
-    input("externalTorque[2]", 104, 4, "N.m", "External torque about O_b, Y_b component"),
-    input("externalTorque[3]", 105, 5, "N.m", "External torque about O_b, Z_b component"),
-];
-
-const CONCENTRATOR: [Variable; 9] = euler!("concentrator", 0, 200, "Concentrator x-y-z");
-const PV: [Variable; 9] = euler!("pv", 1, 210, "PV array z-x-y");
-const CABLES: [[Variable; 3]; 8] = [
-    cable!(1),
-    cable!(2),
-    cable!(3),
-    cable!(4),
-    cable!(5),
-    cable!(6),
-    cable!(7),
-    cable!(8),
-];
-
-#[rustfmt::skip]
-const SUMMARY: [Variable; 12] = [
-    output("wrench.force[1]", 400, O::Wrench(0), Real, Some("N"), None, None, D::Wrench, "Force the cables must supply, X_b (external input subtracted)"),
-    output("wrench.force[2]", 401, O::Wrench(1), Real, Some("N"), None, None, D::Wrench, "Force the cables must supply, Y_b (external input subtracted)"),
-    output("wrench.force[3]", 402, O::Wrench(2), Real, Some("N"), None, None, D::Wrench, "Force the cables must supply, Z_b (external input subtracted)"),
-    output("wrench.torque[1]", 403, O::Wrench(3), Real, Some("N.m"), None, None, D::Wrench, "Torque about O_b the cables must supply, X_b"),
-    output("wrench.torque[2]", 404, O::Wrench(4), Real, Some("N.m"), None, None, D::Wrench, "Torque about O_b the cables must supply, Y_b"),
-    output("wrench.torque[3]", 405, O::Wrench(5), Real, Some("N.m"), None, None, D::Wrench, "Torque about O_b the cables must supply, Z_b"),
-    output("tensionFeasible", 410, O::TensionFeasible, Boolean, None, None, None, D::Wrench, "A tension within the bounds supplies the required wrench"),
-    output("tensionResidual", 411, O::TensionResidual, Real, Some("N"), None, Some(0.0), D::Wrench, "Equality residual |J_b F - W|"),
-    output("maxTensionStep", 412, O::MaxTensionStep, Real, Some("N"), None, Some(0.0), D::Wrench, "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)"),
-    output("maxTensionSecondDifference", 413, O::MaxTensionSecondDifference, Real, Some("N"), None, Some(0.0), D::Wrench, "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)"),
-    output("tensionContinuous", 414, O::TensionContinuous, Boolean, None, None, None, D::Wrench, "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)"),
-    output("reservedCableLength", 415, O::ReservedCableLength, Real, Some("m"), None, Some(0.0), D::Geometry, "Running sum over cables of max_t L_j (Eq. 33)"),
-];
-
-const fn flatten_cables() -> [Variable; 24] {
-    let mut out = [base("", 0, Accessor::Time); 24];
-    let mut j = 0;
-    while j < 8 {
-        let mut k = 0;
-        while k < 3 {
-            out[3 * j + k] = CABLES[j][k];
-            k += 1;
-        }
-        j += 1;
-    }
-    out
+/// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
+pub fn variables() -> &'static [Variable] {
+    &table().variables
 }
-const CABLES_FLAT: [Variable; 24] = flatten_cables();
 
-/// Number of scalar variables.
-pub const VARIABLE_COUNT: usize = 1 + 25 + 6 + 9 + 9 + 24 + 12;
-
-/// All variables in `ModelVariables` order (the XML index of `VARIABLES[i]` is `i + 1`).
-pub static VARIABLES: [Variable; VARIABLE_COUNT] = concat_tables(&[
-    &TIME,
-    &PARAMETERS,
-    &INPUTS,
-    &CONCENTRATOR,
-    &PV,
-    &CABLES_FLAT,
-    &SUMMARY,
-]);
-
-/// Look a variable up by value reference (all VRs are globally unique).
+/// Look a variable up by value reference (all VRs are globally unique). O(1).
 pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.vr == vr)
+    let t = table();
+    let i = *t.by_vr.get(vr as usize)?;
+    t.variables.get(usize::from(i))
 }
 
 /// Look a variable up by name.
 pub fn by_name(name: &str) -> Option<&'static Variable> {
-    VARIABLES.iter().find(|v| v.name == name)
+    variables().iter().find(|v| v.name == name)
 }
 
 /// 1-based `ModelVariables` index of a variable.
 pub fn index_of(v: &Variable) -> usize {
-    VARIABLES
-        .iter()
-        .position(|w| w.vr == v.vr)
-        .map_or(0, |i| i + 1)
+    table()
+        .by_vr
+        .get(v.vr as usize)
+        .map_or(0, |&i| usize::from(i) + 1)
 }
 
 /// 1-based indices of the knowns an output depends on, at communication points (`Outputs`).
 pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    match v.dependencies {
-        Some(D::Wrench) => inputs_indices(),
+    match v.depends_on {
+        Some(Influence::Wrench) => indices(|w| w.causality == Causality::Input),
         _ => Vec::new(),
     }
 }
 
-/// 1-based indices of the knowns an output depends on in initialization mode (`InitialUnknowns`).
+/// 1-based indices of the knowns an output depends on in initialization mode
+/// (`InitialUnknowns`): the inputs (for wrench outputs) and every parameter whose influence
+/// reaches the output.
 pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
-    let params: &[ParameterId] = match v.dependencies {
-        Some(D::Attitude) => &[P::OrbitRate, P::Obliquity],
-        Some(D::Geometry) => &[
-            P::Phi,
-            P::Theta,
-            P::Latitude,
-            P::ConcentratorRadius,
-            P::AntennaRadius,
-            P::OrbitRate,
-            P::Obliquity,
-        ],
-        Some(D::Wrench) => {
-            let mut all: Vec<usize> = VARIABLES
-                .iter()
-                .enumerate()
-                .filter(|(_, w)| {
-                    w.causality == Causality::Input
-                        || (w.causality == Causality::Parameter
-                            && w.accessor != Accessor::Parameter(P::FailOnInfeasible))
-                })
-                .map(|(i, _)| i + 1)
-                .collect();
-            all.sort_unstable();
-            return all;
-        }
-        None => &[],
+    let Some(level) = v.depends_on else {
+        return Vec::new();
     };
-    let mut idx: Vec<usize> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, w)| matches!(w.accessor, Accessor::Parameter(p) if params.contains(&p)))
-        .map(|(i, _)| i + 1)
-        .collect();
-    idx.sort_unstable();
-    idx
+    indices(|w| match w.accessor {
+        Accessor::Input(_) => level == Influence::Wrench,
+        Accessor::Parameter(spec, _) => {
+            spec.influence != Influence::Nothing && spec.influence <= level
+        }
+        _ => false,
+    })
 }
 
-fn inputs_indices() -> Vec<usize> {
-    VARIABLES
+fn indices(keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
+    variables()
         .iter()
         .enumerate()
-        .filter(|(_, w)| w.causality == Causality::Input)
+        .filter(|(_, w)| keep(w))
         .map(|(i, _)| i + 1)
         .collect()
 }
 
-/// Read a Real-typed view of a variable from instance data (Integer/Boolean as 1.0/0.0 etc.;
-/// used for start values and the generic get path).
-pub fn start_value_text(v: &Variable, data: &InstanceData) -> Option<String> {
-    if !v.has_start() {
-        return None;
-    }
-    match v.var_type {
-        VarType::Real => data.get_real(v).ok().map(format_real),
-        VarType::Integer => data.get_integer(v).ok().map(|i| i.to_string()),
-        VarType::Boolean => data
-            .get_boolean(v)
-            .ok()
-            .map(|b| if b { "true" } else { "false" }.to_string()),
+/// The XML start value text of a parameter or input component, from its value.
+pub fn value_text(v: Value) -> String {
+    match v {
+        Value::Real(x) => format_real(x),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => if b { "true" } else { "false" }.to_string(),
     }
 }
 

@@ -19,8 +19,6 @@ use super::scenario::Sample;
 /// Running design criteria over the samples pushed so far (one per communication point).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CriteriaMonitor {
-    delta1: f64,
-    delta2: f64,
     /// Number of samples pushed.
     samples: u64,
     /// F(t) of the last sample.
@@ -32,12 +30,17 @@ pub struct CriteriaMonitor {
     max_lengths: [f64; CABLE_COUNT],
 }
 
+impl Default for CriteriaMonitor {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl CriteriaMonitor {
-    /// A monitor with the continuity bounds δ1, δ2 of Eq. 32 (N).
-    pub fn new(delta1: f64, delta2: f64) -> Self {
+    /// An empty monitor. The bounds δ1, δ2 of Eq. 32 are not stored here: they are tunable
+    /// parameters and are passed to [`Self::is_continuous`] when asked.
+    pub fn new() -> Self {
         Self {
-            delta1,
-            delta2,
             samples: 0,
             last: [0.0; CABLE_COUNT],
             before_last: [0.0; CABLE_COUNT],
@@ -45,11 +48,6 @@ impl CriteriaMonitor {
             max_second_difference: 0.0,
             max_lengths: [0.0; CABLE_COUNT],
         }
-    }
-    /// Change δ1, δ2 (tunable); the running maxima are kept.
-    pub fn set_thresholds(&mut self, delta1: f64, delta2: f64) {
-        self.delta1 = delta1;
-        self.delta2 = delta2;
     }
     /// Push the sample of one time step.
     pub fn push(&mut self, tensions: &[f64; CABLE_COUNT], lengths: &[f64; CABLE_COUNT]) {
@@ -80,10 +78,6 @@ impl CriteriaMonitor {
     pub fn sample_count(&self) -> u64 {
         self.samples
     }
-    /// δ1, δ2 currently in force (N).
-    pub fn thresholds(&self) -> (f64, f64) {
-        (self.delta1, self.delta2)
-    }
     /// Eq. 30: max over pushed samples of |F_j(t+Δt) − F_j(t)| (N); 0 before two samples.
     pub fn max_tension_step(&self) -> f64 {
         self.max_step
@@ -93,9 +87,9 @@ impl CriteriaMonitor {
     pub fn max_tension_second_difference(&self) -> f64 {
         self.max_second_difference
     }
-    /// Eq. 32 holds so far (against the current δ1, δ2).
-    pub fn is_continuous(&self) -> bool {
-        self.max_step <= self.delta1 && self.max_second_difference <= self.delta2
+    /// Eq. 32 holds so far: max step ≤ δ1 and max second difference ≤ δ2 (N).
+    pub fn is_continuous(&self, delta1: f64, delta2: f64) -> bool {
+        self.max_step <= delta1 && self.max_second_difference <= delta2
     }
     /// Eq. 33: Σ_j max_t L_j (m); 0 before the first sample.
     pub fn reserved_cable_length(&self) -> f64 {
@@ -113,7 +107,7 @@ mod tests {
 
     #[test]
     fn steps_and_second_differences_by_hand() {
-        let mut m = CriteriaMonitor::new(2.0, 0.5);
+        let mut m = CriteriaMonitor::new();
         let lengths = |x: f64| [x; CABLE_COUNT];
         let mut f = [10.0; CABLE_COUNT];
         m.push(&f, &lengths(1.0));
@@ -126,9 +120,8 @@ mod tests {
         m.push(&f, &lengths(2.0));
         assert_eq!(m.max_tension_step(), 2.0);
         assert_eq!(m.max_tension_second_difference(), 1.0);
-        assert!(!m.is_continuous());
-        m.set_thresholds(2.0, 1.0);
-        assert!(m.is_continuous());
+        assert!(!m.is_continuous(2.0, 0.5));
+        assert!(m.is_continuous(2.0, 1.0));
         f[3] = 10.0; // step 3, second difference −5
         m.push(&f, &lengths(0.5));
         assert_eq!(m.max_tension_step(), 3.0);

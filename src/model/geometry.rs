@@ -14,7 +14,7 @@
 
 use nalgebra::Vector3;
 
-use super::parameters::{open_quarter_turn, positive};
+use super::parameters::check_field;
 use super::{CABLE_COUNT, ParameterError, Parameters};
 
 /// The eight attachment-point pairs of SPEC §3.
@@ -43,11 +43,11 @@ impl CableGeometry {
         concentrator_radius: f64,
         antenna_radius: f64,
     ) -> Result<Self, ParameterError> {
-        open_quarter_turn("phi", phi)?;
-        open_quarter_turn("theta", theta)?;
-        open_quarter_turn("latitude", latitude)?;
-        positive("concentrator_radius", concentrator_radius)?;
-        positive("antenna_radius", antenna_radius)?;
+        check_field("phi", phi)?;
+        check_field("theta", theta)?;
+        check_field("latitude", latitude)?;
+        check_field("concentrator_radius", concentrator_radius)?;
+        check_field("antenna_radius", antenna_radius)?;
 
         let (sin_phi, cos_phi) = phi.sin_cos();
         let (sin_lat, cos_lat) = latitude.sin_cos();

@@ -21,8 +21,11 @@
 //!   `J_b F` is the cable wrench on the concentrator; `L̇ = −J_bᵀ q̇`.
 //! - **Wrench**: W = [F; T] − W_ext is what the cables must supply (SPEC §5); under the default
 //!   uniform gravity W ≡ 0 and the tensions are pure internal-force redistribution.
-//! - **Parameter errors** name the Rust field (`phi`, `concentrator_radius`,
-//!   `concentrator.mass`, `pv.inertia[2]`, …); see [`Parameters::validate`].
+//! - **Parameters and outputs are declared once**: [`parameters::PARAMETERS`] (name, unit,
+//!   range, default, …) and [`record::OUTPUTS`] (name, CSV column, unit, …); validation, the
+//!   FMU's variables, the config keys, the CSV and the documentation tables follow from them.
+//!   Parameter errors name the parameter in the caller's vocabulary
+//!   ([`ParameterError::describe`]).
 //!
 //! | module | paper | what |
 //! |---|---|---|
@@ -43,15 +46,19 @@ pub mod parameters;
 pub mod record;
 pub mod scenario;
 pub mod tension;
+pub mod units;
 
 pub use attitude::{Attitude, AttitudeModel, EulerMotion};
 pub use criteria::CriteriaMonitor;
 pub use dynamics::WrenchModel;
 pub use geometry::CableGeometry;
 pub use kinematics::{CableState, StructureMatrix};
-pub use parameters::{AllocatorKind, GravityModel, ParameterError, Parameters, RigidBody};
-pub use record::DayRecord;
-pub use scenario::{Mechanics, Model, Sample};
+pub use parameters::{
+    AllocatorKind, GravityModel, PARAMETERS, ParameterError, ParameterSpec, Parameters, RigidBody,
+    Vocabulary,
+};
+pub use record::{DayRecord, INPUTS, OUTPUTS, OutputSpec};
+pub use scenario::{Mechanics, Mechanism, Model, Sample, time_grid};
 
 /// Number of cables of the OMEGA layout (four up, four down).
 pub const CABLE_COUNT: usize = 8;

@@ -1,6 +1,25 @@
-//! Model parameters with the paper's defaults (Table 1, Sec. 5.1; SPEC §1, §3, §6, §9).
+//! Model parameters and **the one parameter table** ([`PARAMETERS`]).
+//!
+//! Every parameter is declared once, in [`PARAMETERS`]: its FMI name, Rust field, config key
+//! (unit in the name), SI unit and display unit, admissible range with open/closed ends,
+//! default, fixed/tunable, and description. Everything else follows from that table:
+//! - [`Parameters::default`] and [`Parameters::validate`] (the range checks, one place; the
+//!   one cross-parameter rule, 0 < F_min ≤ F* ≤ F_max, is [`ParameterError::InconsistentTensionBounds`]);
+//! - the FMU's parameter variables, their `min`/`max`/`start` in `modelDescription.xml`
+//!   (`crate::fmi::variables`);
+//! - the keys of the command line's config file (`crate::cli::config`);
+//! - the parameter tables of the README and the FMU documentation ([`markdown_table`]).
+//!
+//! Adding a parameter: one [`ParameterSpec`] entry (plus its field in [`Parameters`] and its
+//! use in the physics).
+//!
+//! Errors name the parameter in the caller's vocabulary: [`ParameterError::describe`] with
+//! [`Vocabulary::Fmi`] (FMU variable names, SI values) or [`Vocabulary::Config`] (config keys,
+//! values in the key's unit); `Display` uses the Rust field names.
 
 use serde::{Deserialize, Serialize};
+
+use super::units::{DEG_PER_RAD, DisplayUnit, EdgeUnit, Unit};
 
 /// Mass properties of one rigid body: mass and principal inertia about its own centre of mass,
 /// in its own frame (Table 1).
@@ -35,207 +54,1027 @@ pub enum AllocatorKind {
     Clarabel,
 }
 
-/// Every parameter of the model. Angles in rad, lengths in m, SI throughout.
+/// Every parameter of the model, SI throughout (angles in rad). The documentation of each
+/// field (range, default, unit) is its [`PARAMETERS`] entry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(deny_unknown_fields)]
 pub struct Parameters {
-    /// φ: antenna attachment angle from +Y_b (rad), in (0, π/2). Default 50°.
+    /// φ: antenna attachment angle from +Y_b (SPEC §3).
     pub phi: f64,
-    /// θ: concentrator attachment azimuth (rad), in (0, π/2). Default 60°.
+    /// θ: concentrator attachment azimuth (SPEC §3).
     pub theta: f64,
-    /// λ: concentrator attachment latitude (rad), in (0, π/2). Default 60°.
+    /// λ: concentrator attachment latitude (SPEC §3).
     pub latitude: f64,
-    /// R_1: concentrator sphere radius (m). Default 1500.
+    /// R_1: concentrator sphere radius.
     pub concentrator_radius: f64,
-    /// R_B: antenna disc radius (m). Default 500.
+    /// R_B: antenna disc radius.
     pub antenna_radius: f64,
     /// Concentrator mass properties (Table 1).
     pub concentrator: RigidBody,
     /// PV array mass properties (Table 1).
     pub pv: RigidBody,
-    /// d2: offset of the PV centre of mass along −Z_2 (m). Default 0.
+    /// d2: offset of the PV centre of mass along −Z_2 (SPEC §5).
     pub pv_offset: f64,
-    /// ω_E: orbit (= Earth rotation) rate (rad/s). Default 2π/86400.
+    /// ω_E: orbit (= Earth rotation) rate (SPEC §1).
     pub orbit_rate: f64,
-    /// ε: obliquity of the ecliptic (rad). Default 23°26′.
+    /// ε: obliquity of the ecliptic (SPEC §1).
     pub obliquity: f64,
-    /// t_0: model time (s) at which X_b and X_1 lie on the equinox line (SPEC §1 time origin);
-    /// the attitude law is evaluated at t − t_0. Default 0. Any finite value.
+    /// t_0: model time at which X_b and X_1 lie on the equinox line (SPEC §1 time origin).
     pub time_origin: f64,
-    /// μ: Earth's gravitational parameter (m³/s²). Default 3.986004418e14.
+    /// μ: Earth's gravitational parameter.
     pub mu: f64,
     /// Gravity model (SPEC §5).
     pub gravity: GravityModel,
     /// Tension allocator (SPEC §6).
     pub allocator: AllocatorKind,
-    /// F*: target tension (N). Default 200.
+    /// FMU only: an infeasible tension problem makes `fmi2DoStep` return `fmi2Error`.
+    pub fail_on_infeasible: bool,
+    /// F*: target tension (Eq. 29).
     pub tension_target: f64,
-    /// F_min: minimum tension / pretension (N). Default 1.
+    /// F_min: minimum tension / pretension (Eq. 28).
     pub tension_min: f64,
-    /// F_max: maximum tension (N). Default 1000.
+    /// F_max: maximum tension (Eq. 28).
     pub tension_max: f64,
-    /// δ1: bound on the tension step, Eq. 32 (N). Default 2.
+    /// δ1: bound on the tension step (Eq. 32).
     pub delta1: f64,
-    /// δ2: bound on the tension second difference, Eq. 32 (N). Default 2.
+    /// δ2: bound on the tension second difference (Eq. 32).
     pub delta2: f64,
+    /// EA: axial stiffness of every cable (SPEC §12), for the unstretched length
+    /// L0_j = L_j / (1 + F_j/EA). The default, the largest finite double, is a rigid cable
+    /// (L0 = L exactly).
+    pub cable_stiffness: f64,
 }
 
-impl Default for Parameters {
-    fn default() -> Self {
-        let deg = std::f64::consts::PI / 180.0;
-        Self {
-            phi: 50.0 * deg,
-            theta: 60.0 * deg,
-            latitude: 60.0 * deg,
-            concentrator_radius: 1500.0,
-            antenna_radius: 500.0,
-            concentrator: RigidBody {
-                mass: 3.53e6,
-                inertia: [1.68e13, 1.96e13, 1.68e13],
-            },
-            pv: RigidBody {
-                mass: 2.01e6,
-                inertia: [8.61e6, 2.73e4, 8.61e6],
-            },
-            pv_offset: 0.0,
-            orbit_rate: 2.0 * std::f64::consts::PI / 86400.0,
-            obliquity: (23.0 + 26.0 / 60.0) * deg,
-            time_origin: 0.0,
-            mu: 3.986004418e14,
-            gravity: GravityModel::Uniform,
-            allocator: AllocatorKind::Exact,
-            tension_target: 200.0,
-            tension_min: 1.0,
-            tension_max: 1000.0,
-            delta1: 2.0,
-            delta2: 2.0,
+/// One end of an admissible range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    /// No bound (any finite value).
+    Unbounded,
+    /// The value itself is admissible.
+    Closed(f64),
+    /// The value itself is not admissible.
+    Open(f64),
+}
+
+/// The admissible values of a Real parameter (always finite).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub min: Bound,
+    pub max: Bound,
+}
+
+impl Range {
+    /// Any finite value.
+    pub const ANY: Range = Range {
+        min: Bound::Unbounded,
+        max: Bound::Unbounded,
+    };
+    /// (0, ∞).
+    pub const POSITIVE: Range = Range {
+        min: Bound::Open(0.0),
+        max: Bound::Unbounded,
+    };
+    /// (0, π/2).
+    pub const OPEN_QUARTER_TURN: Range = Range {
+        min: Bound::Open(0.0),
+        max: Bound::Open(std::f64::consts::FRAC_PI_2),
+    };
+
+    /// Is the (finite) `x` admissible?
+    pub fn contains(&self, x: f64) -> bool {
+        let above = match self.min {
+            Bound::Unbounded => true,
+            Bound::Closed(a) => x >= a,
+            Bound::Open(a) => x > a,
+        };
+        let below = match self.max {
+            Bound::Unbounded => true,
+            Bound::Closed(b) => x <= b,
+            Bound::Open(b) => x < b,
+        };
+        x.is_finite() && above && below
+    }
+
+    /// The smallest admissible double (for the FMI `min`, which is inclusive): the bound
+    /// itself when closed, the next double above it when open.
+    pub fn inclusive_min(&self) -> Option<f64> {
+        match self.min {
+            Bound::Unbounded => None,
+            Bound::Closed(a) => Some(a),
+            Bound::Open(a) => Some(a.next_up()),
+        }
+    }
+
+    /// The largest admissible double (for the FMI `max`).
+    pub fn inclusive_max(&self) -> Option<f64> {
+        match self.max {
+            Bound::Unbounded => None,
+            Bound::Closed(b) => Some(b),
+            Bound::Open(b) => Some(b.next_down()),
+        }
+    }
+
+    /// Interval notation in the unit `edge` (`(0, 90) deg`, `[0, inf) N`, `any finite m`).
+    pub fn text(&self, edge: EdgeUnit) -> String {
+        let unit = match edge.display {
+            Some(d) => d.fmi_name(),
+            None => edge.unit.fmi_name().unwrap_or(""),
+        };
+        let shown = |x: f64| format!("{}", edge.to_edge(x));
+        let lo = match self.min {
+            Bound::Unbounded => "(-inf".to_string(),
+            Bound::Closed(a) => format!("[{}", shown(a)),
+            Bound::Open(a) => format!("({}", shown(a)),
+        };
+        let hi = match self.max {
+            Bound::Unbounded => "inf)".to_string(),
+            Bound::Closed(b) => format!("{}]", shown(b)),
+            Bound::Open(b) => format!("{})", shown(b)),
+        };
+        if self.min == Bound::Unbounded && self.max == Bound::Unbounded {
+            format!("any finite value {unit}").trim_end().to_string()
+        } else {
+            format!("in {lo}, {hi} {unit}").trim_end().to_string()
         }
     }
 }
 
-/// Why a parameter set was rejected. `name` is the parameter's Rust field name
-/// (the FMI layer maps it to its variable name).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+/// One named value of an Integer parameter (FMI Integer code, config label).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Choice {
+    pub code: i32,
+    pub label: &'static str,
+    pub description: &'static str,
+}
+
+/// What kind of value a parameter holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ParameterKind {
+    /// A Real in `unit` (SI), shown in `display` at the edges, admissible in `range`.
+    Real {
+        unit: Unit,
+        display: Option<DisplayUnit>,
+        range: Range,
+    },
+    /// One of a list (FMI Integer with min/max of the codes, config label string).
+    Choice(&'static [Choice]),
+    /// On/off (FMI Boolean, config bool).
+    Flag,
+}
+
+/// A parameter value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+/// Which outputs a parameter can change (for the FMI `InitialUnknowns` dependencies, an honest
+/// over-approximation at this granularity).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Influence {
+    /// Changes the attitude law (and so everything).
+    Attitude,
+    /// Changes the cable layout (lengths and everything computed from them).
+    Geometry,
+    /// Changes only the wrench, the tensions and what is computed from them.
+    Wrench,
+    /// Changes no output (FMU behaviour only).
+    Nothing,
+}
+
+/// Where a parameter is exposed beyond the Rust API.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exposure {
+    /// FMU variable and config key.
+    Everywhere,
+    /// FMU variable only (behaviour of the FMU, meaningless for the command line).
+    FmuOnly,
+}
+
+/// One entry of the parameter table.
+#[derive(Debug, Clone, Copy)]
+pub struct ParameterSpec {
+    /// FMI variable name (scalar), or its base name for a vector (`concentratorInertia`
+    /// gives `concentratorInertia[1..3]`).
+    pub fmi_name: &'static str,
+    /// Rust field path of each component (`concentrator.inertia[0]` …). In the description,
+    /// `@` stands for the component's label ([`component_label`]: `xx`, `yy`, `zz`).
+    pub fields: &'static [&'static str],
+    /// Config-file key, unit in the name; a vector is one array-valued key.
+    pub config_key: &'static str,
+    /// Symbol in the paper / SPEC (for documentation).
+    pub symbol: &'static str,
+    pub kind: ParameterKind,
+    /// Default of each component (SI).
+    pub defaults: &'static [Value],
+    /// Tunable (may change between communication points) rather than fixed.
+    pub tunable: bool,
+    pub exposure: Exposure,
+    pub influence: Influence,
+    /// First value reference of the FMI variable(s); components take consecutive ones.
+    pub value_reference: u32,
+    pub description: &'static str,
+    get: fn(&Parameters, usize) -> Value,
+    set: fn(&mut Parameters, usize, Value),
+}
+
+impl ParameterSpec {
+    /// Number of scalar components (1, or 3 for inertias).
+    pub fn len(&self) -> usize {
+        self.fields.len()
+    }
+    /// True if the parameter has no component (never: every entry has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.fields.is_empty()
+    }
+    /// The FMI name of component `k` (`concentratorInertia[k+1]` for vectors).
+    pub fn fmi_component_name(&self, k: usize) -> String {
+        if self.len() == 1 {
+            self.fmi_name.to_string()
+        } else {
+            format!("{}[{}]", self.fmi_name, k + 1)
+        }
+    }
+    /// The config name of component `k` (`concentrator_inertia_kg_m2[k]` for vectors).
+    pub fn config_component_name(&self, k: usize) -> String {
+        if self.len() == 1 {
+            self.config_key.to_string()
+        } else {
+            format!("{}[{k}]", self.config_key)
+        }
+    }
+    /// Component `k` of `p`.
+    pub fn get(&self, p: &Parameters, k: usize) -> Value {
+        (self.get)(p, k)
+    }
+    /// Store component `k` without checking (see [`Self::check`]). A value of the wrong
+    /// kind is ignored.
+    pub fn set(&self, p: &mut Parameters, k: usize, value: Value) {
+        (self.set)(p, k, value)
+    }
+    /// Unit at the edges (display unit if any), for Real parameters.
+    pub fn edge_unit(&self) -> Option<EdgeUnit> {
+        match self.kind {
+            ParameterKind::Real { unit, display, .. } => Some(EdgeUnit { unit, display }),
+            _ => None,
+        }
+    }
+    /// Check one component value against this entry (kind, finiteness, range, choice).
+    pub fn check(&'static self, k: usize, value: Value) -> Result<(), ParameterError> {
+        let name = self.fields.get(k).copied().unwrap_or(self.fmi_name);
+        match (self.kind, value) {
+            (ParameterKind::Real { range, .. }, Value::Real(x)) => {
+                if !x.is_finite() {
+                    Err(ParameterError::NonFinite {
+                        name,
+                        value: x,
+                        spec: self,
+                        index: k,
+                    })
+                } else if !range.contains(x) {
+                    Err(ParameterError::OutOfRange {
+                        name,
+                        value: x,
+                        range,
+                        spec: self,
+                        index: k,
+                    })
+                } else {
+                    Ok(())
+                }
+            }
+            (ParameterKind::Choice(choices), Value::Integer(code)) => {
+                if choices.iter().any(|c| c.code == code) {
+                    Ok(())
+                } else {
+                    Err(ParameterError::UnknownChoice {
+                        name,
+                        code,
+                        spec: self,
+                    })
+                }
+            }
+            (ParameterKind::Flag, Value::Boolean(_)) => Ok(()),
+            _ => Err(ParameterError::WrongKind { name, spec: self }),
+        }
+    }
+}
+
+/// Label of component `k` of a 3-vector parameter (principal axes `xx`, `yy`, `zz`).
+pub fn component_label(k: usize) -> &'static str {
+    ["xx", "yy", "zz"].get(k).copied().unwrap_or("?")
+}
+
+impl ParameterSpec {
+    /// Description of component `k` (`@` replaced by [`component_label`]).
+    pub fn component_description(&self, k: usize) -> String {
+        self.description.replace('@', component_label(k))
+    }
+}
+
+/// Look a parameter up by its FMI (base) name.
+pub fn by_fmi_name(name: &str) -> Option<&'static ParameterSpec> {
+    PARAMETERS.iter().find(|s| s.fmi_name == name)
+}
+
+/// Look a parameter up by its config key.
+pub fn by_config_key(key: &str) -> Option<&'static ParameterSpec> {
+    PARAMETERS.iter().find(|s| s.config_key == key)
+}
+
+/// In whose terms a parameter is named in a message.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Vocabulary {
+    /// Rust field paths, SI values (`concentrator.inertia[0]`).
+    Rust,
+    /// FMU variable names, SI values (`concentratorInertia[1]`).
+    Fmi,
+    /// Config-file keys, values in the key's unit (`concentrator_inertia_kg_m2[0]`, `phi_deg`).
+    Config,
+}
+
+/// Why a parameter set was rejected. `name` is the Rust field path of the offending component;
+/// [`ParameterError::describe`] names it in the caller's vocabulary.
+#[derive(Debug, Clone, PartialEq)]
 pub enum ParameterError {
     /// A value is NaN or infinite.
-    #[error("parameter {name} must be finite but was {value}")]
-    NonFinite { name: &'static str, value: f64 },
+    NonFinite {
+        name: &'static str,
+        value: f64,
+        spec: &'static ParameterSpec,
+        index: usize,
+    },
     /// A value lies outside its admissible range.
-    #[error("parameter {name} must be {expected} but was {value}")]
     OutOfRange {
         name: &'static str,
         value: f64,
-        expected: &'static str,
+        range: Range,
+        spec: &'static ParameterSpec,
+        index: usize,
+    },
+    /// An Integer parameter has no such choice.
+    UnknownChoice {
+        name: &'static str,
+        code: i32,
+        spec: &'static ParameterSpec,
+    },
+    /// A value of the wrong kind (e.g. a Real for a Boolean parameter).
+    WrongKind {
+        name: &'static str,
+        spec: &'static ParameterSpec,
     },
     /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max).
-    #[error(
-        "tension bounds must satisfy 0 < tension_min <= tension_target <= tension_max but were {min} <= {target} <= {max}"
-    )]
     InconsistentTensionBounds { min: f64, target: f64, max: f64 },
 }
 
-/// Names used in [`ParameterError`] for the nested mass properties: `"<body>.mass"` and
-/// `"<body>.inertia[k]"` (k = 0, 1, 2 for I_xx, I_yy, I_zz), body = `concentrator` or `pv`.
-const INERTIA_NAMES: [[&str; 3]; 2] = [
-    [
-        "concentrator.inertia[0]",
-        "concentrator.inertia[1]",
-        "concentrator.inertia[2]",
-    ],
-    ["pv.inertia[0]", "pv.inertia[1]", "pv.inertia[2]"],
-];
-
-/// `Err(NonFinite)` unless `value` is finite.
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, ParameterError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ParameterError::NonFinite { name, value })
+impl std::fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "parameter {}", self.describe(Vocabulary::Rust))
     }
 }
 
-/// `Err` unless `value` is finite and > 0.
-pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, ParameterError> {
-    if finite(name, value)? > 0.0 {
-        Ok(value)
-    } else {
-        Err(ParameterError::OutOfRange {
-            name,
-            value,
-            expected: "> 0",
-        })
+impl std::error::Error for ParameterError {}
+
+impl PartialEq for ParameterSpec {
+    fn eq(&self, other: &Self) -> bool {
+        self.fmi_name == other.fmi_name
     }
 }
 
-/// `Err` unless `value` is finite and in the open interval (0, π/2) rad.
-pub(crate) fn open_quarter_turn(name: &'static str, value: f64) -> Result<f64, ParameterError> {
-    if finite(name, value)? > 0.0 && value < std::f64::consts::FRAC_PI_2 {
-        Ok(value)
-    } else {
-        Err(ParameterError::OutOfRange {
-            name,
-            value,
-            expected: "in (0, pi/2) rad",
-        })
+const SI_ONE: EdgeUnit = EdgeUnit {
+    unit: Unit::One,
+    display: None,
+};
+
+impl ParameterError {
+    /// The message in `vocabulary`: the parameter's name there, the expected range and the
+    /// value (config: in the key's unit, e.g. degrees).
+    pub fn describe(&self, vocabulary: Vocabulary) -> String {
+        let name_of = |spec: &ParameterSpec, k: usize, rust: &str| match vocabulary {
+            Vocabulary::Rust => rust.to_string(),
+            Vocabulary::Fmi => spec.fmi_component_name(k),
+            Vocabulary::Config => spec.config_component_name(k),
+        };
+        let edge = |spec: &ParameterSpec| {
+            let e = spec.edge_unit().unwrap_or(SI_ONE);
+            match vocabulary {
+                Vocabulary::Config => e,
+                _ => EdgeUnit { display: None, ..e },
+            }
+        };
+        let unit_name = |e: EdgeUnit| match e.display {
+            Some(d) => format!(" {}", d.fmi_name()),
+            None => e
+                .unit
+                .fmi_name()
+                .map(|u| format!(" {u}"))
+                .unwrap_or_default(),
+        };
+        match self {
+            ParameterError::NonFinite {
+                name,
+                value,
+                spec,
+                index,
+            } => format!(
+                "{}: expected a finite value but was {value}",
+                name_of(spec, *index, name)
+            ),
+            ParameterError::OutOfRange {
+                name,
+                value,
+                range,
+                spec,
+                index,
+            } => {
+                let e = edge(spec);
+                format!(
+                    "{}: expected a value {} but was {}{}",
+                    name_of(spec, *index, name),
+                    range.text(e),
+                    e.to_edge(*value),
+                    unit_name(e)
+                )
+            }
+            ParameterError::UnknownChoice { name, code, spec } => {
+                let choices = match spec.kind {
+                    ParameterKind::Choice(c) => c,
+                    _ => &[],
+                };
+                let listed: Vec<String> = choices
+                    .iter()
+                    .map(|c| match vocabulary {
+                        Vocabulary::Config => format!("\"{}\"", c.label),
+                        _ => format!("{} ({})", c.code, c.label),
+                    })
+                    .collect();
+                format!(
+                    "{}: expected one of {} but was {code}",
+                    name_of(spec, 0, name),
+                    listed.join(", ")
+                )
+            }
+            ParameterError::WrongKind { name, spec } => {
+                format!("{}: value of the wrong type", name_of(spec, 0, name))
+            }
+            ParameterError::InconsistentTensionBounds { min, target, max } => {
+                let [a, b, c] =
+                    [TENSION_MIN, TENSION_TARGET, TENSION_MAX].map(|s| name_of(s, 0, s.fields[0]));
+                format!(
+                    "{a}, {b}, {c}: expected 0 < {a} <= {b} <= {c} but was {min} <= {target} <= {max}"
+                )
+            }
+        }
+    }
+
+    /// The table entries of the parameters involved.
+    pub fn parameters(&self) -> Vec<&'static ParameterSpec> {
+        match self {
+            ParameterError::NonFinite { spec, .. }
+            | ParameterError::OutOfRange { spec, .. }
+            | ParameterError::UnknownChoice { spec, .. }
+            | ParameterError::WrongKind { spec, .. } => vec![*spec],
+            ParameterError::InconsistentTensionBounds { .. } => {
+                vec![TENSION_MIN, TENSION_TARGET, TENSION_MAX]
+            }
+        }
     }
 }
 
-/// Check 0 < F_min ≤ F* ≤ F_max, all finite (names `tension_min`, `tension_target`,
-/// `tension_max` for non-finite values).
-pub(crate) fn validate_tension_bounds(
-    min: f64,
-    target: f64,
-    max: f64,
-) -> Result<(), ParameterError> {
-    finite("tension_min", min)?;
-    finite("tension_target", target)?;
-    finite("tension_max", max)?;
-    if min > 0.0 && min <= target && target <= max {
-        Ok(())
-    } else {
-        Err(ParameterError::InconsistentTensionBounds { min, target, max })
+impl Default for Parameters {
+    /// Every parameter at its [`PARAMETERS`] default (the paper's Table 1 and SPEC §9).
+    fn default() -> Self {
+        let mut p = Parameters {
+            phi: 0.0,
+            theta: 0.0,
+            latitude: 0.0,
+            concentrator_radius: 0.0,
+            antenna_radius: 0.0,
+            concentrator: RigidBody {
+                mass: 0.0,
+                inertia: [0.0; 3],
+            },
+            pv: RigidBody {
+                mass: 0.0,
+                inertia: [0.0; 3],
+            },
+            pv_offset: 0.0,
+            orbit_rate: 0.0,
+            obliquity: 0.0,
+            time_origin: 0.0,
+            mu: 0.0,
+            gravity: GravityModel::Uniform,
+            allocator: AllocatorKind::Exact,
+            fail_on_infeasible: false,
+            tension_target: 0.0,
+            tension_min: 0.0,
+            tension_max: 0.0,
+            delta1: 0.0,
+            delta2: 0.0,
+            cable_stiffness: 0.0,
+        };
+        for spec in PARAMETERS.iter() {
+            for (k, v) in spec.defaults.iter().enumerate() {
+                spec.set(&mut p, k, *v);
+            }
+        }
+        p
     }
 }
 
 impl Parameters {
-    /// Check every parameter (finite, in range, consistent tension bounds).
-    ///
-    /// Rules: φ, θ, λ in the open interval (0, π/2) rad; radii, masses, inertias, ω_E, μ, δ1, δ2
-    /// finite and > 0; 0 ≤ ε < π/2; d2 (`pv_offset`) finite, **any sign** (negative values put
-    /// the PV centre of mass on +Z_2); t_0 (`time_origin`) finite; 0 < F_min ≤ F* ≤ F_max.
-    /// Principal inertias are only required to be > 0 (the triangle inequality of a physical
-    /// body is not enforced). The first violation found is
-    /// returned; its `name` is the Rust field name, `"concentrator.mass"`,
-    /// `"concentrator.inertia[k]"` (k = 0, 1, 2) style for the nested mass properties.
+    /// Check every parameter against its [`PARAMETERS`] entry (finite, in range, a known
+    /// choice), then 0 < F_min ≤ F* ≤ F_max. The first violation is returned.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        open_quarter_turn("phi", self.phi)?;
-        open_quarter_turn("theta", self.theta)?;
-        open_quarter_turn("latitude", self.latitude)?;
-        positive("concentrator_radius", self.concentrator_radius)?;
-        positive("antenna_radius", self.antenna_radius)?;
-        positive("concentrator.mass", self.concentrator.mass)?;
-        positive("pv.mass", self.pv.mass)?;
-        for (body, names) in [&self.concentrator, &self.pv].iter().zip(INERTIA_NAMES) {
-            for (value, name) in body.inertia.iter().zip(names) {
-                positive(name, *value)?;
+        for spec in PARAMETERS.iter() {
+            for k in 0..spec.len() {
+                spec.check(k, spec.get(self, k))?;
             }
         }
-        finite("pv_offset", self.pv_offset)?;
-        positive("orbit_rate", self.orbit_rate)?;
-        if !(finite("obliquity", self.obliquity)? >= 0.0
-            && self.obliquity < std::f64::consts::FRAC_PI_2)
-        {
-            return Err(ParameterError::OutOfRange {
-                name: "obliquity",
-                value: self.obliquity,
-                expected: "in [0, pi/2) rad",
-            });
+        self.tension_bounds_consistent()
+    }
+
+    /// 0 < F_min ≤ F* ≤ F_max (each value also checked against its table entry).
+    pub fn tension_bounds_consistent(&self) -> Result<(), ParameterError> {
+        for spec in [TENSION_MIN, TENSION_TARGET, TENSION_MAX] {
+            spec.check(0, spec.get(self, 0))?;
         }
-        finite("time_origin", self.time_origin)?;
-        positive("mu", self.mu)?;
-        validate_tension_bounds(self.tension_min, self.tension_target, self.tension_max)?;
-        positive("delta1", self.delta1)?;
-        positive("delta2", self.delta2)?;
-        Ok(())
+        let (min, target, max) = (self.tension_min, self.tension_target, self.tension_max);
+        if min > 0.0 && min <= target && target <= max {
+            Ok(())
+        } else {
+            Err(ParameterError::InconsistentTensionBounds { min, target, max })
+        }
+    }
+
+    /// Check the tunable parameters only (what may change between communication points).
+    pub fn validate_tunables(&self) -> Result<(), ParameterError> {
+        for spec in PARAMETERS.iter().filter(|s| s.tunable) {
+            for k in 0..spec.len() {
+                spec.check(k, spec.get(self, k))?;
+            }
+        }
+        self.tension_bounds_consistent()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The table
+// ---------------------------------------------------------------------------------------------
+
+const DEG: f64 = 1.0 / DEG_PER_RAD;
+
+const fn real(x: f64) -> Value {
+    Value::Real(x)
+}
+
+fn as_real(v: Value) -> Option<f64> {
+    match v {
+        Value::Real(x) => Some(x),
+        _ => None,
+    }
+}
+
+/// A scalar Real parameter stored in one `f64` field.
+macro_rules! real_parameter {
+    (
+        fmi: $fmi:literal, field: $field:ident, config: $key:literal, symbol: $sym:literal,
+        unit: $unit:expr, display: $display:expr, range: $range:expr, default: $default:expr,
+        tunable: $tunable:literal, influence: $influence:expr, vr: $vr:literal, $desc:literal
+    ) => {
+        ParameterSpec {
+            fmi_name: $fmi,
+            fields: &[stringify!($field)],
+            config_key: $key,
+            symbol: $sym,
+            kind: ParameterKind::Real {
+                unit: $unit,
+                display: $display,
+                range: $range,
+            },
+            defaults: &[real($default)],
+            tunable: $tunable,
+            exposure: Exposure::Everywhere,
+            influence: $influence,
+            value_reference: $vr,
+            description: $desc,
+            get: |p, _| Value::Real(p.$field),
+            set: |p, _, v| {
+                if let Some(x) = as_real(v) {
+                    p.$field = x;
+                }
+            },
+        }
+    };
+}
+
+/// The mass and inertia entries of a rigid body field.
+macro_rules! body_parameters {
+    ($body:ident, $name:literal, $key:literal, $sym:literal, $who:literal, $mass:expr, $inertia:expr, $vr:literal) => {
+        [
+            ParameterSpec {
+                fmi_name: concat!($name, "Mass"),
+                fields: &[concat!(stringify!($body), ".mass")],
+                config_key: concat!($key, "_mass_kg"),
+                symbol: concat!("M_", $sym),
+                kind: ParameterKind::Real {
+                    unit: Unit::Kilogram,
+                    display: None,
+                    range: Range::POSITIVE,
+                },
+                defaults: &[real($mass)],
+                tunable: false,
+                exposure: Exposure::Everywhere,
+                influence: Influence::Wrench,
+                value_reference: $vr,
+                description: concat!($who, " mass M_", $sym, " (Table 1)"),
+                get: |p, _| Value::Real(p.$body.mass),
+                set: |p, _, v| {
+                    if let Some(x) = as_real(v) {
+                        p.$body.mass = x;
+                    }
+                },
+            },
+            ParameterSpec {
+                fmi_name: concat!($name, "Inertia"),
+                fields: &[
+                    concat!(stringify!($body), ".inertia[0]"),
+                    concat!(stringify!($body), ".inertia[1]"),
+                    concat!(stringify!($body), ".inertia[2]"),
+                ],
+                config_key: concat!($key, "_inertia_kg_m2"),
+                symbol: concat!("I_", $sym),
+                kind: ParameterKind::Real {
+                    unit: Unit::KilogramMetre2,
+                    display: None,
+                    range: Range::POSITIVE,
+                },
+                defaults: &[real($inertia[0]), real($inertia[1]), real($inertia[2])],
+                tunable: false,
+                exposure: Exposure::Everywhere,
+                influence: Influence::Wrench,
+                value_reference: $vr + 1,
+                description: concat!($who, " principal inertia I_@ in frame ", $sym),
+                get: |p, k| Value::Real(p.$body.inertia.get(k).copied().unwrap_or(f64::NAN)),
+                set: |p, k, v| {
+                    if let (Some(x), Some(slot)) = (as_real(v), p.$body.inertia.get_mut(k)) {
+                        *slot = x;
+                    }
+                },
+            },
+        ]
+    };
+}
+
+const CONCENTRATOR_BODY: [ParameterSpec; 2] = body_parameters!(
+    concentrator,
+    "concentrator",
+    "concentrator",
+    "1",
+    "Concentrator",
+    3.53e6,
+    [1.68e13, 1.96e13, 1.68e13],
+    6
+);
+const PV_BODY: [ParameterSpec; 2] = body_parameters!(
+    pv,
+    "pv",
+    "pv",
+    "2",
+    "PV array",
+    2.01e6,
+    [8.61e6, 2.73e4, 8.61e6],
+    10
+);
+
+/// The choices of `gravityModel` (SPEC §5).
+pub const GRAVITY_CHOICES: &[Choice] = &[
+    Choice {
+        code: 1,
+        label: "uniform",
+        description: "uniform field, no gravity-gradient torque (the paper's case)",
+    },
+    Choice {
+        code: 2,
+        label: "gradient",
+        description: "point-mass gravity and gravity-gradient torque",
+    },
+];
+
+/// The choices of `allocator` (SPEC §6).
+pub const ALLOCATOR_CHOICES: &[Choice] = &[
+    Choice {
+        code: 1,
+        label: "exact",
+        description: "exact 2-D null-space QP",
+    },
+    Choice {
+        code: 2,
+        label: "clarabel",
+        description: "Clarabel interior-point QP (reference)",
+    },
+];
+
+/// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
+pub static PARAMETERS: [ParameterSpec; 23] = [
+    real_parameter!(fmi: "phi", field: phi, config: "phi_deg", symbol: "φ",
+        unit: Unit::Radian, display: Some(DisplayUnit::Degree), range: Range::OPEN_QUARTER_TURN,
+        default: 50.0 * DEG, tunable: false, influence: Influence::Geometry, vr: 1,
+        "Antenna attachment angle phi from +Y_b (SPEC 3)"),
+    real_parameter!(fmi: "theta", field: theta, config: "theta_deg", symbol: "θ",
+        unit: Unit::Radian, display: Some(DisplayUnit::Degree), range: Range::OPEN_QUARTER_TURN,
+        default: 60.0 * DEG, tunable: false, influence: Influence::Geometry, vr: 2,
+        "Concentrator attachment azimuth theta (SPEC 3)"),
+    real_parameter!(fmi: "latitude", field: latitude, config: "latitude_deg", symbol: "λ",
+        unit: Unit::Radian, display: Some(DisplayUnit::Degree), range: Range::OPEN_QUARTER_TURN,
+        default: 60.0 * DEG, tunable: false, influence: Influence::Geometry, vr: 3,
+        "Concentrator attachment latitude lambda (SPEC 3)"),
+    real_parameter!(fmi: "concentratorRadius", field: concentrator_radius,
+        config: "concentrator_radius_m", symbol: "R_1",
+        unit: Unit::Metre, display: None, range: Range::POSITIVE,
+        default: 1500.0, tunable: false, influence: Influence::Geometry, vr: 4,
+        "Concentrator sphere radius R_1"),
+    real_parameter!(fmi: "antennaRadius", field: antenna_radius,
+        config: "antenna_radius_m", symbol: "R_B",
+        unit: Unit::Metre, display: None, range: Range::POSITIVE,
+        default: 500.0, tunable: false, influence: Influence::Geometry, vr: 5,
+        "Antenna disc radius R_B"),
+    CONCENTRATOR_BODY[0],
+    CONCENTRATOR_BODY[1],
+    PV_BODY[0],
+    PV_BODY[1],
+    real_parameter!(fmi: "pvOffset", field: pv_offset, config: "pv_offset_m", symbol: "d_2",
+        unit: Unit::Metre, display: None, range: Range::ANY,
+        default: 0.0, tunable: false, influence: Influence::Wrench, vr: 14,
+        "Offset d2 of the PV centre of mass along -Z_2"),
+    real_parameter!(fmi: "orbitRate", field: orbit_rate, config: "orbit_rate_rad_per_s",
+        symbol: "ω_E",
+        unit: Unit::RadianPerSecond, display: Some(DisplayUnit::DegreePerHour), range: Range::POSITIVE,
+        default: 2.0 * std::f64::consts::PI / 86400.0, tunable: false,
+        influence: Influence::Attitude, vr: 15,
+        "Orbit (= Earth rotation) rate omega_E"),
+    real_parameter!(fmi: "obliquity", field: obliquity, config: "obliquity_deg", symbol: "ε",
+        unit: Unit::Radian, display: Some(DisplayUnit::Degree),
+        range: Range { min: Bound::Closed(0.0), max: Bound::Open(std::f64::consts::FRAC_PI_2) },
+        default: (23.0 + 26.0 / 60.0) * DEG, tunable: false,
+        influence: Influence::Attitude, vr: 16,
+        "Obliquity of the ecliptic epsilon"),
+    real_parameter!(fmi: "mu", field: mu, config: "mu_m3_per_s2", symbol: "μ",
+        unit: Unit::Metre3PerSecond2, display: None, range: Range::POSITIVE,
+        default: 3.986004418e14, tunable: false, influence: Influence::Wrench, vr: 17,
+        "Gravitational parameter mu of the Earth"),
+    ParameterSpec {
+        fmi_name: "gravityModel",
+        fields: &["gravity"],
+        config_key: "gravity",
+        symbol: "",
+        kind: ParameterKind::Choice(GRAVITY_CHOICES),
+        defaults: &[Value::Integer(1)],
+        tunable: false,
+        exposure: Exposure::Everywhere,
+        influence: Influence::Wrench,
+        value_reference: 18,
+        description: "Gravity model: 1 uniform, 2 gradient (SPEC 5)",
+        get: |p, _| {
+            Value::Integer(match p.gravity {
+                GravityModel::Uniform => 1,
+                GravityModel::Gradient => 2,
+            })
+        },
+        set: |p, _, v| match v {
+            Value::Integer(1) => p.gravity = GravityModel::Uniform,
+            Value::Integer(2) => p.gravity = GravityModel::Gradient,
+            _ => {}
+        },
+    },
+    ParameterSpec {
+        fmi_name: "allocator",
+        fields: &["allocator"],
+        config_key: "allocator",
+        symbol: "",
+        kind: ParameterKind::Choice(ALLOCATOR_CHOICES),
+        defaults: &[Value::Integer(1)],
+        tunable: false,
+        exposure: Exposure::Everywhere,
+        influence: Influence::Wrench,
+        value_reference: 19,
+        description: "Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)",
+        get: |p, _| {
+            Value::Integer(match p.allocator {
+                AllocatorKind::Exact => 1,
+                AllocatorKind::Clarabel => 2,
+            })
+        },
+        set: |p, _, v| match v {
+            Value::Integer(1) => p.allocator = AllocatorKind::Exact,
+            Value::Integer(2) => p.allocator = AllocatorKind::Clarabel,
+            _ => {}
+        },
+    },
+    ParameterSpec {
+        fmi_name: "failOnInfeasible",
+        fields: &["fail_on_infeasible"],
+        config_key: "fail_on_infeasible",
+        symbol: "",
+        kind: ParameterKind::Flag,
+        defaults: &[Value::Boolean(false)],
+        tunable: false,
+        exposure: Exposure::FmuOnly,
+        influence: Influence::Nothing,
+        value_reference: 20,
+        description: "Return fmi2Error instead of fmi2Warning when the tension problem is infeasible",
+        get: |p, _| Value::Boolean(p.fail_on_infeasible),
+        set: |p, _, v| {
+            if let Value::Boolean(b) = v {
+                p.fail_on_infeasible = b;
+            }
+        },
+    },
+    real_parameter!(fmi: "tensionTarget", field: tension_target, config: "tension_target_n",
+        symbol: "F*",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: 200.0, tunable: true, influence: Influence::Wrench, vr: 21,
+        "Target tension F* (Eq. 29)"),
+    real_parameter!(fmi: "tensionMin", field: tension_min, config: "tension_min_n",
+        symbol: "F_min",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: 1.0, tunable: true, influence: Influence::Wrench, vr: 22,
+        "Minimum tension F_min (pretension, Eq. 28)"),
+    real_parameter!(fmi: "tensionMax", field: tension_max, config: "tension_max_n",
+        symbol: "F_max",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: 1000.0, tunable: true, influence: Influence::Wrench, vr: 23,
+        "Maximum tension F_max (Eq. 28)"),
+    real_parameter!(fmi: "delta1", field: delta1, config: "delta1_n", symbol: "δ1",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: 2.0, tunable: true, influence: Influence::Wrench, vr: 24,
+        "Bound delta1 on the tension step (Eq. 32)"),
+    real_parameter!(fmi: "delta2", field: delta2, config: "delta2_n", symbol: "δ2",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: 2.0, tunable: true, influence: Influence::Wrench, vr: 25,
+        "Bound delta2 on the tension second difference (Eq. 32)"),
+    real_parameter!(fmi: "timeOrigin", field: time_origin, config: "time_origin_s", symbol: "t_0",
+        unit: Unit::Second, display: Some(DisplayUnit::Hour), range: Range::ANY,
+        default: 0.0, tunable: false, influence: Influence::Attitude, vr: 26,
+        "Time t_0 at which X_b and X_1 lie on the equinox line; the attitude law is evaluated at t - t_0 (SPEC 1)"),
+    real_parameter!(fmi: "cableStiffness", field: cable_stiffness, config: "cable_stiffness_n",
+        symbol: "EA",
+        unit: Unit::Newton, display: None, range: Range::POSITIVE,
+        default: f64::MAX, tunable: false, influence: Influence::Wrench, vr: 27,
+        "Axial stiffness EA of each cable for the unstretched length L0 = L/(1 + F/EA); the default (largest double) is a rigid cable (SPEC 12)"),
+];
+
+/// `tensionMin` (used by the cross-parameter rule).
+pub static TENSION_MIN: &ParameterSpec = &PARAMETERS[16];
+/// `tensionTarget`.
+pub static TENSION_TARGET: &ParameterSpec = &PARAMETERS[15];
+/// `tensionMax`.
+pub static TENSION_MAX: &ParameterSpec = &PARAMETERS[17];
+
+/// Check one Real parameter, by Rust field name, against its table entry (for the model's
+/// constructors that take raw values, e.g. `CableGeometry::new`).
+pub fn check_field(field: &str, value: f64) -> Result<(), ParameterError> {
+    for spec in PARAMETERS.iter() {
+        if let Some(k) = spec.fields.iter().position(|f| *f == field) {
+            return spec.check(k, Value::Real(value));
+        }
+    }
+    Ok(())
+}
+
+/// Text of a parameter value at the edge (display unit, shortest round trip).
+pub fn edge_value_text(spec: &ParameterSpec, v: Value) -> String {
+    match (spec.kind, v) {
+        (ParameterKind::Real { unit, display, .. }, Value::Real(x)) => {
+            let shown = EdgeUnit { unit, display }.to_edge(x);
+            tidy_text(shown)
+        }
+        (ParameterKind::Choice(c), Value::Integer(code)) => c
+            .iter()
+            .find(|c| c.code == code)
+            .map_or_else(|| code.to_string(), |c| format!("{code} ({})", c.label)),
+        (_, Value::Boolean(b)) => b.to_string(),
+        (_, Value::Integer(i)) => i.to_string(),
+        (_, Value::Real(x)) => x.to_string(),
+    }
+}
+
+/// A display value rounded to 12 significant decimals when that is exact to 1e-12 relative
+/// (60 rather than 59.99999999999999), else the shortest round trip.
+pub fn tidy(x: f64) -> f64 {
+    let r: f64 = format!("{x:.12e}").parse().unwrap_or(x);
+    if (r - x).abs() <= 1e-12 * x.abs() {
+        r
+    } else {
+        x
+    }
+}
+
+fn tidy_text(x: f64) -> String {
+    format!("{}", tidy(x))
+}
+
+/// The parameter table as Markdown (README and FMU documentation): FMI name, config key,
+/// symbol, unit (display), range, default, fixed/tunable, description. Generated, never edited
+/// by hand: a test compares the README's copy with this text.
+pub fn markdown_table() -> String {
+    let mut out = String::from(
+        "| FMI name | config key | symbol | unit (display) | range | default | variability | description |\n\
+         |---|---|---|---|---|---|---|---|\n",
+    );
+    for spec in PARAMETERS.iter() {
+        let (unit, range) = match spec.kind {
+            ParameterKind::Real {
+                unit,
+                display,
+                range,
+            } => {
+                let u = match display {
+                    Some(d) => format!("{} ({})", unit.symbol(), d.symbol()),
+                    None => unit.symbol().to_string(),
+                };
+                (u, range.text(EdgeUnit { unit, display }))
+            }
+            ParameterKind::Choice(c) => (
+                "Integer".to_string(),
+                c.iter()
+                    .map(|c| format!("{} {}", c.code, c.label))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            ),
+            ParameterKind::Flag => ("Boolean".to_string(), "true, false".to_string()),
+        };
+        let name = if spec.len() == 1 {
+            format!("`{}`", spec.fmi_name)
+        } else {
+            format!("`{}[1..{}]`", spec.fmi_name, spec.len())
+        };
+        let key = match spec.exposure {
+            Exposure::Everywhere => format!("`{}`", spec.config_key),
+            Exposure::FmuOnly => "(FMU only)".to_string(),
+        };
+        let defaults: Vec<String> = spec
+            .defaults
+            .iter()
+            .map(|v| edge_value_text(spec, *v))
+            .collect();
+        let range = range.replace("in ", "").replace('|', "\\|");
+        out.push_str(&format!(
+            "| {name} | {key} | {} | {unit} | {range} | {} | {} | {} |\n",
+            spec.symbol,
+            defaults.join(", "),
+            if spec.tunable { "tunable" } else { "fixed" },
+            spec.description
+                .replace('@', "xx/yy/zz")
+                .replace('|', "\\|"),
+        ));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn value_references_are_consecutive_and_unique() {
+        let mut vrs = Vec::new();
+        for s in PARAMETERS.iter() {
+            for k in 0..s.len() {
+                vrs.push(s.value_reference + k as u32);
+            }
+        }
+        let n = vrs.len() as u32;
+        assert_eq!(vrs, (1..=n).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn tension_entries_point_at_the_right_rows() {
+        assert_eq!(TENSION_MIN.fmi_name, "tensionMin");
+        assert_eq!(TENSION_TARGET.fmi_name, "tensionTarget");
+        assert_eq!(TENSION_MAX.fmi_name, "tensionMax");
+    }
+
+    #[test]
+    fn every_default_is_admissible_and_round_trips() {
+        let p = Parameters::default();
+        assert!(p.validate().is_ok());
+        for s in PARAMETERS.iter() {
+            for (k, d) in s.defaults.iter().enumerate() {
+                assert_eq!(s.get(&p, k), *d, "{}", s.fmi_name);
+            }
+        }
+    }
+
+    #[test]
+    fn open_ends_map_to_the_adjacent_double() {
+        let r = Range::OPEN_QUARTER_TURN;
+        let lo = r.inclusive_min().unwrap();
+        let hi = r.inclusive_max().unwrap();
+        assert!(r.contains(lo) && r.contains(hi));
+        assert!(!r.contains(0.0) && !r.contains(std::f64::consts::FRAC_PI_2));
+        assert!(!r.contains(lo.next_down()) && !r.contains(hi.next_up()));
     }
 }

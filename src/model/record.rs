@@ -1,14 +1,25 @@
-//! [`DayRecord`]: the model's outputs at one communication point, with the running design
-//! criteria — exactly what the FMU reports, and one row of a day run.
+//! [`DayRecord`] — the model's outputs at one communication point — and **the one output
+//! table** ([`OUTPUTS`]) and input table ([`INPUTS`]).
+//!
+//! Every output is declared once, in [`OUTPUTS`]: FMI name, CSV column, unit and display unit,
+//! description, how it is read from a [`DayRecord`], and what it depends on. The FMU's output
+//! variables (`crate::fmi::variables`), the day CSV (`crate::report`) and the output tables of
+//! the documentation follow from it. A test (`tests/model_tables.rs`) checks that every scalar
+//! of [`DayRecord`] is read by exactly one table entry, so the record and the table cannot
+//! drift apart.
+//!
+//! Adding an output: a field of [`DayRecord`], its [`OutputSpec`] entry, and the line of
+//! [`DayRecord::from_sample`] that fills it.
 
 use serde::{Deserialize, Serialize};
 
 use super::attitude::EulerMotion;
 use super::criteria::CriteriaMonitor;
+use super::parameters::{Influence, Parameters};
+use super::units::{DisplayUnit, EdgeUnit, Unit};
 use super::{CABLE_COUNT, Sample};
 
-/// One row of a run: what the FMU outputs at a communication point (SI units). The FMI layer
-/// holds its outputs in one, the report module writes them as CSV, figures and plots.
+/// One row of a run: what the FMU outputs at a communication point (SI units).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct DayRecord {
     /// Time (s).
@@ -23,6 +34,8 @@ pub struct DayRecord {
     pub length_rates: [f64; CABLE_COUNT],
     /// Cable tensions (N).
     pub tensions: [f64; CABLE_COUNT],
+    /// Unstretched lengths L0_j = L_j / (1 + F_j/EA) each winch must pay out (m, SPEC §12).
+    pub unstretched_lengths: [f64; CABLE_COUNT],
     /// Required wrench [F; T] (N, N·m).
     pub wrench: [f64; 6],
     /// Tension problem feasible.
@@ -41,11 +54,18 @@ pub struct DayRecord {
 
 impl DayRecord {
     /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
-    /// pushed into it (`monitor.push(&sample.tensions, &sample.lengths)`).
+    /// pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
     /// `feasible` is [`Sample::is_feasible`].
-    pub fn from_sample(sample: &Sample, monitor: &CriteriaMonitor) -> Self {
+    pub fn from_sample(
+        sample: &Sample,
+        monitor: &CriteriaMonitor,
+        parameters: &Parameters,
+    ) -> Self {
         let mut wrench = [0.0; 6];
         wrench.copy_from_slice(sample.wrench.as_slice());
+        let ea = parameters.cable_stiffness;
+        let unstretched_lengths =
+            std::array::from_fn(|j| sample.lengths[j] / (1.0 + sample.tensions[j] / ea));
         Self {
             time: sample.time,
             concentrator: sample.concentrator,
@@ -53,13 +73,381 @@ impl DayRecord {
             lengths: sample.lengths,
             length_rates: sample.length_rates,
             tensions: sample.tensions,
+            unstretched_lengths,
             wrench,
             feasible: sample.is_feasible(),
             residual: sample.residual,
             max_tension_step: monitor.max_tension_step(),
             max_tension_second_difference: monitor.max_tension_second_difference(),
-            tension_continuous: monitor.is_continuous(),
+            tension_continuous: monitor.is_continuous(parameters.delta1, parameters.delta2),
             reserved_cable_length: monitor.reserved_cable_length(),
         }
     }
+}
+
+/// Value type of an output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputKind {
+    Real,
+    Boolean,
+}
+
+/// How an output's components are laid out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// A scalar.
+    Scalar,
+    /// A 3-vector or 6-vector (`name[1..n]`).
+    Vector(usize),
+    /// One value per cable j = 1…8. Consecutive per-cable entries form a block: the FMI
+    /// variables list them cable by cable (`cable[1].length`, `cable[1].lengthRate`, …), the
+    /// CSV quantity by quantity.
+    PerCable,
+}
+
+impl Layout {
+    /// Number of scalar components.
+    pub const fn len(self) -> usize {
+        match self {
+            Layout::Scalar => 1,
+            Layout::Vector(n) => n,
+            Layout::PerCable => CABLE_COUNT,
+        }
+    }
+}
+
+/// One entry of the output table.
+#[derive(Debug, Clone, Copy)]
+pub struct OutputSpec {
+    /// FMI name; `#` stands for the 1-based component index (`cable[#].tension`,
+    /// `wrench.force[#]`).
+    pub fmi_name: &'static str,
+    /// CSV column without unit suffix; `#` as above.
+    pub csv_column: &'static str,
+    pub layout: Layout,
+    pub kind: OutputKind,
+    pub unit: Unit,
+    pub display: Option<DisplayUnit>,
+    /// Lower bound of the value (FMI `min`), if any.
+    pub min: Option<f64>,
+    /// Running criterion: changes only at communication points (FMI `discrete`).
+    pub discrete: bool,
+    /// What the output depends on: `Attitude`/`Geometry` = time and parameters only,
+    /// `Wrench` = also the external-wrench inputs.
+    pub depends_on: Influence,
+    /// First value reference; component k has `value_reference + k · vr_stride`.
+    pub value_reference: u32,
+    pub vr_stride: u32,
+    /// Description; `#` as above, `@` = body axis (`X_b`, …).
+    pub description: &'static str,
+    read: fn(&DayRecord, usize) -> f64,
+}
+
+impl OutputSpec {
+    /// Number of scalar components.
+    pub fn len(&self) -> usize {
+        self.layout.len()
+    }
+    /// True for an entry without components (never).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Component `k` (0-based) of `record`, SI; Booleans as 1.0 / 0.0.
+    pub fn read(&self, record: &DayRecord, k: usize) -> f64 {
+        (self.read)(record, k)
+    }
+    /// FMI name of component `k`.
+    pub fn fmi_component_name(&self, k: usize) -> String {
+        self.fmi_name.replace('#', &(k + 1).to_string())
+    }
+    /// Description of component `k`.
+    pub fn component_description(&self, k: usize) -> String {
+        component_text(self.description, k)
+    }
+    /// CSV column of component `k`, unit suffix appended (`cable3_tension_N`).
+    pub fn csv_component_column(&self, k: usize) -> String {
+        let base = self.csv_column.replace('#', &(k + 1).to_string());
+        let suffix = self.edge_unit().suffix();
+        if suffix.is_empty() || self.kind == OutputKind::Boolean {
+            base
+        } else {
+            format!("{base}_{suffix}")
+        }
+    }
+    /// Value reference of component `k`.
+    pub fn component_value_reference(&self, k: usize) -> u32 {
+        self.value_reference + k as u32 * self.vr_stride
+    }
+    /// Unit at the edges.
+    pub fn edge_unit(&self) -> EdgeUnit {
+        EdgeUnit {
+            unit: self.unit,
+            display: self.display,
+        }
+    }
+}
+
+/// One component of an output entry.
+#[derive(Debug, Clone, Copy)]
+pub struct OutputComponent {
+    pub spec: &'static OutputSpec,
+    pub index: usize,
+}
+
+/// Every output component in FMI `ModelVariables` order (per-cable blocks cable by cable).
+pub fn fmi_order() -> Vec<OutputComponent> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < OUTPUTS.len() {
+        if OUTPUTS[i].layout == Layout::PerCable {
+            let block_end = (i..OUTPUTS.len())
+                .find(|&e| OUTPUTS[e].layout != Layout::PerCable)
+                .unwrap_or(OUTPUTS.len());
+            for j in 0..CABLE_COUNT {
+                for spec in &OUTPUTS[i..block_end] {
+                    out.push(OutputComponent { spec, index: j });
+                }
+            }
+            i = block_end;
+        } else {
+            let spec = &OUTPUTS[i];
+            for k in 0..spec.len() {
+                out.push(OutputComponent { spec, index: k });
+            }
+            i += 1;
+        }
+    }
+    out
+}
+
+/// Every output component in CSV column order (entry by entry).
+pub fn csv_order() -> impl Iterator<Item = OutputComponent> {
+    OUTPUTS
+        .iter()
+        .flat_map(|spec| (0..spec.len()).map(move |index| OutputComponent { spec, index }))
+}
+
+/// `text` for component `k` (0-based): `#` → `k + 1`, `@` → body axis `X_b`/`Y_b`/`Z_b`.
+pub fn component_text(text: &str, k: usize) -> String {
+    let axis = ["X_b", "Y_b", "Z_b"].get(k).copied().unwrap_or("?");
+    text.replace('#', &(k + 1).to_string()).replace('@', axis)
+}
+
+fn motion(r: &DayRecord, body: usize) -> &EulerMotion {
+    if body == 0 { &r.concentrator } else { &r.pv }
+}
+
+fn bool_value(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
+}
+
+fn at(values: &[f64], k: usize) -> f64 {
+    values.get(k).copied().unwrap_or(f64::NAN)
+}
+
+/// The nine Euler outputs of one body (angles, rates, accelerations of α, β, γ).
+macro_rules! euler_outputs {
+    ($body:literal, $b:literal, $who:literal, $vr:literal) => {
+        [
+            euler_outputs!(@one $body, $b, "alpha", 0, angles, Radian, Degree, $who, " Euler angle alpha relative to the body frame b", "", "", $vr),
+            euler_outputs!(@one $body, $b, "beta", 1, angles, Radian, Degree, $who, " Euler angle beta relative to the body frame b", "", "", $vr + 1),
+            euler_outputs!(@one $body, $b, "gamma", 2, angles, Radian, Degree, $who, " Euler angle gamma relative to the body frame b", "", "", $vr + 2),
+            euler_outputs!(@one $body, $b, "alpha", 0, rates, RadianPerSecond, DegreePerHour, "", "Time derivative of alpha", "Rate", "_rate", $vr + 3),
+            euler_outputs!(@one $body, $b, "beta", 1, rates, RadianPerSecond, DegreePerHour, "", "Time derivative of beta", "Rate", "_rate", $vr + 4),
+            euler_outputs!(@one $body, $b, "gamma", 2, rates, RadianPerSecond, DegreePerHour, "", "Time derivative of gamma", "Rate", "_rate", $vr + 5),
+            euler_outputs!(@one $body, $b, "alpha", 0, accelerations, RadianPerSecond2, DegreePerHour2, "", "Second time derivative of alpha", "Acc", "_acc", $vr + 6),
+            euler_outputs!(@one $body, $b, "beta", 1, accelerations, RadianPerSecond2, DegreePerHour2, "", "Second time derivative of beta", "Acc", "_acc", $vr + 7),
+            euler_outputs!(@one $body, $b, "gamma", 2, accelerations, RadianPerSecond2, DegreePerHour2, "", "Second time derivative of gamma", "Acc", "_acc", $vr + 8),
+        ]
+    };
+    (@one $body:literal, $b:literal, $angle:literal, $k:literal, $field:ident, $unit:ident, $display:ident,
+     $who:literal, $desc:literal, $suffix:literal, $csv:literal, $vr:expr) => {
+        OutputSpec {
+            fmi_name: concat!($body, ".", $angle, $suffix),
+            csv_column: concat!($body, "_", $angle, $csv),
+            layout: Layout::Scalar,
+            kind: OutputKind::Real,
+            unit: Unit::$unit,
+            display: Some(DisplayUnit::$display),
+            min: None,
+            discrete: false,
+            depends_on: Influence::Attitude,
+            value_reference: $vr,
+            vr_stride: 1,
+            description: concat!($who, $desc),
+            read: |r, _| motion(r, $b).$field[$k],
+        }
+    };
+}
+
+const CONCENTRATOR_OUTPUTS: [OutputSpec; 9] =
+    euler_outputs!("concentrator", 0, "Concentrator x-y-z", 200);
+const PV_OUTPUTS: [OutputSpec; 9] = euler_outputs!("pv", 1, "PV array z-x-y", 210);
+
+#[allow(clippy::too_many_arguments)]
+const fn real(
+    fmi_name: &'static str,
+    csv_column: &'static str,
+    layout: Layout,
+    unit: Unit,
+    display: Option<DisplayUnit>,
+    min: Option<f64>,
+    discrete: bool,
+    depends_on: Influence,
+    value_reference: u32,
+    vr_stride: u32,
+    description: &'static str,
+    read: fn(&DayRecord, usize) -> f64,
+) -> OutputSpec {
+    OutputSpec {
+        fmi_name,
+        csv_column,
+        layout,
+        kind: OutputKind::Real,
+        unit,
+        display,
+        min,
+        discrete,
+        depends_on,
+        value_reference,
+        vr_stride,
+        description,
+        read,
+    }
+}
+
+const fn boolean(
+    fmi_name: &'static str,
+    csv_column: &'static str,
+    value_reference: u32,
+    description: &'static str,
+    read: fn(&DayRecord, usize) -> f64,
+) -> OutputSpec {
+    OutputSpec {
+        fmi_name,
+        csv_column,
+        layout: Layout::Scalar,
+        kind: OutputKind::Boolean,
+        unit: Unit::One,
+        display: None,
+        min: None,
+        discrete: true,
+        depends_on: Influence::Wrench,
+        value_reference,
+        vr_stride: 1,
+        description,
+        read,
+    }
+}
+
+use Influence::{Geometry, Wrench};
+
+/// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
+#[rustfmt::skip]
+pub static OUTPUTS: [OutputSpec; 30] = [
+    CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
+    CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
+    CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
+    PV_OUTPUTS[0], PV_OUTPUTS[1], PV_OUTPUTS[2], PV_OUTPUTS[3], PV_OUTPUTS[4], PV_OUTPUTS[5],
+    PV_OUTPUTS[6], PV_OUTPUTS[7], PV_OUTPUTS[8],
+    real("cable[#].length", "cable#_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Geometry, 300, 10,
+        "Length L_# of cable # (Eq. 17)", |r, j| at(&r.lengths, j)),
+    real("cable[#].lengthRate", "cable#_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Geometry, 301, 10,
+        "Length rate of cable # (Eq. 23 corrected)", |r, j| at(&r.length_rates, j)),
+    real("cable[#].tension", "cable#_tension", Layout::PerCable, Unit::Newton, None, Some(0.0), false, Wrench, 302, 10,
+        "Tension F_# of cable # (Eq. 29)", |r, j| at(&r.tensions, j)),
+    real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Wrench, 303, 10,
+        "Unstretched length L0 = L/(1 + F/EA) winch # must pay out (SPEC 12)", |r, j| at(&r.unstretched_lengths, j)),
+    real("wrench.force[#]", "wrench_force#", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
+        "Force the cables must supply, @ (external input subtracted)", |r, k| at(&r.wrench[..3], k)),
+    real("wrench.torque[#]", "wrench_torque#", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
+        "Torque about O_b the cables must supply, @", |r, k| at(&r.wrench[3..], k)),
+    boolean("tensionFeasible", "feasible", 410,
+        "A tension within the bounds supplies the required wrench", |r, _| bool_value(r.feasible)),
+    real("tensionResidual", "residual", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 411, 1,
+        "Equality residual |J_b F - W|", |r, _| r.residual),
+    real("maxTensionStep", "max_tension_step", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 412, 1,
+        "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)", |r, _| r.max_tension_step),
+    real("maxTensionSecondDifference", "max_tension_second_difference", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 413, 1,
+        "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)", |r, _| r.max_tension_second_difference),
+    boolean("tensionContinuous", "tension_continuous", 414,
+        "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", |r, _| bool_value(r.tension_continuous)),
+    real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
+        "Running sum over cables of max_t L_j (Eq. 33)", |r, _| r.reserved_cable_length),
+];
+
+/// One entry of the input table (external wrench on concentrator + PV, SPEC §5, §9).
+#[derive(Debug, Clone, Copy)]
+pub struct InputSpec {
+    /// FMI name; `#` = 1-based component.
+    pub fmi_name: &'static str,
+    pub unit: Unit,
+    /// Offset of the first component in the input vector `[F_ext; T_ext]`.
+    pub offset: usize,
+    pub len: usize,
+    pub value_reference: u32,
+    /// Description; `@` = body axis.
+    pub description: &'static str,
+}
+
+/// The inputs: W_ext = [externalForce; externalTorque], body frame, about O_b (SPEC §5, §9).
+pub static INPUTS: [InputSpec; 2] = [
+    InputSpec {
+        fmi_name: "externalForce[#]",
+        unit: Unit::Newton,
+        offset: 0,
+        len: 3,
+        value_reference: 100,
+        description: "External force on concentrator + PV, @ component",
+    },
+    InputSpec {
+        fmi_name: "externalTorque[#]",
+        unit: Unit::NewtonMetre,
+        offset: 3,
+        len: 3,
+        value_reference: 103,
+        description: "External torque about O_b, @ component",
+    },
+];
+
+/// The output table as Markdown (README and documentation): FMI name, CSV column, unit
+/// (display), depends on, description. Generated; a test compares the README's copy.
+pub fn markdown_table() -> String {
+    let mut out = String::from(
+        "| FMI name | CSV column | unit (display) | depends on inputs | description |\n\
+         |---|---|---|---|---|\n",
+    );
+    for spec in OUTPUTS.iter() {
+        let (name, column) = if spec.len() == 1 {
+            (spec.fmi_name.to_string(), spec.csv_component_column(0))
+        } else {
+            let n = spec.len();
+            (
+                spec.fmi_name.replace('#', &format!("1..{n}")),
+                spec.csv_column.replace('#', &format!("{{1..{n}}}"))
+                    + &match (spec.kind, spec.edge_unit().suffix()) {
+                        (OutputKind::Boolean, _) | (_, "") => String::new(),
+                        (_, s) => format!("_{s}"),
+                    },
+            )
+        };
+        let unit = match (spec.kind, spec.display) {
+            (OutputKind::Boolean, _) => "Boolean".to_string(),
+            (_, Some(d)) => format!("{} ({})", spec.unit.symbol(), d.symbol()),
+            (_, None) => spec.unit.symbol().to_string(),
+        };
+        out.push_str(&format!(
+            "| `{name}` | `{column}` | {unit} | {} | {} |\n",
+            if spec.depends_on == Influence::Wrench {
+                "yes"
+            } else {
+                "no"
+            },
+            spec.description
+                .replace('#', "j")
+                .replace('@', "X_b/Y_b/Z_b")
+                .replace('|', "\\|"),
+        ));
+    }
+    out
 }

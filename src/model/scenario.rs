@@ -8,6 +8,14 @@
 //! 3. the required wrench W = [F; T] − W_ext ([`WrenchModel`]);
 //! 4. the tensions of Eq. 29 from the allocator selected by [`Parameters::allocator`].
 //!
+//! 5. the running design criteria (Eqs. 30–33) and the output record ([`Mechanism::step`]).
+//!
+//! This is the one evaluation pipeline: the FMU, the `day` command and the sweep all go
+//! through [`Mechanism::evaluate`] / [`Mechanism::step`]. [`Mechanism`] holds what does not
+//! depend on time and is built from the *fixed* parameters; the tunable ones (tension bounds,
+//! δ1, δ2) are read from the [`Parameters`] passed to every call, so they live in one place
+//! (the caller's parameter set: [`Model`]'s, or the FMU instance's).
+//!
 //! Steps 1–3 and the default [`ExactAllocator`] do not allocate. The
 //! [`ClarabelAllocator`] (reference solver) builds its sparse problem on the heap on every call;
 //! use it for cross-checks, not in hard real-time loops.
@@ -19,7 +27,7 @@ use super::criteria::CriteriaMonitor;
 use super::dynamics::WrenchModel;
 use super::geometry::CableGeometry;
 use super::kinematics::{CableState, StructureMatrix};
-use super::parameters::{positive, validate_tension_bounds};
+use super::record::DayRecord;
 use super::tension::{
     AllocationStatus, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
     TensionSolution,
@@ -110,47 +118,35 @@ impl Allocator {
     }
 }
 
-/// The OMEGA cable mechanism for one validated parameter set.
-///
-/// ```
-/// use omega_cable::model::{Model, Parameters, Wrench};
-///
-/// let mut model = Model::new(Parameters::default())?;
-/// // One instant, no external wrench.
-/// let sample = model.evaluate(3600.0, &Wrench::zeros());
-/// assert!(sample.is_feasible());
-/// // The paper's day: 0 … 24 h at 360 s, with the running design criteria (Eqs. 30–33).
-/// let mut criteria = model.criteria_monitor();
-/// for s in model.run(0.0, 86400.0, 360.0) {
-///     criteria.push_sample(&s);
-/// }
-/// assert!(criteria.max_tension_step() > 5.0); // SPEC §8: 5.25 N, so δ1 = 2 N is not met
-/// # Ok::<(), omega_cable::model::ParameterError>(())
-/// ```
+/// The tension bounds and target of a parameter set (N).
+pub fn tension_bounds(parameters: &Parameters) -> TensionBounds {
+    TensionBounds {
+        min: parameters.tension_min,
+        target: parameters.tension_target,
+        max: parameters.tension_max,
+    }
+}
+
+/// What does not depend on time for one validated set of fixed parameters: attitude law,
+/// cable layout, multibody equations and the allocator instance (SPEC §2–§6).
 #[derive(Debug, Clone)]
-pub struct Model {
-    parameters: Parameters,
+pub struct Mechanism {
     attitude: AttitudeModel,
     geometry: CableGeometry,
     dynamics: WrenchModel,
     allocator: Allocator,
 }
 
-impl Model {
+impl Mechanism {
     /// Validate `parameters` and precompute what does not depend on time.
-    pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
+    pub fn new(parameters: &Parameters) -> Result<Self, ParameterError> {
         parameters.validate()?;
         Ok(Self {
-            parameters,
-            attitude: AttitudeModel::from_parameters(&parameters),
-            geometry: CableGeometry::from_parameters(&parameters)?,
-            dynamics: WrenchModel::from_parameters(&parameters),
+            attitude: AttitudeModel::from_parameters(parameters),
+            geometry: CableGeometry::from_parameters(parameters)?,
+            dynamics: WrenchModel::from_parameters(parameters),
             allocator: Allocator::new(parameters.allocator),
         })
-    }
-    /// The parameters this model was built from (with the current tunable values).
-    pub fn parameters(&self) -> &Parameters {
-        &self.parameters
     }
     /// The attitude law.
     pub fn attitude_model(&self) -> &AttitudeModel {
@@ -164,42 +160,8 @@ impl Model {
     pub fn wrench_model(&self) -> &WrenchModel {
         &self.dynamics
     }
-    /// The current tension bounds and target (N).
-    pub fn tension_bounds(&self) -> TensionBounds {
-        TensionBounds {
-            min: self.parameters.tension_min,
-            target: self.parameters.tension_target,
-            max: self.parameters.tension_max,
-        }
-    }
-    /// Change the tunable tension bounds/target (validated like in [`Model::new`]).
-    pub fn set_tension_bounds(&mut self, bounds: TensionBounds) -> Result<(), ParameterError> {
-        validate_tension_bounds(bounds.min, bounds.target, bounds.max)?;
-        self.parameters.tension_min = bounds.min;
-        self.parameters.tension_target = bounds.target;
-        self.parameters.tension_max = bounds.max;
-        Ok(())
-    }
-    /// Change the tunable continuity bounds δ1, δ2 (N, finite and > 0). Only stored in the
-    /// parameters; pass them on to a running [`CriteriaMonitor`] with
-    /// [`CriteriaMonitor::set_thresholds`].
-    pub fn set_continuity_bounds(
-        &mut self,
-        delta1: f64,
-        delta2: f64,
-    ) -> Result<(), ParameterError> {
-        positive("delta1", delta1)?;
-        positive("delta2", delta2)?;
-        self.parameters.delta1 = delta1;
-        self.parameters.delta2 = delta2;
-        Ok(())
-    }
-    /// A fresh design-criteria monitor with this model's δ1, δ2.
-    pub fn criteria_monitor(&self) -> CriteriaMonitor {
-        CriteriaMonitor::new(self.parameters.delta1, self.parameters.delta2)
-    }
     /// Attitude, kinematics and required wrench at `t` (s) with the external wrench `external`
-    /// (body frame, about O_b) — everything except the tensions. Allocation free.
+    /// (body frame, about O_b) — steps 1–3, everything except the tensions. Allocation free.
     pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
         let attitude = self.attitude.evaluate(t);
         // The concentrator centre stays at O_b (r_1 = 0, ṙ_1 = 0).
@@ -220,19 +182,15 @@ impl Model {
             wrench,
         }
     }
-    /// Evaluate attitude, kinematics, wrench and tensions at time `t` (s) with the external
-    /// wrench `external` (body frame, about O_b) acting on concentrator + PV.
-    ///
-    /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
-    /// does not validate them per call.
-    pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
-        let m = self.mechanics(t, external);
-        let bounds = self.tension_bounds();
+    /// Step 4: the tensions of Eq. 29 for `mechanics`, with the tension bounds of `parameters`.
+    pub fn allocate(&mut self, mechanics: &Mechanics, parameters: &Parameters) -> Sample {
+        let bounds = tension_bounds(parameters);
+        let m = mechanics;
         let solution = self
             .allocator
             .allocate(&m.cables.structure, &m.wrench, &bounds);
         Sample {
-            time: t,
+            time: m.time,
             concentrator: m.attitude.concentrator,
             pv: m.attitude.pv,
             lengths: m.cables.lengths,
@@ -244,11 +202,148 @@ impl Model {
             residual: solution.residual,
         }
     }
-    /// Evaluate at t_k = start + k·step for k = 0 … n, the largest n with t_n ≤ stop (to
-    /// 1e-9 of a step, so `stop` itself is included when it lies on the grid); times are
-    /// computed from k, not accumulated. No external wrench. The default day is
-    /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
-    /// `stop < start`, yields only the sample at `start`.
+    /// Steps 1–4 at time `t` (s) with the external wrench `external` (body frame, about O_b)
+    /// acting on concentrator + PV; tension bounds from `parameters`.
+    ///
+    /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
+    /// does not validate them per call.
+    pub fn evaluate(&mut self, parameters: &Parameters, t: f64, external: &Wrench) -> Sample {
+        let m = self.mechanics(t, external);
+        self.allocate(&m, parameters)
+    }
+    /// Steps 1–5: evaluate at `t`, push the sample into the running criteria `monitor` and
+    /// return the output record (with δ1, δ2 from `parameters`), plus the sample.
+    pub fn step(
+        &mut self,
+        parameters: &Parameters,
+        t: f64,
+        external: &Wrench,
+        monitor: &mut CriteriaMonitor,
+    ) -> (DayRecord, Sample) {
+        let sample = self.evaluate(parameters, t, external);
+        monitor.push_sample(&sample);
+        (DayRecord::from_sample(&sample, monitor, parameters), sample)
+    }
+}
+
+/// The sample times of a run: t_k = start + k·step for k = 0 … n, the largest n with
+/// t_n ≤ stop to 1e-9 of a step (so `stop` itself is included when it lies on the grid);
+/// times are computed from k, not accumulated. A non-positive or non-finite `step`, or
+/// `stop < start`, yields only `start`. **The one time-grid rule** of day runs and sweeps.
+pub fn time_grid(start: f64, stop: f64, step: f64) -> impl Iterator<Item = f64> + Clone {
+    let span = (stop - start) / step;
+    let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
+        (span + 1e-9).floor() as u64
+    } else {
+        0
+    };
+    (0..=count).map(move |k| {
+        if k == 0 {
+            start
+        } else {
+            start + k as f64 * step
+        }
+    })
+}
+
+/// The OMEGA cable mechanism for one validated parameter set: the parameters (the one place
+/// the tunables live) and the [`Mechanism`] built from them.
+///
+/// ```
+/// use omega_cable::model::{CriteriaMonitor, Model, Parameters, Wrench};
+///
+/// let mut model = Model::new(Parameters::default())?;
+/// // One instant, no external wrench.
+/// let sample = model.evaluate(3600.0, &Wrench::zeros());
+/// assert!(sample.is_feasible());
+/// // The paper's day: 0 … 24 h at 360 s, with the running design criteria (Eqs. 30–33).
+/// let mut criteria = CriteriaMonitor::new();
+/// for s in model.run(0.0, 86400.0, 360.0) {
+///     criteria.push_sample(&s);
+/// }
+/// assert!(criteria.max_tension_step() > 5.0); // SPEC §8: 5.25 N, so δ1 = 2 N is not met
+/// # Ok::<(), omega_cable::model::ParameterError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Model {
+    parameters: Parameters,
+    mechanism: Mechanism,
+}
+
+impl Model {
+    /// Validate `parameters` and precompute what does not depend on time.
+    pub fn new(parameters: Parameters) -> Result<Self, ParameterError> {
+        Ok(Self {
+            mechanism: Mechanism::new(&parameters)?,
+            parameters,
+        })
+    }
+    /// The parameters this model was built from (with the current tunable values).
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+    /// The time-independent part.
+    pub fn mechanism(&self) -> &Mechanism {
+        &self.mechanism
+    }
+    /// The attitude law.
+    pub fn attitude_model(&self) -> &AttitudeModel {
+        self.mechanism.attitude_model()
+    }
+    /// The cable layout.
+    pub fn geometry(&self) -> &CableGeometry {
+        self.mechanism.geometry()
+    }
+    /// The multibody equations.
+    pub fn wrench_model(&self) -> &WrenchModel {
+        self.mechanism.wrench_model()
+    }
+    /// The current tension bounds and target (N).
+    pub fn tension_bounds(&self) -> TensionBounds {
+        tension_bounds(&self.parameters)
+    }
+    /// Change the tunable tension bounds/target (validated like in [`Model::new`]).
+    pub fn set_tension_bounds(&mut self, bounds: TensionBounds) -> Result<(), ParameterError> {
+        let mut p = self.parameters;
+        p.tension_min = bounds.min;
+        p.tension_target = bounds.target;
+        p.tension_max = bounds.max;
+        p.tension_bounds_consistent()?;
+        self.parameters = p;
+        Ok(())
+    }
+    /// Change the tunable continuity bounds δ1, δ2 (N, validated like in [`Model::new`]).
+    pub fn set_continuity_bounds(
+        &mut self,
+        delta1: f64,
+        delta2: f64,
+    ) -> Result<(), ParameterError> {
+        let mut p = self.parameters;
+        p.delta1 = delta1;
+        p.delta2 = delta2;
+        p.validate_tunables()?;
+        self.parameters = p;
+        Ok(())
+    }
+    /// Steps 1–3 at `t` (see [`Mechanism::mechanics`]).
+    pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
+        self.mechanism.mechanics(t, external)
+    }
+    /// Steps 1–4 at `t` (see [`Mechanism::evaluate`]).
+    pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
+        self.mechanism.evaluate(&self.parameters, t, external)
+    }
+    /// Steps 1–5 at `t` (see [`Mechanism::step`]).
+    pub fn step(
+        &mut self,
+        t: f64,
+        external: &Wrench,
+        monitor: &mut CriteriaMonitor,
+    ) -> (DayRecord, Sample) {
+        self.mechanism.step(&self.parameters, t, external, monitor)
+    }
+    /// Evaluate on [`time_grid`]`(start, stop, step)` with no external wrench. The default
+    /// day is `run(0.0, 86400.0, 360.0)` (241 samples).
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
         self.run_with(start, stop, step, |_| Wrench::zeros())
     }
@@ -264,18 +359,7 @@ impl Model {
     where
         F: FnMut(f64) -> Wrench + 'a,
     {
-        let span = (stop - start) / step;
-        let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
-            (span + 1e-9).floor() as u64
-        } else {
-            0
-        };
-        (0..=count).map(move |k| {
-            let t = if k == 0 {
-                start
-            } else {
-                start + k as f64 * step
-            };
+        time_grid(start, stop, step).map(move |t| {
             let w = external(t);
             self.evaluate(t, &w)
         })

@@ -42,12 +42,12 @@ pub fn time_grid(step: f64, days: f64) -> impl Iterator<Item = f64> + Clone {
 /// hand each record to `on_record` in time order.
 pub fn simulate(model: &mut Model, step: f64, days: f64, mut on_record: impl FnMut(DayRecord)) {
     let p = *model.parameters();
-    let mut monitor = CriteriaMonitor::new(p.delta1, p.delta2);
+    let mut monitor = CriteriaMonitor::new();
     let zero = Wrench::zeros();
     for t in time_grid(step, days) {
         let sample = model.evaluate(t, &zero);
         monitor.push(&sample.tensions, &sample.lengths);
-        on_record(DayRecord::from_sample(&sample, &monitor));
+        on_record(DayRecord::from_sample(&sample, &monitor, &p));
     }
 }
 
@@ -328,7 +328,7 @@ fn run_layout(
         target: p.tension_target,
         max: p.tension_max,
     };
-    let mut monitor = CriteriaMonitor::new(p.delta1, p.delta2);
+    let mut monitor = CriteriaMonitor::new();
     let mut f = LayoutFigures {
         steps: 0,
         infeasible_steps: 0,
@@ -359,7 +359,7 @@ fn run_layout(
     f.feasible = f.infeasible_steps == 0;
     f.max_tension_step_n = monitor.max_tension_step();
     f.max_tension_second_difference_n = monitor.max_tension_second_difference();
-    f.continuous = monitor.is_continuous();
+    f.continuous = monitor.is_continuous(p.delta1, p.delta2);
     f.reserved_cable_length_m = monitor.reserved_cable_length();
     f
 }

@@ -195,7 +195,7 @@ impl Fmu {
     }
     /// Every Real variable, in table order (bit patterns).
     pub fn all_reals(&self) -> Vec<u64> {
-        let vrs: Vec<u32> = omega_cable::fmi::variables::VARIABLES
+        let vrs: Vec<u32> = omega_cable::fmi::variables::variables()
             .iter()
             .filter(|v| v.var_type == omega_cable::fmi::variables::VarType::Real)
             .map(|v| v.vr)
