@@ -512,7 +512,9 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
         }
         checked += 1;
     }
-    assert_eq!(checked, 25 + 6);
+    // every parameter component and every input has a start value
+    let parameters: usize = omega_cable::model::PARAMETERS.iter().map(|s| s.len()).sum();
+    assert_eq!(checked, parameters + 6);
     // SPEC §9 defaults, independently
     assert!((f.get_real("phi").to_degrees() - 50.0).abs() < 1e-12);
     assert!((f.get_real("obliquity").to_degrees() - (23.0 + 26.0 / 60.0)).abs() < 1e-12);

@@ -145,7 +145,7 @@ fn malformed_buffers_are_rejected_with_a_message() {
     expect_rejected(&f, &bad, "bad magic");
     let mut bad = good.clone();
     bad[8..12].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
-    expect_rejected(&f, &bad, "expected version 1");
+    expect_rejected(&f, &bad, &format!("expected version {FORMAT_VERSION}"));
     let mut bad = good.clone();
     bad[16] ^= 1;
     expect_rejected(&f, &bad, "different FMU");

@@ -228,10 +228,19 @@ fn tension_bounds_must_be_ordered() {
             tension_max: max,
             ..Parameters::default()
         };
-        assert_eq!(
-            p.validate(),
-            Err(ParameterError::InconsistentTensionBounds { min, target, max })
-        );
+        // F_min ≤ 0 is outside tensionMin's own range (0, ∞); the others break the order
+        let expected = if min <= 0.0 {
+            matches!(
+                p.validate(),
+                Err(ParameterError::OutOfRange {
+                    name: "tension_min",
+                    ..
+                })
+            )
+        } else {
+            p.validate() == Err(ParameterError::InconsistentTensionBounds { min, target, max })
+        };
+        assert!(expected, "{min} {target} {max}: {:?}", p.validate());
     }
     let mut model = Model::new(Parameters::default()).unwrap();
     let bad = TensionBounds {

@@ -75,9 +75,9 @@ fn parse_table(
 /// One component value of `spec` from JSON, in SI.
 fn component(spec: &ParameterSpec, v: &Json) -> Result<Value, String> {
     match spec.kind {
-        ParameterKind::Real { unit, display, .. } => v
+        ParameterKind::Real { .. } => v
             .as_f64()
-            .map(|x| Value::Real(crate::model::units::EdgeUnit { unit, display }.from_edge(x)))
+            .map(|x| Value::Real(spec.config_unit().map_or(x, |u| u.from_edge(x))))
             .ok_or_else(|| format!("expected a number but found {v}")),
         ParameterKind::Choice(choices) => {
             let labels: Vec<String> = choices.iter().map(|c| format!("\"{}\"", c.label)).collect();
@@ -170,9 +170,13 @@ impl ConfigFile {
 /// JSON/TOML value of one component at the edge (display unit, label, bool).
 fn edge_json(spec: &ParameterSpec, v: Value) -> Json {
     match (spec.kind, v) {
-        (ParameterKind::Real { unit, display, .. }, Value::Real(x)) => {
-            let shown = crate::model::units::EdgeUnit { unit, display }.to_edge(x);
-            serde_json::Number::from_f64(tidy(shown)).map_or(Json::Null, Json::Number)
+        (ParameterKind::Real { .. }, Value::Real(x)) => {
+            let shown = match spec.config_unit() {
+                // degrees: 60 rather than 59.99999999999999
+                Some(u) if u.display.is_some() => tidy(u.to_edge(x)),
+                _ => x,
+            };
+            serde_json::Number::from_f64(shown).map_or(Json::Null, Json::Number)
         }
         (ParameterKind::Choice(c), Value::Integer(code)) => c
             .iter()

@@ -321,6 +321,14 @@ impl ParameterSpec {
             _ => None,
         }
     }
+    /// Unit of the config key: degrees for angles (the command line's promise), SI
+    /// otherwise. The key's name ends with this unit's suffix (tested).
+    pub fn config_unit(&self) -> Option<EdgeUnit> {
+        self.edge_unit().map(|e| match e.unit {
+            Unit::Radian => e,
+            _ => EdgeUnit { display: None, ..e },
+        })
+    }
     /// Check one component value against this entry (kind, finiteness, range, choice).
     pub fn check(&'static self, k: usize, value: Value) -> Result<(), ParameterError> {
         let name = self.fields.get(k).copied().unwrap_or(self.fmi_name);
@@ -457,12 +465,12 @@ impl ParameterError {
             Vocabulary::Fmi => spec.fmi_component_name(k),
             Vocabulary::Config => spec.config_component_name(k),
         };
-        let edge = |spec: &ParameterSpec| {
-            let e = spec.edge_unit().unwrap_or(SI_ONE);
-            match vocabulary {
-                Vocabulary::Config => e,
-                _ => EdgeUnit { display: None, ..e },
-            }
+        let edge = |spec: &ParameterSpec| match vocabulary {
+            Vocabulary::Config => spec.config_unit().unwrap_or(SI_ONE),
+            _ => EdgeUnit {
+                display: None,
+                ..spec.edge_unit().unwrap_or(SI_ONE)
+            },
         };
         let unit_name = |e: EdgeUnit| match e.display {
             Some(d) => format!(" {}", d.fmi_name()),
@@ -927,11 +935,11 @@ pub static PARAMETERS: [ParameterSpec; 23] = [
 ];
 
 /// `tensionMin` (used by the cross-parameter rule).
-pub static TENSION_MIN: &ParameterSpec = &PARAMETERS[16];
+pub static TENSION_MIN: &ParameterSpec = &PARAMETERS[17];
 /// `tensionTarget`.
-pub static TENSION_TARGET: &ParameterSpec = &PARAMETERS[15];
+pub static TENSION_TARGET: &ParameterSpec = &PARAMETERS[16];
 /// `tensionMax`.
-pub static TENSION_MAX: &ParameterSpec = &PARAMETERS[17];
+pub static TENSION_MAX: &ParameterSpec = &PARAMETERS[18];
 
 /// Check one Real parameter, by Rust field name, against its table entry (for the model's
 /// constructors that take raw values, e.g. `CableGeometry::new`).
@@ -973,7 +981,9 @@ pub fn tidy(x: f64) -> f64 {
 }
 
 fn tidy_text(x: f64) -> String {
-    format!("{}", tidy(x))
+    let x = tidy(x);
+    let (plain, sci) = (format!("{x}"), format!("{x:e}"));
+    if sci.len() < plain.len() { sci } else { plain }
 }
 
 /// The parameter table as Markdown (README and FMU documentation): FMI name, config key,
@@ -981,7 +991,7 @@ fn tidy_text(x: f64) -> String {
 /// by hand: a test compares the README's copy with this text.
 pub fn markdown_table() -> String {
     let mut out = String::from(
-        "| FMI name | config key | symbol | unit (display) | range | default | variability | description |\n\
+        "| FMI name | config key | symbol | unit (display) | range (display) | default (display) | variability | description |\n\
          |---|---|---|---|---|---|---|---|\n",
     );
     for spec in PARAMETERS.iter() {
@@ -1064,6 +1074,20 @@ mod tests {
         for s in PARAMETERS.iter() {
             for (k, d) in s.defaults.iter().enumerate() {
                 assert_eq!(s.get(&p, k), *d, "{}", s.fmi_name);
+            }
+        }
+    }
+
+    #[test]
+    fn config_keys_carry_their_unit() {
+        for s in PARAMETERS.iter() {
+            if let Some(u) = s.config_unit() {
+                let suffix = u.suffix().to_ascii_lowercase();
+                assert!(
+                    s.config_key.ends_with(&format!("_{suffix}")),
+                    "{}",
+                    s.config_key
+                );
             }
         }
     }

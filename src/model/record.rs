@@ -122,7 +122,7 @@ pub struct OutputSpec {
     /// FMI name; `#` stands for the 1-based component index (`cable[#].tension`,
     /// `wrench.force[#]`).
     pub fmi_name: &'static str,
-    /// CSV column without unit suffix; `#` as above.
+    /// CSV column without unit suffix; `#` as above, `%` = axis letter (`x`, `y`, `z`).
     pub csv_column: &'static str,
     pub layout: Layout,
     pub kind: OutputKind,
@@ -166,7 +166,11 @@ impl OutputSpec {
     }
     /// CSV column of component `k`, unit suffix appended (`cable3_tension_N`).
     pub fn csv_component_column(&self, k: usize) -> String {
-        let base = self.csv_column.replace('#', &(k + 1).to_string());
+        let axis = ["x", "y", "z"].get(k).copied().unwrap_or("?");
+        let base = self
+            .csv_column
+            .replace('#', &(k + 1).to_string())
+            .replace('%', axis);
         let suffix = self.edge_unit().suffix();
         if suffix.is_empty() || self.kind == OutputKind::Boolean {
             base
@@ -358,9 +362,9 @@ pub static OUTPUTS: [OutputSpec; 30] = [
         "Tension F_# of cable # (Eq. 29)", |r, j| at(&r.tensions, j)),
     real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Wrench, 303, 10,
         "Unstretched length L0 = L/(1 + F/EA) winch # must pay out (SPEC 12)", |r, j| at(&r.unstretched_lengths, j)),
-    real("wrench.force[#]", "wrench_force#", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
+    real("wrench.force[#]", "wrench_f%", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
         "Force the cables must supply, @ (external input subtracted)", |r, k| at(&r.wrench[..3], k)),
-    real("wrench.torque[#]", "wrench_torque#", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
+    real("wrench.torque[#]", "wrench_t%", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
         "Torque about O_b the cables must supply, @", |r, k| at(&r.wrench[3..], k)),
     boolean("tensionFeasible", "feasible", 410,
         "A tension within the bounds supplies the required wrench", |r, _| bool_value(r.feasible)),
@@ -424,7 +428,9 @@ pub fn markdown_table() -> String {
             let n = spec.len();
             (
                 spec.fmi_name.replace('#', &format!("1..{n}")),
-                spec.csv_column.replace('#', &format!("{{1..{n}}}"))
+                spec.csv_column
+                    .replace('#', &format!("{{1..{n}}}"))
+                    .replace('%', "{x,y,z}")
                     + &match (spec.kind, spec.edge_unit().suffix()) {
                         (OutputKind::Boolean, _) | (_, "") => String::new(),
                         (_, s) => format!("_{s}"),
