@@ -955,10 +955,10 @@ pub fn check_field(field: &str, value: f64) -> Result<(), ParameterError> {
 /// Text of a parameter value at the edge (display unit, shortest round trip).
 pub fn edge_value_text(spec: &ParameterSpec, v: Value) -> String {
     match (spec.kind, v) {
-        (ParameterKind::Real { unit, display, .. }, Value::Real(x)) => {
-            let shown = EdgeUnit { unit, display }.to_edge(x);
-            tidy_text(shown)
-        }
+        (ParameterKind::Real { unit, display, .. }, Value::Real(x)) => match display {
+            Some(_) => tidy_text(EdgeUnit { unit, display }.to_edge(x)),
+            None => shortest_text(x),
+        },
         (ParameterKind::Choice(c), Value::Integer(code)) => c
             .iter()
             .find(|c| c.code == code)
@@ -981,7 +981,10 @@ pub fn tidy(x: f64) -> f64 {
 }
 
 fn tidy_text(x: f64) -> String {
-    let x = tidy(x);
+    shortest_text(tidy(x))
+}
+
+fn shortest_text(x: f64) -> String {
     let (plain, sci) = (format!("{x}"), format!("{x:e}"));
     if sci.len() < plain.len() { sci } else { plain }
 }
