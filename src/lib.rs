@@ -20,6 +20,9 @@
 #[forbid(unsafe_code)]
 pub mod model;
 
+#[forbid(unsafe_code)]
+pub mod environment;
+
 #[cfg(feature = "cli")]
 #[forbid(unsafe_code)]
 pub mod report;
