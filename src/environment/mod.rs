@@ -32,14 +32,19 @@
 //!    R √(ŝ_x² + ŝ_y²) < R_E, else 1 ([`shadow::cylindrical_fraction`]). Eclipses need
 //!    |declination| = |asin(S sin λ_s)| < asin(R_E/R) = 8.68°, i.e. |λ_s − 0°| or
 //!    |λ_s − 180°| < 22.3° (≈ ±22.6 days around the equinoxes); the longest lasts
-//!    2 asin(R_E/R)/ω_E = 69.5 min.
+//!    2 asin(R_E/R)/ω_E = 69.48 min with the Sun frozen, and 2 asin(R_E/R)/(ω_E − C n_s) =
+//!    69.65 min with annual motion (the body frame turns at ω_E inertially while the Sun's
+//!    right ascension advances at C n_s near the equinoxes); the eclipse then comes
+//!    C·86 400 s/365.2422 ≈ 3.6 min later each day.
 //! 5. **Conical shadow** (Montenbruck & Gill §3.4.2, optional): seen from the station, the Sun
 //!    (radius R_☉ = 695 700 km at 1 AU = 149 597 870 700 m from the Earth, along ŝ) has
 //!    apparent radius a = asin(R_☉/|d|), d = 1 AU·ŝ − r; the Earth b = asin(R_E/R); their
 //!    separation c = ∠(−r, d). ν = 1 for c ≥ a + b, 0 for c ≤ b − a, else the visible part of
 //!    the solar disc 1 − A/(π a²) with A the circle-overlap area of
-//!    [`shadow::conical_fraction`]. Eclipse at most 2(a + b)/ω_E ≈ 71.6 min, umbra
-//!    2(b − a)/ω_E ≈ 67.3 min. One factor for the whole station; no mutual shading.
+//!    [`shadow::conical_fraction`]. Frozen equinox Sun: shadow 2(a + b)/ω_E = 71.61 min, umbra
+//!    2(b − a)/ω_E = 67.34 min (+0.02 min each from the parallax R/1 AU); the penumbra takes
+//!    2a/ω_E ≈ 128 s and ν = 0.5 (±0.02) where the cylinder switches. One factor for the whole
+//!    station; no mutual shading.
 //! 6. **Eclipse flag**: ν < 1 (cylinder: in shadow; cone: umbra or penumbra).
 //! 7. **Sphere** (orb, SPEC §10): F_orb = −ν P A_1 (1 + 4ρ_d/9) ŝ ([`srp::sphere_force`]).
 //! 8. **Flat plate** (SPEC §10, Montenbruck & Gill §3.4.1), unit normal n' on the face toward
