@@ -19,8 +19,8 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
+use omega_cable::analysis::{GridAxis, LayoutFigures, SweepGrid, SweepReport, run_sweep};
 use omega_cable::model::Parameters;
-use omega_cable::report::sweep::{GridAxis, LayoutFigures, SweepGrid, SweepReport, run_sweep};
 
 const STEP: f64 = 360.0;
 

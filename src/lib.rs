@@ -8,17 +8,25 @@
 //! Layering (dependencies point down only):
 //! - [`model`] — pure physics: attitude, cable geometry and kinematics, required wrench,
 //!   tension distribution, design criteria. No FFI, no `unsafe`.
-//! - [`report`] — day/sweep records, the SPEC §8 figure table, CSV and plots (uses `model`).
+//! - [`analysis`] — day runs, the figures measured on them, design sweeps, ranking and Pareto
+//!   front, the SPEC §8 reference figures (`reference/spec8.toml`); runs the model's own
+//!   pipeline, never re-implements it (uses `model`).
+//! - [`report`] — formats only: CSV, the figure table, plots, heat maps, the sweep summary
+//!   (uses `analysis` and `model`).
 //! - [`fmi`] — the FMI 2.0 co-simulation C ABI; only translates between C and [`model`].
-//! - [`cli`] — the `omega-cable` command line (uses `model` and `report`).
+//! - [`cli`] — the `omega-cable` command line (uses `model`, `analysis` and `report`).
 //!
-//! `report` and `cli` sit behind the default feature `cli`; the FMU is built without it
+//! `analysis`, `report` and `cli` sit behind the default feature `cli`; the FMU is built without it
 //! (`fmu-build` passes `--no-default-features`), so the shared library links only the
 //! physics and FMI dependencies.
 #![deny(unsafe_op_in_unsafe_fn)]
 
 #[forbid(unsafe_code)]
 pub mod model;
+
+#[cfg(feature = "cli")]
+#[forbid(unsafe_code)]
+pub mod analysis;
 
 #[cfg(feature = "cli")]
 #[forbid(unsafe_code)]

@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use assert_cmd::Command;
+use omega_cable::analysis::{DayFigures, spec8};
 use omega_cable::model::{Model, Parameters, Wrench};
 
 fn omega() -> Command {
@@ -133,31 +134,28 @@ fn day_at_paper_layout_reproduces_spec_figures() {
         f[k].as_f64()
             .unwrap_or_else(|| panic!("figures.json lacks {k}"))
     };
-    let a = |k: &str, i: usize| f[k][i].as_f64().unwrap();
-    // SPEC §8 with its tolerances (±0.01 printed unit Sec. 3; ±0.1 m, ±0.05 m/h; ±0.05 N).
+    // Every SPEC §8 figure of reference/spec8.toml within its tolerance, in figures.json and
+    // in the printed table's verdict column.
     assert_eq!(v("samples"), 241.0);
-    assert!((v("concentrator_alpha_amplitude_deg") - 23.4333).abs() < 0.01);
-    assert!((v("concentrator_beta_amplitude_deg") - 2.3635).abs() < 0.01);
-    assert!((v("alpha1_lag_behind_gamma1_h") - 6.0).abs() < 0.01);
-    assert!((a("concentrator_max_rate_deg_per_h", 0) - 5.9652).abs() < 0.01);
-    assert!((a("concentrator_max_rate_fd_deg_per_h", 0) - 5.9647).abs() < 0.01);
-    assert!((a("concentrator_max_acc_deg_per_h2", 2) - 1.6905).abs() < 0.01);
-    assert!((a("concentrator_max_rate_deg_per_h", 1) - 1.2371).abs() < 0.01);
-    assert!((a("concentrator_max_acc_deg_per_h2", 1) - 0.6483).abs() < 0.01);
-    assert!((a("pv_max_rate_deg_per_h", 0) - 6.5014).abs() < 0.01);
-    assert!((a("pv_max_rate_deg_per_h", 1) - 5.9652).abs() < 0.01);
-    assert!((a("pv_max_acc_deg_per_h2", 1) - 1.7021).abs() < 0.01);
-    assert!((a("pv_max_acc_deg_per_h2", 0) - 1.4329).abs() < 0.01);
-    assert!((a("pv_gamma_rate_range_deg_per_h", 0) - 13.7629).abs() < 0.01);
-    assert!((a("pv_gamma_rate_range_deg_per_h", 1) - 16.3484).abs() < 0.01);
-    assert!((v("max_cable_length_m") - 1339.02).abs() < 0.1);
-    assert!((v("min_cable_length_m") - 1049.93).abs() < 0.1);
-    assert!((v("max_length_change_m") - 289.09).abs() < 0.1);
-    assert!((v("max_length_rate_m_per_h") - 42.51).abs() < 0.05);
-    assert!((v("min_tension_n") - 16.37).abs() < 0.05);
-    assert!((v("max_tension_n") - 289.30).abs() < 0.05);
-    assert!((v("max_tension_step_n") - 5.25).abs() < 0.05);
-    assert!((v("max_tension_second_difference_n") - 0.214).abs() < 0.05);
+    let figures: DayFigures = serde_json::from_value(f.clone()).unwrap();
+    for r in &spec8().figures {
+        r.check(figures.value(r.id)).unwrap();
+        if r.forward_difference.is_some() {
+            let fd = figures
+                .forward_difference(r.id)
+                .expect("a forward-difference reading");
+            r.check_forward_difference(fd).unwrap();
+        }
+        let row = stdout
+            .lines()
+            .find(|l| l.starts_with(&r.label()))
+            .unwrap_or_else(|| panic!("no row for {}:\n{stdout}", r.label()));
+        assert_eq!(
+            row.rsplit(" | ").next().map(str::trim),
+            Some("yes"),
+            "{row}"
+        );
+    }
     assert_eq!(v("infeasible_samples"), 0.0);
     // The CSV's running criteria (from the core's CriteriaMonitor) agree with the figures
     // recomputed from the tensions.

@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use assert_cmd::Command;
+use omega_cable::analysis::{FigureId, spec8};
 use serde_json::Value;
 
 fn omega() -> Command {
@@ -105,8 +106,10 @@ fn ranking_is_consistent_with_per_layout_day_runs() {
         .map(|v| v.as_u64().unwrap())
         .collect();
     assert_eq!(ranking, expected);
+    let meeting = day.iter().filter(|d| d.0 == 0).count() as u64;
+    assert_eq!(report["layouts_meeting_eq32"].as_u64(), Some(meeting));
     // SPEC §7: no layout meets δ1 = 2 N.
-    assert_eq!(report["layouts_meeting_eq32"].as_u64(), Some(0));
+    assert_eq!(meeting, 0);
     // The paper's layout (index 4) is on the grid and its rank is reported.
     let paper = report["paper_layout"].as_array().unwrap();
     assert_eq!(paper[0].as_u64(), Some(4));
@@ -239,5 +242,60 @@ fn sweep_summary_is_honest_about_eq32() {
     assert!(
         s.contains("the paper's layout (50°, 60°, λ 60°): rank 1 of 1"),
         "{s}"
+    );
+}
+
+/// The Eq. 32 sentence of the summary follows δ1, δ2 and the results (360 s steps at the paper's
+/// layout: max step 5.25 N, max second difference 0.214 N, SPEC §8).
+#[test]
+fn sweep_summary_states_eq32_from_the_bounds_in_force() {
+    let dir = tempfile::tempdir().unwrap();
+    let summary = |delta1: f64, delta2: f64| {
+        let config = dir.path().join(format!("d{delta1}_{delta2}.toml"));
+        std::fs::write(
+            &config,
+            format!("delta1_n = {delta1}\ndelta2_n = {delta2}\n"),
+        )
+        .unwrap();
+        let out = omega()
+            .args([
+                "sweep",
+                "--phi",
+                "50",
+                "--theta",
+                "60",
+                "--no-plots",
+                "--config",
+            ])
+            .arg(&config)
+            .arg("--out")
+            .arg(dir.path().join(format!("out{delta1}_{delta2}")))
+            .assert()
+            .success()
+            .get_output()
+            .stdout
+            .clone();
+        String::from_utf8(out).unwrap()
+    };
+    let met = summary(6.0, 6.0);
+    assert!(
+        met.contains("meeting Eq. 32 (δ1 = 6 N, δ2 = 6 N): 1;"),
+        "{met}"
+    );
+    assert!(!met.contains("No layout meets Eq. 32"), "{met}");
+    let step = summary(2.0, 6.0);
+    let eq30 = spec8().get(FigureId::MaxTensionStep);
+    let stated: f64 = step
+        .split("smallest max tension step (Eq. 30) of a layout feasible at every step is ")
+        .nth(1)
+        .and_then(|rest| rest.split(" N > δ1 = 2 N").next())
+        .unwrap_or_else(|| panic!("no Eq. 30 sentence: {step}"))
+        .parse()
+        .unwrap();
+    eq30.check(stated).unwrap();
+    let second = summary(6.0, 0.1);
+    assert!(
+        second.contains("max second difference (Eq. 31) > δ2 = 0.1 N"),
+        "{second}"
     );
 }

@@ -3,8 +3,11 @@
 use std::f64::consts::PI;
 
 use nalgebra::Vector3;
+use omega_cable::analysis::{FigureId, spec8};
 use omega_cable::model::attitude::EulerMotion;
-use omega_cable::report::{DayFigures, DayRecord, csv_header, plot_day, write_csv};
+use omega_cable::report::{
+    DayFigures, DayRecord, csv_header, plot_day, reference_markdown_table, write_csv,
+};
 
 const W: f64 = 2.0 * PI / 86400.0;
 const DEG: f64 = PI / 180.0;
@@ -101,22 +104,66 @@ fn table_lists_every_spec_figure_with_reference_and_measured_columns() {
         "SPEC exact",
         "this run",
         "fwd diff",
-        "5.9652",
-        "1339.02",
-        "289.30",
-        "5.25",
-        "0.214",
-        "42.51",
-        "13.7629",
-        "16.3484",
-        "2.3635",
-        "Eq. 30",
         "Eq. 33",
     ] {
         assert!(table.contains(needle), "table lacks {needle:?}:\n{table}");
     }
-    assert!(table.contains(&format!("{:.4}", f.concentrator_max_rate_deg_per_h[0])));
+    // One row per figure of the data file, with SPEC's values as the file prints them and
+    // this run's figure and whether it is within the tolerance.
+    let reference = spec8();
+    for r in &reference.figures {
+        let line = table
+            .lines()
+            .find(|l| l.starts_with(&r.label()))
+            .unwrap_or_else(|| panic!("no row for {}:\n{table}", r.label()));
+        let cells: Vec<&str> = line.split(" | ").map(str::trim).collect();
+        assert_eq!(cells[1], r.paper, "{line}");
+        assert_eq!(cells[2], r.format(r.exact), "{line}");
+        let measured: f64 = cells[3].parse().unwrap();
+        assert!((measured - f.value(r.id)).abs() <= 10f64.powi(-(r.decimals as i32 + 2)));
+        match r.forward_difference {
+            Some(fd) => assert_eq!(cells[4], r.format(fd), "{line}"),
+            None => assert_eq!(cells[4], "", "{line}"),
+        }
+        // Only the lag (6 h by construction) is the paper's.
+        let expected = if r.id == FigureId::Alpha1LagBehindGamma1 {
+            "yes"
+        } else {
+            "NO"
+        };
+        assert_eq!(cells[6], expected, "{line}");
+    }
     assert_eq!(f.rows().len() + 3, table.lines().count());
+    // A figure equal to SPEC's is marked within tolerance.
+    let mut at_reference = f.clone();
+    at_reference.max_tension_step_n = reference.get(FigureId::MaxTensionStep).exact;
+    let row = at_reference
+        .rows()
+        .into_iter()
+        .find(|r| r.quantity.starts_with("max |ΔF| per step"))
+        .unwrap();
+    assert_eq!(row.within_tolerance, "yes");
+}
+
+#[test]
+fn readme_reference_table_is_the_data_file() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let (begin, end) = ("<!-- spec8-table:begin -->\n", "<!-- spec8-table:end -->");
+    let start = readme
+        .find(begin)
+        .expect("README has the spec8-table:begin marker")
+        + begin.len();
+    let stop = readme[start..]
+        .find(end)
+        .expect("README has the spec8-table:end marker")
+        + start;
+    assert_eq!(
+        &readme[start..stop],
+        reference_markdown_table(),
+        "README's SPEC §8 table differs from reference/spec8.toml: replace the text between the \
+         markers with omega_cable::report::reference_markdown_table()"
+    );
 }
 
 #[test]

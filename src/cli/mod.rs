@@ -23,11 +23,12 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::model::{AllocatorKind, GravityModel, Model, Parameters};
-use crate::report::sweep::{
-    self, GridAxis, LayoutClass, LayoutSummary, SweepGrid, SweepReport, time_grid,
+use crate::analysis::{
+    self, DAY_S, DayFigures, GridAxis, SweepGrid, SweepReport, instant_count, run_day,
 };
-use crate::report::{self, DayFigures, DayRecord, HeatCell};
+use crate::model::DayRecord;
+use crate::model::{AllocatorKind, GravityModel, Model, Parameters};
+use crate::report::{self, sweep_heat_maps, sweep_summary, write_sweep_csv};
 use config::{ConfigFile, describe_parameter_error};
 use progress::Progress;
 
@@ -187,8 +188,8 @@ pub fn main() -> ExitCode {
 /// Run a parsed command line.
 pub fn run(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
-        Command::Day(args) => run_day(args, cli.quiet),
-        Command::Sweep(args) => run_sweep(args, cli.quiet),
+        Command::Day(args) => day_command(args, cli.quiet),
+        Command::Sweep(args) => sweep_command(args, cli.quiet),
         Command::Config => {
             let text = toml::to_string(&ConfigFile::from_parameters(&Parameters::default()))
                 .map_err(|e| CliError::Parameters(e.to_string()))?;
@@ -252,7 +253,7 @@ fn check_time(model: &ModelArgs) -> Result<(), CliError> {
             actual: model.days.to_string(),
         });
     }
-    if model.days * sweep::DAY_S / model.step > 1e7 {
+    if model.days * DAY_S / model.step > 1e7 {
         return Err(CliError::Argument {
             flag: "--step",
             expected: "at most 1e7 steps per run",
@@ -262,7 +263,7 @@ fn check_time(model: &ModelArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
+fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
     check_time(&args.model)?;
     let p = parameters(&args.model, args.phi, args.theta, args.latitude)?;
     let mut model =
@@ -270,10 +271,10 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
     let out = &args.model.out;
     std::fs::create_dir_all(out).map_err(io_error(out))?;
 
-    let steps = time_grid(args.model.step, args.model.days).count();
+    let steps = instant_count(args.model.step, args.model.days);
     let progress = Progress::new(steps as u64, "day", quiet);
     let mut records: Vec<DayRecord> = Vec::with_capacity(steps);
-    sweep::simulate(&mut model, args.model.step, args.model.days, |r| {
+    run_day(&mut model, args.model.step, args.model.days, |r| {
         records.push(r);
         progress.inc();
     });
@@ -318,11 +319,25 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
                 "NOTE: this run differs from the SPEC §8 reference case (parameters, step or duration): compare the paper/SPEC columns with care.\n",
             );
         }
-        if figures.max_tension_step_n > p.delta1 {
-            s.push_str(&format!(
-                "Eq. 32 not met: max tension step {:.4} N > δ1 = {} N (SPEC §7: no layout meets δ1 = 2 N under these conventions).\n",
-                figures.max_tension_step_n, p.delta1
-            ));
+        for (what, value, bound, name) in [
+            (
+                "max tension step (Eq. 30)",
+                figures.max_tension_step_n,
+                p.delta1,
+                "δ1",
+            ),
+            (
+                "max tension second difference (Eq. 31)",
+                figures.max_tension_second_difference_n,
+                p.delta2,
+                "δ2",
+            ),
+        ] {
+            if value > bound {
+                s.push_str(&format!(
+                    "Eq. 32 not met: {what} {value:.4} N > {name} = {bound} N.\n"
+                ));
+            }
         }
         if figures.infeasible_samples > 0 {
             s.push_str(&format!(
@@ -339,41 +354,7 @@ fn run_day(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
     Ok(())
 }
 
-fn describe_layout(s: &LayoutSummary) -> String {
-    match (&s.figures, &s.rejected) {
-        (Some(f), _) => format!(
-            "φ = {:>6.2}°  θ = {:>6.2}°  λ = {:>6.2}°  {:<10}  Eq.33 {:>9.2} m  Eq.30 {:>8.4} N  Eq.31 {:>8.4} N  F {:>7.2}…{:>7.2} N{}",
-            s.phi_deg,
-            s.theta_deg,
-            s.latitude_deg,
-            match s.class {
-                LayoutClass::MeetsEq32 => "meets32",
-                LayoutClass::Feasible => "feasible",
-                LayoutClass::Infeasible => "INFEAS.",
-                LayoutClass::Rejected => "rejected",
-            },
-            f.reserved_cable_length_m,
-            f.max_tension_step_n,
-            f.max_tension_second_difference_n,
-            f.min_tension_n,
-            f.max_tension_n,
-            if f.infeasible_steps > 0 {
-                format!("  ({} infeasible steps)", f.infeasible_steps)
-            } else {
-                String::new()
-            }
-        ),
-        (None, reason) => format!(
-            "φ = {:>6.2}°  θ = {:>6.2}°  λ = {:>6.2}°  rejected: {}",
-            s.phi_deg,
-            s.theta_deg,
-            s.latitude_deg,
-            reason.as_deref().unwrap_or("?")
-        ),
-    }
-}
-
-fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
+fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     check_time(&args.model)?;
     // Validate the base parameters with the grid's first layout angles (the others are checked
     // per layout: rejected layouts are reported, not fatal).
@@ -398,7 +379,7 @@ fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     std::fs::create_dir_all(out).map_err(io_error(out))?;
     let progress = Progress::new(grid.len() as u64, "sweep", quiet);
     let start = std::time::Instant::now();
-    let layouts = sweep::run_sweep(&base, &grid, args.model.step, args.model.days, &|| {
+    let layouts = analysis::run_sweep(&base, &grid, args.model.step, args.model.days, &|| {
         progress.inc()
     });
     let elapsed = start.elapsed();
@@ -406,7 +387,7 @@ fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     let report = SweepReport::new(base, args.model.step, args.model.days, grid, layouts);
 
     let csv_path = out.join("sweep.csv");
-    sweep::write_sweep_csv(&csv_path, &report).map_err(io_error(&csv_path))?;
+    write_sweep_csv(&csv_path, &report).map_err(io_error(&csv_path))?;
     let json_path = out.join("sweep.json");
     let json = serde_json::to_string_pretty(&report).map_err(|e| CliError::Io {
         path: json_path.display().to_string(),
@@ -415,190 +396,18 @@ fn run_sweep(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     std::fs::write(&json_path, json).map_err(io_error(&json_path))?;
     let mut written = vec![csv_path, json_path];
     if !args.model.no_plots {
-        written.extend(heat_maps(out, &report)?);
+        written.extend(sweep_heat_maps(out, &report).map_err(|(path, message)| {
+            CliError::Plot {
+                path: path.display().to_string(),
+                message,
+            }
+        })?);
     }
 
     if !quiet {
+        let threads = rayon::current_num_threads();
         let _ = std::io::stdout()
-            .write_all(sweep_summary(&report, elapsed, &written, args.top).as_bytes());
+            .write_all(sweep_summary(&report, elapsed, threads, &written, args.top).as_bytes());
     }
     Ok(())
-}
-
-fn sweep_summary(
-    report: &SweepReport,
-    elapsed: std::time::Duration,
-    written: &[PathBuf],
-    top: usize,
-) -> String {
-    let mut s = String::new();
-    let delta1 = report.base_parameters.delta1;
-    let delta2 = report.base_parameters.delta2;
-    s.push_str(&format!(
-        "omega-cable sweep: {} layouts ({} φ × {} θ × {} λ), {} steps of {} s each, {:.2} s on {} threads\n",
-        report.layouts_total,
-        report.grid.phi_deg.len(),
-        report.grid.theta_deg.len(),
-        report.grid.latitude_deg.len(),
-        time_grid(report.step_s, report.days).count(),
-        report.step_s,
-        elapsed.as_secs_f64(),
-        rayon::current_num_threads()
-    ));
-    s.push_str(&format!(
-        "feasible at every step: {}; meeting Eq. 32 (δ1 = {delta1} N, δ2 = {delta2} N): {}; rejected by the model: {}\n",
-        report.layouts_feasible, report.layouts_meeting_eq32, report.layouts_rejected
-    ));
-    if report.layouts_meeting_eq32 == 0 {
-        match report.smallest_feasible_max_tension_step_n {
-            Some(m) => s.push_str(&format!(
-                "No layout meets Eq. 32: the smallest max tension step of a feasible layout is {m:.4} N > δ1 = {delta1} N.\n\
-                 (SPEC §7: under these conventions no layout meets δ1 = 2 N; the ranking below is by feasibility, then lightweight.)\n"
-            )),
-            None => s.push_str("No layout is feasible at every step.\n"),
-        }
-    }
-    s.push_str(&format!(
-        "\ntop {} layouts (feasible and Eq. 32 first, then lightest by Eq. 33):\n",
-        report.ranking.len().min(top)
-    ));
-    for (rank, &i) in report.ranking.iter().take(top).enumerate() {
-        s.push_str(&format!(
-            "  #{:<4} {}\n",
-            rank + 1,
-            describe_layout(&report.layouts[i])
-        ));
-    }
-    s.push_str(&format!(
-        "\nPareto front, continuity (Eq. 30) vs lightweight (Eq. 33), {} layouts{}:\n",
-        report.pareto_front.len(),
-        if report.pareto_front.len() > 10 {
-            ", first 10"
-        } else {
-            ""
-        }
-    ));
-    for &i in report.pareto_front.iter().take(10) {
-        s.push_str(&format!("  {}\n", describe_layout(&report.layouts[i])));
-    }
-    match report.paper_layout {
-        Some((i, rank)) => s.push_str(&format!(
-            "\nthe paper's layout (50°, 60°, λ 60°): rank {rank} of {}{}\n  {}\n",
-            report.layouts_total,
-            if report.pareto_front.contains(&i) {
-                ", on the Pareto front"
-            } else {
-                ", not on the Pareto front"
-            },
-            describe_layout(&report.layouts[i])
-        )),
-        None => s.push_str("\nthe paper's layout (50°, 60°, λ 60°) is not on this grid.\n"),
-    }
-    s.push_str("\nwritten:\n");
-    for w in written {
-        s.push_str(&format!("  {}\n", w.display()));
-    }
-    s
-}
-
-/// One heat map per criterion (and per λ when the grid has several).
-fn heat_maps(out: &Path, report: &SweepReport) -> Result<Vec<PathBuf>, CliError> {
-    type Pick = fn(&sweep::LayoutFigures) -> f64;
-    // (file stem, title, colour-bar label, value, meaningful for layouts infeasible somewhere)
-    let criteria: [(&str, &str, &str, Pick, bool); 5] = [
-        (
-            "lightweight",
-            "lightweight (Eq. 33): reserved cable length",
-            "Σ_j max_t L_j (m)",
-            |f| f.reserved_cable_length_m,
-            true,
-        ),
-        (
-            "max_tension_step",
-            "continuity (Eq. 30): max tension step",
-            "max |ΔF| per step (N)",
-            |f| f.max_tension_step_n,
-            false,
-        ),
-        (
-            "max_tension_second_difference",
-            "continuity (Eq. 31): max tension second difference",
-            "max |Δ²F| (N)",
-            |f| f.max_tension_second_difference_n,
-            false,
-        ),
-        (
-            "max_tension",
-            "largest tension over the day",
-            "max F (N)",
-            |f| f.max_tension_n,
-            false,
-        ),
-        (
-            "infeasible_steps",
-            "tension feasibility: infeasible steps",
-            "steps without a bounded solution",
-            |f| f.infeasible_steps as f64,
-            true,
-        ),
-    ];
-    let g = &report.grid;
-    let (nt, nl) = (g.theta_deg.len(), g.latitude_deg.len());
-    let mut written = Vec::new();
-    for (il, &lat) in g.latitude_deg.iter().enumerate() {
-        // Best layout at this latitude.
-        let best = report
-            .ranking
-            .iter()
-            .copied()
-            .find(|&i| i % nl == il && report.layouts[i].figures.is_some());
-        for (name, title, desc, pick, infeasible_meaningful) in criteria {
-            let file = if nl > 1 {
-                format!("sweep_{name}_lat{lat}.png")
-            } else {
-                format!("sweep_{name}.png")
-            };
-            let path = out.join(file);
-            let cells: Vec<HeatCell> = (0..g.phi_deg.len() * nt)
-                .map(|k| {
-                    let s = &report.layouts[k * nl + il];
-                    match s.figures {
-                        Some(f) if !f.feasible && !infeasible_meaningful => HeatCell::Excluded,
-                        Some(f) => HeatCell::Value {
-                            value: pick(&f),
-                            marked: !f.feasible,
-                        },
-                        None => HeatCell::Missing,
-                    }
-                })
-                .collect();
-            let mut highlights = vec![(50.0, 60.0, "paper (φ 50°, θ 60°)".to_string())];
-            if let Some(b) = best {
-                let s = &report.layouts[b];
-                highlights.push((
-                    s.phi_deg,
-                    s.theta_deg,
-                    format!("rank 1 (φ {}°, θ {}°)", s.phi_deg, s.theta_deg),
-                ));
-            }
-            let full_title = format!("{title} — λ = {lat}°, {} s steps", report.step_s);
-            report::plot_heat_map(
-                &path,
-                &full_title,
-                "φ: antenna attachment angle (°)",
-                "θ: concentrator attachment azimuth (°)",
-                &g.phi_deg,
-                &g.theta_deg,
-                &cells,
-                desc,
-                &highlights,
-            )
-            .map_err(|e| CliError::Plot {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
-            written.push(path);
-        }
-    }
-    Ok(written)
 }

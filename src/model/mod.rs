@@ -51,7 +51,7 @@ pub use geometry::CableGeometry;
 pub use kinematics::{CableState, StructureMatrix};
 pub use parameters::{AllocatorKind, GravityModel, ParameterError, Parameters, RigidBody};
 pub use record::DayRecord;
-pub use scenario::{Mechanics, Model, Sample};
+pub use scenario::{Mechanics, Model, Sample, SharedMechanics, TimeGrid, time_grid};
 
 /// Number of cables of the OMEGA layout (four up, four down).
 pub const CABLE_COUNT: usize = 8;

@@ -8,6 +8,11 @@
 //! 3. the required wrench W = [F; T] − W_ext ([`WrenchModel`]);
 //! 4. the tensions of Eq. 29 from the allocator selected by [`Parameters::allocator`].
 //!
+//! Steps 1 and 3 do not depend on the cable layout: [`Model::shared_mechanics`] computes them,
+//! [`Model::evaluate_with`] runs steps 2 and 4 on them, and [`Model::evaluate`] is the two in a
+//! row (a design sweep shares steps 1 and 3 across layouts). [`time_grid`] is the one rule for
+//! the instants of a run.
+//!
 //! Steps 1–3 and the default [`ExactAllocator`] do not allocate. The
 //! [`ClarabelAllocator`] (reference solver) builds its sparse problem on the heap on every call;
 //! use it for cross-checks, not in hard real-time loops.
@@ -77,6 +82,18 @@ pub struct Mechanics {
     pub cables: CableState,
     /// L̇_j (m/s).
     pub length_rates: [f64; CABLE_COUNT],
+    /// W = [F; T] − W_ext (SPEC §5).
+    pub wrench: Wrench,
+}
+
+/// The layout-independent part of an evaluation at one instant (steps 1 and 3):
+/// [`Model::shared_mechanics`], consumed by [`Model::evaluate_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SharedMechanics {
+    /// Time t (s).
+    pub time: f64,
+    /// Attitudes and rates (SPEC §2).
+    pub attitude: Attitude,
     /// W = [F; T] − W_ext (SPEC §5).
     pub wrench: Wrench,
 }
@@ -201,8 +218,54 @@ impl Model {
     /// Attitude, kinematics and required wrench at `t` (s) with the external wrench `external`
     /// (body frame, about O_b) — everything except the tensions. Allocation free.
     pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
+        let shared = self.shared_mechanics(t, external);
+        let (cables, length_rates) = self.cable_kinematics(&shared.attitude);
+        Mechanics {
+            time: t,
+            attitude: shared.attitude,
+            cables,
+            length_rates,
+            wrench: shared.wrench,
+        }
+    }
+    /// Steps 1 and 3 at `t` (s): attitude and required wrench W = [F; T] − W_ext, the part of
+    /// an evaluation that does not depend on the cable layout (φ, θ, λ, R_1, R_B). A sweep
+    /// computes it once per instant and hands it to [`Model::evaluate_with`] of every layout.
+    pub fn shared_mechanics(&self, t: f64, external: &Wrench) -> SharedMechanics {
         let attitude = self.attitude.evaluate(t);
-        // The concentrator centre stays at O_b (r_1 = 0, ṙ_1 = 0).
+        let wrench = self.dynamics.required_wrench(&attitude, external);
+        SharedMechanics {
+            time: t,
+            attitude,
+            wrench,
+        }
+    }
+    /// Steps 2 and 4 on `shared` (from [`Model::shared_mechanics`] of a model whose parameters
+    /// differ from this one's at most in the layout φ, θ, λ): cable kinematics (Eqs. 17–23,
+    /// 26) and the tensions of Eq. 29. [`Model::evaluate`] is exactly
+    /// `evaluate_with(&shared_mechanics(t, external))`.
+    pub fn evaluate_with(&mut self, shared: &SharedMechanics) -> Sample {
+        let (cables, length_rates) = self.cable_kinematics(&shared.attitude);
+        let bounds = self.tension_bounds();
+        let solution = self
+            .allocator
+            .allocate(&cables.structure, &shared.wrench, &bounds);
+        Sample {
+            time: shared.time,
+            concentrator: shared.attitude.concentrator,
+            pv: shared.attitude.pv,
+            lengths: cables.lengths,
+            length_rates,
+            structure: cables.structure,
+            wrench: shared.wrench,
+            tensions: solution.tensions,
+            status: solution.status,
+            residual: solution.residual,
+        }
+    }
+    /// Step 2: L_j, l_j, J_b (Eqs. 17, 26) and L̇ = −J_bᵀ q̇ with q̇ = [0 ; ω_1/b] (the
+    /// concentrator centre stays at O_b: r_1 = 0, ṙ_1 = 0).
+    fn cable_kinematics(&self, attitude: &Attitude) -> (CableState, [f64; CABLE_COUNT]) {
         let cables = CableState::new(
             &self.geometry,
             &attitude.concentrator_dcm,
@@ -211,14 +274,7 @@ impl Model {
         let w = attitude.concentrator_rate;
         let twist = Vector6::new(0.0, 0.0, 0.0, w.x, w.y, w.z);
         let length_rates = cables.length_rates(&twist);
-        let wrench = self.dynamics.required_wrench(&attitude, external);
-        Mechanics {
-            time: t,
-            attitude,
-            cables,
-            length_rates,
-            wrench,
-        }
+        (cables, length_rates)
     }
     /// Evaluate attitude, kinematics, wrench and tensions at time `t` (s) with the external
     /// wrench `external` (body frame, about O_b) acting on concentrator + PV.
@@ -226,29 +282,11 @@ impl Model {
     /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
     /// does not validate them per call.
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
-        let m = self.mechanics(t, external);
-        let bounds = self.tension_bounds();
-        let solution = self
-            .allocator
-            .allocate(&m.cables.structure, &m.wrench, &bounds);
-        Sample {
-            time: t,
-            concentrator: m.attitude.concentrator,
-            pv: m.attitude.pv,
-            lengths: m.cables.lengths,
-            length_rates: m.length_rates,
-            structure: m.cables.structure,
-            wrench: m.wrench,
-            tensions: solution.tensions,
-            status: solution.status,
-            residual: solution.residual,
-        }
+        let shared = self.shared_mechanics(t, external);
+        self.evaluate_with(&shared)
     }
-    /// Evaluate at t_k = start + k·step for k = 0 … n, the largest n with t_n ≤ stop (to
-    /// 1e-9 of a step, so `stop` itself is included when it lies on the grid); times are
-    /// computed from k, not accumulated. No external wrench. The default day is
-    /// `run(0.0, 86400.0, 360.0)` (241 samples). A non-positive or non-finite `step`, or
-    /// `stop < start`, yields only the sample at `start`.
+    /// Evaluate at the instants of [`time_grid`]`(start, stop, step)`, no external wrench.
+    /// The default day is `run(0.0, 86400.0, 360.0)` (241 samples).
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
         self.run_with(start, stop, step, |_| Wrench::zeros())
     }
@@ -264,20 +302,62 @@ impl Model {
     where
         F: FnMut(f64) -> Wrench + 'a,
     {
-        let span = (stop - start) / step;
-        let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
-            (span + 1e-9).floor() as u64
-        } else {
-            0
-        };
-        (0..=count).map(move |k| {
-            let t = if k == 0 {
-                start
-            } else {
-                start + k as f64 * step
-            };
+        time_grid(start, stop, step).map(move |t| {
             let w = external(t);
             self.evaluate(t, &w)
         })
     }
 }
+
+/// The one time-grid rule of a run (used by [`Model::run`], the day run and the sweep):
+/// t_k = start + k·step for k = 0 … n, n the largest integer with t_n ≤ stop to 1e-9 of a step
+/// (so `stop` itself is included when it lies on the grid: 241 instants for
+/// `time_grid(0.0, 86400.0, 360.0)`). Times are computed from k, not accumulated, and t_0 is
+/// `start` exactly. A non-positive or non-finite `step`, or `stop < start`, gives only `start`.
+pub fn time_grid(start: f64, stop: f64, step: f64) -> TimeGrid {
+    let span = (stop - start) / step;
+    let last = if step > 0.0 && span.is_finite() && span >= 0.0 {
+        (span + 1e-9).floor() as u64
+    } else {
+        0
+    };
+    TimeGrid {
+        start,
+        step,
+        next: 0,
+        end: last.saturating_add(1),
+    }
+}
+
+/// The instants of [`time_grid`], in order.
+#[derive(Debug, Clone)]
+pub struct TimeGrid {
+    start: f64,
+    step: f64,
+    /// Index k of the next instant.
+    next: u64,
+    /// One past the last index.
+    end: u64,
+}
+
+impl Iterator for TimeGrid {
+    type Item = f64;
+    fn next(&mut self) -> Option<f64> {
+        if self.next >= self.end {
+            return None;
+        }
+        let k = self.next;
+        self.next += 1;
+        Some(if k == 0 {
+            self.start
+        } else {
+            self.start + k as f64 * self.step
+        })
+    }
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let n = usize::try_from(self.end - self.next).unwrap_or(usize::MAX);
+        (n, Some(n))
+    }
+}
+
+impl ExactSizeIterator for TimeGrid {}

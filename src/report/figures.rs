@@ -1,490 +1,152 @@
-//! The SPEC §8 figures measured on a day of records, and their table.
+//! The figure table of a day run: every SPEC §8 figure of `reference/spec8.toml` next to the
+//! value measured on the run ([`DayFigures::table`]).
 
 use std::fmt::Write as _;
 
-use super::{ACC_DEG_PER_H2, DEG, DayRecord, M_PER_H, RATE_DEG_PER_H};
-use crate::model::CABLE_COUNT;
-
-/// Every SPEC §8 figure measured on a run, in the paper's display units (named in each field).
-///
-/// Rates and accelerations are measured twice where SPEC §8 lists both: from the analytic
-/// derivatives in the records (`*_deg_per_h`, `*_deg_per_h2`), and from forward differences of
-/// the recorded angles over the record spacing (`*_fd_*`; at 360 s steps this is SPEC's
-/// "360 s forward difference" column). Maxima are taken over the recorded instants only.
-/// Amplitudes are half the peak-to-peak excursion. Tension figures are recomputed from the
-/// recorded tensions (independently of the running criteria carried in the records).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct DayFigures {
-    /// Number of records measured.
-    pub samples: usize,
-    /// Time span covered (h).
-    pub duration_h: f64,
-    /// α1 amplitude (°).
-    pub concentrator_alpha_amplitude_deg: f64,
-    /// β1 amplitude (°).
-    pub concentrator_beta_amplitude_deg: f64,
-    /// γ1 amplitude (°).
-    pub concentrator_gamma_amplitude_deg: f64,
-    /// Time of the α1 maximum minus time of the γ1 maximum, modulo 24 h (h); SPEC: 6 h.
-    pub alpha1_lag_behind_gamma1_h: f64,
-    /// max |α̇1|, |β̇1|, |γ̇1| from the analytic rates (°/h).
-    pub concentrator_max_rate_deg_per_h: [f64; 3],
-    /// The same from forward differences of the angles (°/h).
-    pub concentrator_max_rate_fd_deg_per_h: [f64; 3],
-    /// max |α̈1|, |β̈1|, |γ̈1| from the analytic accelerations (°/h²).
-    pub concentrator_max_acc_deg_per_h2: [f64; 3],
-    /// The same from second forward differences of the angles (°/h²).
-    pub concentrator_max_acc_fd_deg_per_h2: [f64; 3],
-    /// max |α̇2| (Z_b), |β̇2| (X_b), |γ̇2| (Y_b) from the analytic rates (°/h).
-    pub pv_max_rate_deg_per_h: [f64; 3],
-    /// The same from forward differences (°/h).
-    pub pv_max_rate_fd_deg_per_h: [f64; 3],
-    /// max |α̈2|, |β̈2|, |γ̈2| from the analytic accelerations (°/h²).
-    pub pv_max_acc_deg_per_h2: [f64; 3],
-    /// The same from second forward differences (°/h²).
-    pub pv_max_acc_fd_deg_per_h2: [f64; 3],
-    /// min and max of γ̇2 (°/h).
-    pub pv_gamma_rate_range_deg_per_h: [f64; 2],
-    /// Longest cable length over all cables and times (m).
-    pub max_cable_length_m: f64,
-    /// Shortest cable length over all cables and times (m).
-    pub min_cable_length_m: f64,
-    /// max over cables of (max_t L_j − min_t L_j) (m).
-    pub max_length_change_m: f64,
-    /// max |L̇_j| over cables and times (m/h).
-    pub max_length_rate_m_per_h: f64,
-    /// Smallest tension over cables and times (N).
-    pub min_tension_n: f64,
-    /// Largest tension over cables and times (N).
-    pub max_tension_n: f64,
-    /// Eq. 30: max |F_j(t+Δt) − F_j(t)| (N).
-    pub max_tension_step_n: f64,
-    /// Eq. 31: max |F_j(t+Δt) − 2F_j(t) + F_j(t−Δt)| (N).
-    pub max_tension_second_difference_n: f64,
-    /// Eq. 33: Σ_j max_t L_j (m).
-    pub reserved_cable_length_m: f64,
-    /// Records whose tension problem was infeasible.
-    pub infeasible_samples: usize,
-    /// Largest |J_b F − W| (N).
-    pub max_residual_n: f64,
-    /// Eq. 32 as carried by the last record's running criteria (false for no records).
-    pub tension_continuous: bool,
-}
+use crate::analysis::{DayFigures, ReferenceFigure, spec8};
 
 /// One line of [`DayFigures::table`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct FigureRow {
     /// Quantity and unit.
-    pub quantity: &'static str,
+    pub quantity: String,
     /// The paper's printed value (text, may be a bound or "—").
-    pub paper: &'static str,
-    /// SPEC §8 exact value for the default layout (text, "—" when SPEC gives none).
-    pub spec_exact: &'static str,
-    /// This run, analytic derivatives / direct measurement.
-    pub this_run: f64,
+    pub paper: String,
+    /// SPEC §8 exact value, as SPEC prints it ("—" when SPEC gives none).
+    pub spec_exact: String,
+    /// This run, analytic derivatives / direct measurement, formatted.
+    pub this_run: String,
+    /// SPEC §8 360 s forward-difference value, where SPEC lists one.
+    pub spec_forward_difference: String,
     /// This run, forward differences, where SPEC lists a forward-difference figure.
-    pub forward_difference: Option<f64>,
+    pub forward_difference: String,
+    /// "yes" when this run's figures are within the test tolerance of SPEC's ("—" for rows
+    /// without a reference).
+    pub within_tolerance: String,
 }
 
-fn max_abs(values: impl Iterator<Item = f64>) -> f64 {
-    values.fold(0.0, |m, v| m.max(v.abs()))
+impl FigureRow {
+    fn cells(&self) -> [&str; 7] {
+        [
+            &self.quantity,
+            &self.paper,
+            &self.spec_exact,
+            &self.this_run,
+            &self.spec_forward_difference,
+            &self.forward_difference,
+            &self.within_tolerance,
+        ]
+    }
 }
 
-fn min_max(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-        (lo.min(v), hi.max(v))
-    })
+fn reference_row(f: &ReferenceFigure, figures: &DayFigures) -> FigureRow {
+    // Two digits more than SPEC prints.
+    let measured = |v: f64| format!("{v:.*}", f.decimals + 2);
+    let value = figures.value(f.id);
+    let fd = f.forward_difference.and(figures.forward_difference(f.id));
+    let within = f.check(value).is_ok() && fd.is_none_or(|v| f.check_forward_difference(v).is_ok());
+    FigureRow {
+        quantity: f.label(),
+        paper: f.paper.clone(),
+        spec_exact: f.format(f.exact),
+        this_run: measured(value),
+        spec_forward_difference: f
+            .forward_difference
+            .map(|v| f.format(v))
+            .unwrap_or_default(),
+        forward_difference: fd.map(measured).unwrap_or_default(),
+        within_tolerance: if within { "yes" } else { "NO" }.to_string(),
+    }
 }
 
-/// Difference of two angles wrapped to (−π, π] (angles from atan2 may jump by 2π).
-fn angle_difference(to: f64, from: f64) -> f64 {
-    let d = to - from;
-    d.sin().atan2(d.cos())
-}
-
-/// Forward-difference first and second derivatives of angle series `k` of `pick`.
-fn forward_differences(
-    records: &[DayRecord],
-    pick: impl Fn(&DayRecord) -> f64,
-) -> (Vec<f64>, Vec<f64>) {
-    let first: Vec<f64> = records
-        .windows(2)
-        .map(|w| angle_difference(pick(&w[1]), pick(&w[0])) / (w[1].time - w[0].time))
-        .collect();
-    let second: Vec<f64> = records
-        .windows(3)
-        .zip(first.windows(2))
-        .map(|(w, d)| (d[1] - d[0]) / (0.5 * (w[2].time - w[0].time)))
-        .collect();
-    (first, second)
+fn unreferenced_row(quantity: &str, this_run: String) -> FigureRow {
+    FigureRow {
+        quantity: quantity.to_string(),
+        paper: "—".to_string(),
+        spec_exact: "—".to_string(),
+        this_run,
+        spec_forward_difference: String::new(),
+        forward_difference: String::new(),
+        within_tolerance: "—".to_string(),
+    }
 }
 
 impl DayFigures {
-    /// Measure the figures of a run (records in time order).
-    pub fn from_records(records: &[DayRecord]) -> Self {
-        let amplitude = |pick: &dyn Fn(&DayRecord) -> f64| {
-            let (lo, hi) = min_max(records.iter().map(pick));
-            if records.is_empty() {
-                0.0
-            } else {
-                0.5 * (hi - lo) * DEG
-            }
-        };
-        let argmax_time = |pick: &dyn Fn(&DayRecord) -> f64| {
-            records
-                .iter()
-                .fold((f64::NEG_INFINITY, 0.0), |(best, t), r| {
-                    let v = pick(r);
-                    if v > best { (v, r.time) } else { (best, t) }
-                })
-                .1
-        };
-        let lag_s =
-            argmax_time(&|r| r.concentrator.angles[0]) - argmax_time(&|r| r.concentrator.angles[2]);
-        let alpha1_lag_behind_gamma1_h = (lag_s / 3600.0).rem_euclid(24.0);
-
-        let mut c_rate = [0.0; 3];
-        let mut c_rate_fd = [0.0; 3];
-        let mut c_acc = [0.0; 3];
-        let mut c_acc_fd = [0.0; 3];
-        let mut p_rate = [0.0; 3];
-        let mut p_rate_fd = [0.0; 3];
-        let mut p_acc = [0.0; 3];
-        let mut p_acc_fd = [0.0; 3];
-        for k in 0..3 {
-            c_rate[k] = max_abs(records.iter().map(|r| r.concentrator.rates[k])) * RATE_DEG_PER_H;
-            c_acc[k] =
-                max_abs(records.iter().map(|r| r.concentrator.accelerations[k])) * ACC_DEG_PER_H2;
-            p_rate[k] = max_abs(records.iter().map(|r| r.pv.rates[k])) * RATE_DEG_PER_H;
-            p_acc[k] = max_abs(records.iter().map(|r| r.pv.accelerations[k])) * ACC_DEG_PER_H2;
-            let (d1, d2) = forward_differences(records, |r| r.concentrator.angles[k]);
-            c_rate_fd[k] = max_abs(d1.into_iter()) * RATE_DEG_PER_H;
-            c_acc_fd[k] = max_abs(d2.into_iter()) * ACC_DEG_PER_H2;
-            let (d1, d2) = forward_differences(records, |r| r.pv.angles[k]);
-            p_rate_fd[k] = max_abs(d1.into_iter()) * RATE_DEG_PER_H;
-            p_acc_fd[k] = max_abs(d2.into_iter()) * ACC_DEG_PER_H2;
-        }
-        let (g2_lo, g2_hi) = min_max(records.iter().map(|r| r.pv.rates[2]));
-
-        let (min_len, max_len) = min_max(records.iter().flat_map(|r| r.lengths));
-        let mut per_cable_max = [0.0f64; CABLE_COUNT];
-        let mut max_length_change = 0.0f64;
-        for (j, cable_max) in per_cable_max.iter_mut().enumerate() {
-            let (lo, hi) = min_max(records.iter().map(|r| r.lengths[j]));
-            if !records.is_empty() {
-                *cable_max = hi;
-                max_length_change = max_length_change.max(hi - lo);
-            }
-        }
-        let (min_tension, max_tension) = min_max(records.iter().flat_map(|r| r.tensions));
-        let mut max_step = 0.0f64;
-        for w in records.windows(2) {
-            for j in 0..CABLE_COUNT {
-                max_step = max_step.max((w[1].tensions[j] - w[0].tensions[j]).abs());
-            }
-        }
-        let mut max_second = 0.0f64;
-        for w in records.windows(3) {
-            for j in 0..CABLE_COUNT {
-                let d = w[2].tensions[j] - 2.0 * w[1].tensions[j] + w[0].tensions[j];
-                max_second = max_second.max(d.abs());
-            }
-        }
-        let finite_or_zero = |v: f64| if v.is_finite() { v } else { 0.0 };
-        Self {
-            samples: records.len(),
-            duration_h: match (records.first(), records.last()) {
-                (Some(a), Some(b)) => (b.time - a.time) / 3600.0,
-                _ => 0.0,
-            },
-            concentrator_alpha_amplitude_deg: amplitude(&|r| r.concentrator.angles[0]),
-            concentrator_beta_amplitude_deg: amplitude(&|r| r.concentrator.angles[1]),
-            concentrator_gamma_amplitude_deg: amplitude(&|r| r.concentrator.angles[2]),
-            alpha1_lag_behind_gamma1_h,
-            concentrator_max_rate_deg_per_h: c_rate,
-            concentrator_max_rate_fd_deg_per_h: c_rate_fd,
-            concentrator_max_acc_deg_per_h2: c_acc,
-            concentrator_max_acc_fd_deg_per_h2: c_acc_fd,
-            pv_max_rate_deg_per_h: p_rate,
-            pv_max_rate_fd_deg_per_h: p_rate_fd,
-            pv_max_acc_deg_per_h2: p_acc,
-            pv_max_acc_fd_deg_per_h2: p_acc_fd,
-            pv_gamma_rate_range_deg_per_h: [
-                finite_or_zero(g2_lo * RATE_DEG_PER_H),
-                finite_or_zero(g2_hi * RATE_DEG_PER_H),
-            ],
-            max_cable_length_m: finite_or_zero(max_len),
-            min_cable_length_m: finite_or_zero(min_len),
-            max_length_change_m: max_length_change,
-            max_length_rate_m_per_h: max_abs(records.iter().flat_map(|r| r.length_rates)) * M_PER_H,
-            min_tension_n: finite_or_zero(min_tension),
-            max_tension_n: finite_or_zero(max_tension),
-            max_tension_step_n: max_step,
-            max_tension_second_difference_n: max_second,
-            reserved_cable_length_m: per_cable_max.iter().sum(),
-            infeasible_samples: records.iter().filter(|r| !r.feasible).count(),
-            max_residual_n: max_abs(records.iter().map(|r| r.residual)),
-            tension_continuous: records.last().is_some_and(|r| r.tension_continuous),
-        }
-    }
-
-    /// The rows of [`DayFigures::table`]: quantity, paper, SPEC §8 exact, this run
-    /// (analytic) and, where SPEC lists one, this run's forward-difference figure.
+    /// The rows of [`DayFigures::table`]: one per figure of `reference/spec8.toml`, then the
+    /// reserved cable length (Eq. 33), the infeasible steps and the largest residual.
     pub fn rows(&self) -> Vec<FigureRow> {
-        let row = |quantity, paper, spec_exact, this_run, fd: Option<f64>| FigureRow {
-            quantity,
-            paper,
-            spec_exact,
-            this_run,
-            forward_difference: fd,
-        };
-        let c = &self;
-        vec![
-            row(
-                "α1 amplitude (°)",
-                "23.43",
-                "23.4333",
-                c.concentrator_alpha_amplitude_deg,
-                None,
-            ),
-            row(
-                "γ1 amplitude (°)",
-                "23.43",
-                "23.4333",
-                c.concentrator_gamma_amplitude_deg,
-                None,
-            ),
-            row(
-                "α1 lag behind γ1 (h)",
-                "6",
-                "6",
-                c.alpha1_lag_behind_gamma1_h,
-                None,
-            ),
-            row(
-                "β1 amplitude (°)",
-                "2.36",
-                "2.3635",
-                c.concentrator_beta_amplitude_deg,
-                None,
-            ),
-            row(
-                "max |α̇1| (°/h)",
-                "5.96",
-                "5.9652",
-                c.concentrator_max_rate_deg_per_h[0],
-                Some(c.concentrator_max_rate_fd_deg_per_h[0]),
-            ),
-            row(
-                "max |γ̇1| (°/h)",
-                "5.96",
-                "5.9652",
-                c.concentrator_max_rate_deg_per_h[2],
-                Some(c.concentrator_max_rate_fd_deg_per_h[2]),
-            ),
-            row(
-                "max |α̈1| (°/h²)",
-                "1.69",
-                "1.6905",
-                c.concentrator_max_acc_deg_per_h2[0],
-                Some(c.concentrator_max_acc_fd_deg_per_h2[0]),
-            ),
-            row(
-                "max |γ̈1| (°/h²)",
-                "1.69",
-                "1.6905",
-                c.concentrator_max_acc_deg_per_h2[2],
-                Some(c.concentrator_max_acc_fd_deg_per_h2[2]),
-            ),
-            row(
-                "max |β̇1| (°/h)",
-                "1.24",
-                "1.2371",
-                c.concentrator_max_rate_deg_per_h[1],
-                Some(c.concentrator_max_rate_fd_deg_per_h[1]),
-            ),
-            row(
-                "max |β̈1| (°/h²)",
-                "0.65",
-                "0.6483",
-                c.concentrator_max_acc_deg_per_h2[1],
-                Some(c.concentrator_max_acc_fd_deg_per_h2[1]),
-            ),
-            row(
-                "PV max |α̇2| about Z_b (°/h)",
-                "6.50",
-                "6.5014",
-                c.pv_max_rate_deg_per_h[0],
-                Some(c.pv_max_rate_fd_deg_per_h[0]),
-            ),
-            row(
-                "PV max |β̇2| about X_b (°/h)",
-                "5.96",
-                "5.9652",
-                c.pv_max_rate_deg_per_h[1],
-                Some(c.pv_max_rate_fd_deg_per_h[1]),
-            ),
-            row(
-                "PV max |β̈2| about X_b (°/h²)",
-                "1.70",
-                "1.7021",
-                c.pv_max_acc_deg_per_h2[1],
-                None,
-            ),
-            row(
-                "PV max |α̈2| about Z_b (°/h²)",
-                "1.43",
-                "1.4329",
-                c.pv_max_acc_deg_per_h2[0],
-                None,
-            ),
-            row(
-                "PV min γ̇2 (°/h)",
-                "13.76",
-                "13.7629",
-                c.pv_gamma_rate_range_deg_per_h[0],
-                None,
-            ),
-            row(
-                "PV max γ̇2 (°/h)",
-                "16.35",
-                "16.3484",
-                c.pv_gamma_rate_range_deg_per_h[1],
-                None,
-            ),
-            row(
-                "PV max |γ̈2| (°/h²)",
-                "0.68",
-                "0.6819",
-                c.pv_max_acc_deg_per_h2[2],
-                None,
-            ),
-            row(
-                "max cable length (m)",
-                "1339",
-                "1339.02",
-                c.max_cable_length_m,
-                None,
-            ),
-            row(
-                "min cable length (m)",
-                "—",
-                "1049.93",
-                c.min_cable_length_m,
-                None,
-            ),
-            row(
-                "max daily length change (m)",
-                "289",
-                "289.09",
-                c.max_length_change_m,
-                None,
-            ),
-            row(
-                "max |L̇| (m/h)",
-                "42",
-                "42.51",
-                c.max_length_rate_m_per_h,
-                None,
-            ),
-            row("min tension (N)", "5.4", "16.37", c.min_tension_n, None),
-            row("max tension (N)", "≤ 280", "289.30", c.max_tension_n, None),
-            row(
-                "max |ΔF| per step, Eq. 30 (N)",
-                "≤ 2",
-                "5.25",
-                c.max_tension_step_n,
-                None,
-            ),
-            row(
-                "max 2nd difference, Eq. 31 (N)",
-                "≤ 2",
-                "0.214",
-                c.max_tension_second_difference_n,
-                None,
-            ),
-            row(
-                "reserved cable length, Eq. 33 (m)",
-                "—",
-                "—",
-                c.reserved_cable_length_m,
-                None,
-            ),
-            row(
-                "infeasible steps",
-                "—",
-                "0",
-                c.infeasible_samples as f64,
-                None,
-            ),
-            row(
-                "max residual |J_b F − W| (N)",
-                "—",
-                "< 1e-9 rel.",
-                c.max_residual_n,
-                None,
-            ),
-        ]
+        let mut rows: Vec<FigureRow> = spec8()
+            .figures
+            .iter()
+            .map(|f| reference_row(f, self))
+            .collect();
+        rows.push(unreferenced_row(
+            "reserved cable length, Eq. 33 (m)",
+            format_figure(self.reserved_cable_length_m),
+        ));
+        rows.push(unreferenced_row(
+            "infeasible steps",
+            self.infeasible_samples.to_string(),
+        ));
+        rows.push(unreferenced_row(
+            "max residual |J_b F − W| (N)",
+            format_figure(self.max_residual_n),
+        ));
+        rows
     }
 
-    /// A plain-text table: quantity | paper | SPEC exact | this run (| 360 s forward
-    /// difference). The reference columns hold for φ = 50°, θ = λ = 60°, 360 s steps, uniform
-    /// gravity, F_min = 1 N (SPEC §8).
+    /// A plain-text table: quantity | paper | SPEC exact | this run | SPEC 360 s forward
+    /// difference | this run's | within the test tolerance. The reference columns hold for the
+    /// case of `reference/spec8.toml` (φ = 50°, θ = λ = 60°, 360 s steps, uniform gravity,
+    /// F_min = 1 N).
     pub fn table(&self) -> String {
         let rows = self.rows();
-        let headers = ["quantity", "paper", "SPEC exact", "this run", "fwd diff"];
-        let cells: Vec<[String; 5]> = rows
-            .iter()
-            .map(|r| {
-                [
-                    r.quantity.to_string(),
-                    r.paper.to_string(),
-                    r.spec_exact.to_string(),
-                    if r.quantity == "infeasible steps" {
-                        format!("{}", r.this_run)
-                    } else {
-                        format_figure(r.this_run)
-                    },
-                    r.forward_difference.map(format_figure).unwrap_or_default(),
-                ]
-            })
-            .collect();
+        let headers = [
+            "quantity",
+            "paper",
+            "SPEC exact",
+            "this run",
+            "SPEC fwd diff",
+            "fwd diff",
+            "within tol.",
+        ];
         let mut width = headers.map(|h| h.chars().count());
-        for c in &cells {
-            for (w, s) in width.iter_mut().zip(c) {
+        for r in &rows {
+            for (w, s) in width.iter_mut().zip(r.cells()) {
                 *w = (*w).max(s.chars().count());
             }
         }
         let mut out = String::new();
-        let line = |out: &mut String, c: &[String; 5]| {
+        let line = |out: &mut String, c: [&str; 7]| {
             let mut s = String::new();
             for (k, (cell, w)) in c.iter().zip(width).enumerate() {
-                let pad = w - cell.chars().count();
+                let pad = " ".repeat(w - cell.chars().count());
                 if k == 0 {
-                    let _ = write!(s, "{cell}{}", " ".repeat(pad));
+                    let _ = write!(s, "{cell}{pad}");
                 } else {
-                    let _ = write!(s, " | {}{cell}", " ".repeat(pad));
+                    let _ = write!(s, " | {pad}{cell}");
                 }
             }
             out.push_str(s.trim_end());
             out.push('\n');
         };
-        line(&mut out, &headers.map(String::from));
-        let rule: [String; 5] = width.map(|w| "-".repeat(w));
-        line(&mut out, &rule);
-        for c in &cells {
-            line(&mut out, c);
+        line(&mut out, headers);
+        let rule = width.map(|w| "-".repeat(w));
+        line(&mut out, rule.each_ref().map(String::as_str));
+        for r in &rows {
+            line(&mut out, r.cells());
         }
         let _ = writeln!(
             out,
-            "{} samples over {:.2} h; Eq. 32 (continuity) {}. Reference columns: φ = 50°, θ = λ = 60°, 360 s steps, uniform gravity, F_min = 1 N.",
+            "{} samples over {:.2} h; Eq. 32 (continuity) {}. Reference columns: {}.",
             self.samples,
             self.duration_h,
             if self.tension_continuous {
                 "holds"
             } else {
                 "does not hold"
-            }
+            },
+            spec8().case
         );
         out
     }
@@ -497,4 +159,29 @@ fn format_figure(v: f64) -> String {
     } else {
         format!("{v:.3e}")
     }
+}
+
+/// The SPEC §8 figures of `reference/spec8.toml` as the Markdown table of the README's
+/// "Reference figures" section (a test checks the README holds exactly this text).
+pub fn reference_markdown_table() -> String {
+    let escape = |s: &str| s.replace('|', "\\|");
+    let mut out = String::from(
+        "| quantity | unit | paper | exact | 360 s forward difference | test tolerance | note |\n|---|---|---|---|---|---|---|\n",
+    );
+    for f in &spec8().figures {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | ±{} | {} |",
+            escape(&f.quantity),
+            f.unit,
+            escape(&f.paper),
+            f.format(f.exact),
+            f.forward_difference
+                .map(|v| f.format(v))
+                .unwrap_or_default(),
+            f.format(f.tolerance),
+            escape(f.note.as_deref().unwrap_or_default()),
+        );
+    }
+    out
 }

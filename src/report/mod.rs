@@ -1,26 +1,34 @@
-//! Records of a simulated day, the SPEC §8 figure table, CSV, plots and design sweeps.
+//! Formats for what the analyses produce: CSV, JSON-ready records, tables, plots, heat maps.
 //!
 //! Shared by the `omega-cable` CLI, the main-job example that runs the day through the FMU, and
 //! the tests. Everything in here is an *edge* of the crate: records are SI, but figures, CSV
 //! columns and plots use the paper's display units (°, °/h, °/h², m/h), always named in the
-//! field or column (`_deg`, `_deg_per_h`, `_m_per_h`, …).
+//! field or column (`_deg`, `_deg_per_h`, `_m_per_h`, …). Nothing here computes a result: day
+//! runs, figures, sweeps and rankings come from [`crate::analysis`].
 //!
-//! - [`DayRecord`]: one communication point of a day run ([`DayRecord::from_sample`]).
-//! - [`DayFigures`]: every SPEC §8 figure measured on a run, [`DayFigures::table`] prints them
-//!   next to the paper's and SPEC's values.
-//! - [`write_csv`] / [`csv_header`]: the day as CSV.
-//! - [`plot_day`]: PNGs reproducing the paper's Figs. 7–11.
-//! - [`sweep`]: evaluation and ranking of layouts over (φ, θ, λ) grids, heat maps.
+//! - [`write_csv`] / [`csv_header`]: a day as CSV ([`DayRecord`] per row).
+//! - [`DayFigures::table`]: the SPEC §8 figures of a run next to the paper's and SPEC's values
+//!   (from `reference/spec8.toml`); [`reference_markdown_table`]: those values as the README
+//!   table.
+//! - [`plot_day`]: PNGs reproducing the paper's Figs. 7–11; [`plot_heat_map`]: one criterion
+//!   over a (φ, θ) grid.
+//! - [`sweep`]: a finished sweep as `sweep.csv`, heat maps and the printed summary.
 
 mod csv_out;
 mod figures;
 mod plot;
 pub mod sweep;
 
+pub use sweep::{
+    SWEEP_CSV_HEADER, describe_layout, sweep_heat_maps, sweep_summary, write_sweep_csv,
+};
+
 pub use csv_out::{csv_header, write_csv};
-pub use figures::{DayFigures, FigureRow};
+pub use figures::{FigureRow, reference_markdown_table};
 pub use plot::{HeatCell, plot_day, plot_heat_map};
 
+/// Re-exported for the callers of [`DayFigures::table`] (defined in this module).
+pub use crate::analysis::DayFigures;
 pub use crate::model::record::DayRecord;
 
 /// Degrees per radian.

@@ -1,0 +1,36 @@
+//! Analyses over the model: day runs, the figures measured on them, design sweeps, their
+//! ranking and Pareto front, and the SPEC §8 reference figures they are compared with.
+//!
+//! Everything here runs the model's own pipeline ([`Model::run`], [`Model::evaluate_with`] on
+//! [`Model::shared_mechanics`], one [`time_grid`]) and returns data (SI records, figures in the
+//! display units named in each field); formatting it — CSV, JSON, tables, plots — is the
+//! [`crate::report`] module's job. Data flows one way: model → analysis → report → cli.
+//!
+//! | module | paper | what |
+//! |---|---|---|
+//! | [`day`] | Sec. 4.3 | [`run_day`]: one [`DayRecord`] per instant with the running criteria (Eqs. 30–33) |
+//! | [`figures`] | SPEC §8 | [`DayFigures`]: every SPEC §8 figure and Eqs. 30, 31, 33 measured on a run |
+//! | [`reference`] | SPEC §8 | [`spec8`]: the reference figures of `reference/spec8.toml` |
+//! | [`sweep`] | Sec. 4.3, SPEC §7 | [`run_sweep`]: every layout of a (φ, θ, λ) grid over a day |
+//! | [`ranking`] | Sec. 4.3, SPEC §7 | [`ranking()`], [`pareto_front`], [`SweepReport`] |
+//!
+//! [`Model::run`]: crate::model::Model::run
+//! [`Model::evaluate_with`]: crate::model::Model::evaluate_with
+//! [`Model::shared_mechanics`]: crate::model::Model::shared_mechanics
+//! [`time_grid`]: crate::model::time_grid
+//! [`DayRecord`]: crate::model::DayRecord
+
+pub mod day;
+pub mod figures;
+pub mod ranking;
+pub mod reference;
+pub mod sweep;
+
+pub use day::{DAY_S, instant_count, run_day};
+pub use figures::DayFigures;
+pub use ranking::{SweepReport, pareto_front, ranking};
+pub use reference::{FigureId, Reference, ReferenceFigure, spec8};
+pub use sweep::{
+    GridAxis, LayoutClass, LayoutFigures, LayoutSummary, SharedTimeline, SweepGrid,
+    evaluate_layout, layout_parameters, run_sweep,
+};

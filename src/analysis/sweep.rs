@@ -1,0 +1,322 @@
+//! Design sweeps over the layout angles (φ, θ, λ) (Sec. 4.3, SPEC §7).
+//!
+//! Every layout is run over the same instants ([`time_grid`]) through the model's own pipeline:
+//! the layout-independent steps (attitude, required wrench W with zero external wrench:
+//! [`Model::shared_mechanics`]) are computed once per instant into a [`SharedTimeline`], then
+//! each layout's [`Model::evaluate_with`] runs the cable kinematics and the tension allocation,
+//! and its [`CriteriaMonitor`](crate::model::CriteriaMonitor) the design criteria (Eqs. 30–33) — exactly what
+//! [`Model::evaluate`] and a day run do, so a layout's figures are bit-identical to its day
+//! run. Each layout is reduced to a small [`LayoutSummary`]: no trajectory is kept, so memory
+//! stays flat as the grid grows. [`run_sweep`] evaluates layouts in parallel with rayon and
+//! collects them in grid order, so results are bit-identical whatever the number of threads.
+//! Layouts that [`Model::new`] rejects are reported with the reason.
+//!
+//! Ranking and the Pareto front of the results: [`super::ranking`].
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::DAY_S;
+use crate::model::{Model, Parameters, SharedMechanics, Wrench, time_grid};
+
+/// One axis of a sweep grid in degrees: `start`, `start + step`, … ≤ `stop`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct GridAxis {
+    /// First value (°).
+    pub start: f64,
+    /// Last admissible value (°).
+    pub stop: f64,
+    /// Spacing (°).
+    pub step: f64,
+}
+
+impl GridAxis {
+    /// A single value.
+    pub fn single(value: f64) -> Self {
+        Self {
+            start: value,
+            stop: value,
+            step: 1.0,
+        }
+    }
+    /// The values (°), each computed as start + k·step (no accumulated round-off).
+    pub fn values(&self) -> Vec<f64> {
+        let n = ((self.stop - self.start) / self.step + 1e-9).floor() as usize;
+        (0..=n).map(|k| self.start + k as f64 * self.step).collect()
+    }
+}
+
+impl std::str::FromStr for GridAxis {
+    type Err = String;
+    /// `A:B:STEP` (inclusive range) or a single value `A`, in degrees.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = s.split(':').collect();
+        let num = |t: &str| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("expected a number of degrees but was {t:?}"))
+        };
+        let axis = match parts.as_slice() {
+            [a] => Self::single(num(a)?),
+            [a, b, c] => Self {
+                start: num(a)?,
+                stop: num(b)?,
+                step: num(c)?,
+            },
+            _ => return Err(format!("expected A:B:STEP or a single value but was {s:?}")),
+        };
+        if !(axis.start.is_finite() && axis.stop.is_finite() && axis.step.is_finite()) {
+            return Err(format!("expected finite values but was {s:?}"));
+        }
+        if axis.step <= 0.0 {
+            return Err(format!("expected STEP > 0 but was {}", axis.step));
+        }
+        if axis.stop < axis.start {
+            return Err(format!(
+                "expected A <= B but was {} > {}",
+                axis.start, axis.stop
+            ));
+        }
+        if (axis.stop - axis.start) / axis.step > 1e6 {
+            return Err(format!(
+                "expected at most 1e6 values per axis but {s:?} has more"
+            ));
+        }
+        Ok(axis)
+    }
+}
+
+/// The grid of layouts: every (φ, θ, λ) combination, φ-major, then θ, then λ.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SweepGrid {
+    /// φ values (°).
+    pub phi_deg: Vec<f64>,
+    /// θ values (°).
+    pub theta_deg: Vec<f64>,
+    /// λ values (°).
+    pub latitude_deg: Vec<f64>,
+}
+
+impl SweepGrid {
+    /// The grid spanned by three axes.
+    pub fn new(phi: &GridAxis, theta: &GridAxis, latitude: &GridAxis) -> Self {
+        Self {
+            phi_deg: phi.values(),
+            theta_deg: theta.values(),
+            latitude_deg: latitude.values(),
+        }
+    }
+    /// Number of layouts.
+    pub fn len(&self) -> usize {
+        self.phi_deg.len() * self.theta_deg.len() * self.latitude_deg.len()
+    }
+    /// True for an empty grid.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// (φ, θ, λ) in degrees of layout `index` (grid order).
+    pub fn layout(&self, index: usize) -> (f64, f64, f64) {
+        let nl = self.latitude_deg.len();
+        let nt = self.theta_deg.len();
+        (
+            self.phi_deg[index / (nt * nl)],
+            self.theta_deg[(index / nl) % nt],
+            self.latitude_deg[index % nl],
+        )
+    }
+}
+
+/// The day figures of one evaluated layout.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LayoutFigures {
+    /// Instants evaluated.
+    pub steps: usize,
+    /// Instants whose tension problem was infeasible.
+    pub infeasible_steps: usize,
+    /// Feasible at every instant.
+    pub feasible: bool,
+    /// Largest |J_b F − W| (N).
+    pub max_residual_n: f64,
+    /// Eq. 30 (N), from the criteria monitor.
+    pub max_tension_step_n: f64,
+    /// Eq. 31 (N), from the criteria monitor.
+    pub max_tension_second_difference_n: f64,
+    /// Eq. 32 holds (max step ≤ δ1 and max 2nd difference ≤ δ2).
+    pub continuous: bool,
+    /// Eq. 33: Σ_j max_t L_j (m).
+    pub reserved_cable_length_m: f64,
+    /// Smallest tension (N).
+    pub min_tension_n: f64,
+    /// Largest tension (N).
+    pub max_tension_n: f64,
+}
+
+/// Where a layout stands in the ranking (best class first).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LayoutClass {
+    /// Feasible at every step and Eq. 32 holds.
+    MeetsEq32,
+    /// Feasible at every step, Eq. 32 violated.
+    Feasible,
+    /// Infeasible at some step.
+    Infeasible,
+    /// `Model::new` rejected the parameters.
+    Rejected,
+}
+
+/// The result of one layout.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LayoutSummary {
+    /// Grid index.
+    pub index: usize,
+    /// φ (°).
+    pub phi_deg: f64,
+    /// θ (°).
+    pub theta_deg: f64,
+    /// λ (°).
+    pub latitude_deg: f64,
+    /// Ranking class.
+    pub class: LayoutClass,
+    /// Figures (None when rejected).
+    pub figures: Option<LayoutFigures>,
+    /// Why the model rejected the layout.
+    pub rejected: Option<String>,
+}
+
+/// What every layout of a sweep shares at each instant: attitude and required wrench
+/// ([`Model::shared_mechanics`], zero external wrench) depend on the orbit and the mass
+/// properties, not on the layout angles (φ, θ, λ), so a sweep computes them once per instant
+/// instead of once per layout.
+#[derive(Debug, Clone)]
+pub struct SharedTimeline {
+    /// Steps 1 and 3 at each instant t_k of the run.
+    pub instants: Vec<SharedMechanics>,
+}
+
+impl SharedTimeline {
+    /// The instants of [`time_grid`]`(0, days · 86 400 s, step)` evaluated by `model` (any
+    /// layout of the sweep: the shared part does not depend on it).
+    pub fn new(model: &Model, step: f64, days: f64) -> Self {
+        let zero = Wrench::zeros();
+        Self {
+            instants: time_grid(0.0, days * DAY_S, step)
+                .map(|t| model.shared_mechanics(t, &zero))
+                .collect(),
+        }
+    }
+}
+
+/// The parameters of layout (φ, θ, λ) in degrees: `base` with the three angles replaced.
+pub fn layout_parameters(
+    base: &Parameters,
+    (phi_deg, theta_deg, latitude_deg): (f64, f64, f64),
+) -> Parameters {
+    Parameters {
+        phi: phi_deg.to_radians(),
+        theta: theta_deg.to_radians(),
+        latitude: latitude_deg.to_radians(),
+        ..*base
+    }
+}
+
+/// Run one layout over the instants of `timeline` (built from a model whose parameters differ
+/// from `base` at most in φ, θ, λ) and summarise it. The layout is validated by
+/// [`Model::new`]; a rejected layout is returned with the reason.
+pub fn evaluate_layout(
+    timeline: &SharedTimeline,
+    base: &Parameters,
+    index: usize,
+    angles_deg: (f64, f64, f64),
+) -> LayoutSummary {
+    let (phi_deg, theta_deg, latitude_deg) = angles_deg;
+    let mut summary = LayoutSummary {
+        index,
+        phi_deg,
+        theta_deg,
+        latitude_deg,
+        class: LayoutClass::Rejected,
+        figures: None,
+        rejected: None,
+    };
+    let mut model = match Model::new(layout_parameters(base, angles_deg)) {
+        Ok(m) => m,
+        Err(e) => {
+            summary.rejected = Some(e.to_string());
+            return summary;
+        }
+    };
+    let f = run_layout(timeline, &mut model);
+    summary.class = match (f.feasible, f.continuous) {
+        (true, true) => LayoutClass::MeetsEq32,
+        (true, false) => LayoutClass::Feasible,
+        _ => LayoutClass::Infeasible,
+    };
+    summary.figures = Some(f);
+    summary
+}
+
+fn run_layout(timeline: &SharedTimeline, model: &mut Model) -> LayoutFigures {
+    let mut monitor = model.criteria_monitor();
+    let mut f = LayoutFigures {
+        steps: 0,
+        infeasible_steps: 0,
+        feasible: true,
+        max_residual_n: 0.0,
+        max_tension_step_n: 0.0,
+        max_tension_second_difference_n: 0.0,
+        continuous: true,
+        reserved_cable_length_m: 0.0,
+        min_tension_n: f64::INFINITY,
+        max_tension_n: f64::NEG_INFINITY,
+    };
+    for shared in &timeline.instants {
+        let s = model.evaluate_with(shared);
+        monitor.push_sample(&s);
+        f.steps += 1;
+        if !s.is_feasible() {
+            f.infeasible_steps += 1;
+        }
+        f.max_residual_n = f.max_residual_n.max(s.residual);
+        for &tension in &s.tensions {
+            f.min_tension_n = f.min_tension_n.min(tension);
+            f.max_tension_n = f.max_tension_n.max(tension);
+        }
+    }
+    f.feasible = f.infeasible_steps == 0;
+    f.max_tension_step_n = monitor.max_tension_step();
+    f.max_tension_second_difference_n = monitor.max_tension_second_difference();
+    f.continuous = monitor.is_continuous();
+    f.reserved_cable_length_m = monitor.reserved_cable_length();
+    f
+}
+
+/// Evaluate every layout of `grid` (the other parameters from `base`) over
+/// [`time_grid`]`(0, days · 86 400 s, step)` in parallel (rayon's global pool); results in grid
+/// order, bit-identical for any thread count. `progress` is called once per finished layout.
+pub fn run_sweep(
+    base: &Parameters,
+    grid: &SweepGrid,
+    step: f64,
+    days: f64,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<LayoutSummary> {
+    // The shared part comes from the first layout the model accepts; without one, every
+    // layout is rejected and nothing is shared.
+    let timeline = (0..grid.len())
+        .find_map(|i| Model::new(layout_parameters(base, grid.layout(i))).ok())
+        .map_or(
+            SharedTimeline {
+                instants: Vec::new(),
+            },
+            |m| SharedTimeline::new(&m, step, days),
+        );
+    (0..grid.len())
+        .into_par_iter()
+        .map(|i| {
+            let s = evaluate_layout(&timeline, base, i, grid.layout(i));
+            progress();
+            s
+        })
+        .collect()
+}
