@@ -409,7 +409,9 @@ impl EnvironmentParameterError {
             Self::EarthRadiusAboveOrbit { .. } => "earth_radius",
             Self::Model(e) => match e {
                 ParameterError::NonFinite { name, .. }
-                | ParameterError::OutOfRange { name, .. } => name,
+                | ParameterError::OutOfRange { name, .. }
+                | ParameterError::UnknownChoice { name, .. }
+                | ParameterError::WrongKind { name, .. } => name,
                 ParameterError::InconsistentTensionBounds { .. } => "tension_min",
             },
         }

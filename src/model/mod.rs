@@ -58,7 +58,7 @@ pub use parameters::{
     Vocabulary,
 };
 pub use record::{DayRecord, INPUTS, OUTPUTS, OutputSpec};
-pub use scenario::{Mechanics, Mechanism, Model, Sample, time_grid};
+pub use scenario::{Mechanics, Mechanism, Model, Sample, SharedMechanics, TimeGrid, time_grid};
 
 /// Number of cables of the OMEGA layout (four up, four down).
 pub const CABLE_COUNT: usize = 8;

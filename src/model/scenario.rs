@@ -10,6 +10,11 @@
 //!
 //! 5. the running design criteria (Eqs. 30–33) and the output record ([`Mechanism::step`]).
 //!
+//! Steps 1 and 3 do not depend on the cable layout: [`Mechanism::shared_mechanics`] computes
+//! them, [`Mechanism::evaluate_with`] runs steps 2 and 4 on them, and [`Mechanism::evaluate`]
+//! is the two in a row (a design sweep shares steps 1 and 3 across layouts). [`time_grid`] is
+//! the one rule for the instants of a run.
+//!
 //! This is the one evaluation pipeline: the FMU, the `day` command and the sweep all go
 //! through [`Mechanism::evaluate`] / [`Mechanism::step`]. [`Mechanism`] holds what does not
 //! depend on time and is built from the *fixed* parameters; the tunable ones (tension bounds,
@@ -89,6 +94,18 @@ pub struct Mechanics {
     pub wrench: Wrench,
 }
 
+/// The layout-independent part of an evaluation at one instant (steps 1 and 3):
+/// [`Model::shared_mechanics`], consumed by [`Model::evaluate_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SharedMechanics {
+    /// Time t (s).
+    pub time: f64,
+    /// Attitudes and rates (SPEC §2).
+    pub attitude: Attitude,
+    /// W = [F; T] − W_ext (SPEC §5).
+    pub wrench: Wrench,
+}
+
 /// The allocator instance selected by [`Parameters::allocator`], kept inside the model so that
 /// evaluations reuse it.
 #[derive(Debug, Clone)]
@@ -163,8 +180,56 @@ impl Mechanism {
     /// Attitude, kinematics and required wrench at `t` (s) with the external wrench `external`
     /// (body frame, about O_b) — steps 1–3, everything except the tensions. Allocation free.
     pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
+        let shared = self.shared_mechanics(t, external);
+        let (cables, length_rates) = self.cable_kinematics(&shared.attitude);
+        Mechanics {
+            time: t,
+            attitude: shared.attitude,
+            cables,
+            length_rates,
+            wrench: shared.wrench,
+        }
+    }
+    /// Steps 1 and 3 at `t` (s): attitude and required wrench W = [F; T] − W_ext, the part of
+    /// an evaluation that does not depend on the cable layout (φ, θ, λ, R_1, R_B). A sweep
+    /// computes it once per instant and hands it to [`Mechanism::evaluate_with`] of every
+    /// layout.
+    pub fn shared_mechanics(&self, t: f64, external: &Wrench) -> SharedMechanics {
         let attitude = self.attitude.evaluate(t);
-        // The concentrator centre stays at O_b (r_1 = 0, ṙ_1 = 0).
+        let wrench = self.dynamics.required_wrench(&attitude, external);
+        SharedMechanics {
+            time: t,
+            attitude,
+            wrench,
+        }
+    }
+    /// Steps 2 and 4 on `shared` (from [`Mechanism::shared_mechanics`] of a mechanism whose
+    /// parameters differ from this one's at most in the layout φ, θ, λ, R_1, R_B): cable
+    /// kinematics (Eqs. 17–23, 26) and the tensions of Eq. 29 with the tension bounds of
+    /// `parameters`. [`Mechanism::evaluate`] is exactly
+    /// `evaluate_with(parameters, &shared_mechanics(t, external))`.
+    pub fn evaluate_with(&mut self, parameters: &Parameters, shared: &SharedMechanics) -> Sample {
+        let (cables, length_rates) = self.cable_kinematics(&shared.attitude);
+        let bounds = tension_bounds(parameters);
+        let solution = self
+            .allocator
+            .allocate(&cables.structure, &shared.wrench, &bounds);
+        Sample {
+            time: shared.time,
+            concentrator: shared.attitude.concentrator,
+            pv: shared.attitude.pv,
+            lengths: cables.lengths,
+            length_rates,
+            structure: cables.structure,
+            wrench: shared.wrench,
+            tensions: solution.tensions,
+            status: solution.status,
+            residual: solution.residual,
+        }
+    }
+    /// Step 2: L_j, l_j, J_b (Eqs. 17, 26) and L̇ = −J_bᵀ q̇ with q̇ = [0 ; ω_1/b] (the
+    /// concentrator centre stays at O_b: r_1 = 0, ṙ_1 = 0).
+    fn cable_kinematics(&self, attitude: &Attitude) -> (CableState, [f64; CABLE_COUNT]) {
         let cables = CableState::new(
             &self.geometry,
             &attitude.concentrator_dcm,
@@ -173,34 +238,7 @@ impl Mechanism {
         let w = attitude.concentrator_rate;
         let twist = Vector6::new(0.0, 0.0, 0.0, w.x, w.y, w.z);
         let length_rates = cables.length_rates(&twist);
-        let wrench = self.dynamics.required_wrench(&attitude, external);
-        Mechanics {
-            time: t,
-            attitude,
-            cables,
-            length_rates,
-            wrench,
-        }
-    }
-    /// Step 4: the tensions of Eq. 29 for `mechanics`, with the tension bounds of `parameters`.
-    pub fn allocate(&mut self, mechanics: &Mechanics, parameters: &Parameters) -> Sample {
-        let bounds = tension_bounds(parameters);
-        let m = mechanics;
-        let solution = self
-            .allocator
-            .allocate(&m.cables.structure, &m.wrench, &bounds);
-        Sample {
-            time: m.time,
-            concentrator: m.attitude.concentrator,
-            pv: m.attitude.pv,
-            lengths: m.cables.lengths,
-            length_rates: m.length_rates,
-            structure: m.cables.structure,
-            wrench: m.wrench,
-            tensions: solution.tensions,
-            status: solution.status,
-            residual: solution.residual,
-        }
+        (cables, length_rates)
     }
     /// Steps 1–4 at time `t` (s) with the external wrench `external` (body frame, about O_b)
     /// acting on concentrator + PV; tension bounds from `parameters`.
@@ -208,8 +246,8 @@ impl Mechanism {
     /// `t` and `external` must be finite (the FMI layer checks its inputs); the model itself
     /// does not validate them per call.
     pub fn evaluate(&mut self, parameters: &Parameters, t: f64, external: &Wrench) -> Sample {
-        let m = self.mechanics(t, external);
-        self.allocate(&m, parameters)
+        let shared = self.shared_mechanics(t, external);
+        self.evaluate_with(parameters, &shared)
     }
     /// Steps 1–5: evaluate at `t`, push the sample into the running criteria `monitor` and
     /// return the output record (with δ1, δ2 from `parameters`), plus the sample.
@@ -224,26 +262,6 @@ impl Mechanism {
         monitor.push_sample(&sample);
         (DayRecord::from_sample(&sample, monitor, parameters), sample)
     }
-}
-
-/// The sample times of a run: t_k = start + k·step for k = 0 … n, the largest n with
-/// t_n ≤ stop to 1e-9 of a step (so `stop` itself is included when it lies on the grid);
-/// times are computed from k, not accumulated. A non-positive or non-finite `step`, or
-/// `stop < start`, yields only `start`. **The one time-grid rule** of day runs and sweeps.
-pub fn time_grid(start: f64, stop: f64, step: f64) -> impl Iterator<Item = f64> + Clone {
-    let span = (stop - start) / step;
-    let count = if step > 0.0 && span.is_finite() && span >= 0.0 {
-        (span + 1e-9).floor() as u64
-    } else {
-        0
-    };
-    (0..=count).map(move |k| {
-        if k == 0 {
-            start
-        } else {
-            start + k as f64 * step
-        }
-    })
 }
 
 /// The OMEGA cable mechanism for one validated parameter set: the parameters (the one place
@@ -329,6 +347,14 @@ impl Model {
     pub fn mechanics(&self, t: f64, external: &Wrench) -> Mechanics {
         self.mechanism.mechanics(t, external)
     }
+    /// Steps 1 and 3 at `t` (see [`Mechanism::shared_mechanics`]).
+    pub fn shared_mechanics(&self, t: f64, external: &Wrench) -> SharedMechanics {
+        self.mechanism.shared_mechanics(t, external)
+    }
+    /// Steps 2 and 4 on `shared` (see [`Mechanism::evaluate_with`]).
+    pub fn evaluate_with(&mut self, shared: &SharedMechanics) -> Sample {
+        self.mechanism.evaluate_with(&self.parameters, shared)
+    }
     /// Steps 1–4 at `t` (see [`Mechanism::evaluate`]).
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
         self.mechanism.evaluate(&self.parameters, t, external)
@@ -342,7 +368,7 @@ impl Model {
     ) -> (DayRecord, Sample) {
         self.mechanism.step(&self.parameters, t, external, monitor)
     }
-    /// Evaluate on [`time_grid`]`(start, stop, step)` with no external wrench. The default
+    /// Evaluate at the instants of [`time_grid`]`(start, stop, step)`, no external wrench. The default
     /// day is `run(0.0, 86400.0, 360.0)` (241 samples).
     pub fn run(&mut self, start: f64, stop: f64, step: f64) -> impl Iterator<Item = Sample> + '_ {
         self.run_with(start, stop, step, |_| Wrench::zeros())
@@ -365,3 +391,56 @@ impl Model {
         })
     }
 }
+
+/// The one time-grid rule of a run (used by [`Model::run`], the day run and the sweep):
+/// t_k = start + k·step for k = 0 … n, n the largest integer with t_n ≤ stop to 1e-9 of a step
+/// (so `stop` itself is included when it lies on the grid: 241 instants for
+/// `time_grid(0.0, 86400.0, 360.0)`). Times are computed from k, not accumulated, and t_0 is
+/// `start` exactly. A non-positive or non-finite `step`, or `stop < start`, gives only `start`.
+pub fn time_grid(start: f64, stop: f64, step: f64) -> TimeGrid {
+    let span = (stop - start) / step;
+    let last = if step > 0.0 && span.is_finite() && span >= 0.0 {
+        (span + 1e-9).floor() as u64
+    } else {
+        0
+    };
+    TimeGrid {
+        start,
+        step,
+        next: 0,
+        end: last.saturating_add(1),
+    }
+}
+
+/// The instants of [`time_grid`], in order.
+#[derive(Debug, Clone)]
+pub struct TimeGrid {
+    start: f64,
+    step: f64,
+    /// Index k of the next instant.
+    next: u64,
+    /// One past the last index.
+    end: u64,
+}
+
+impl Iterator for TimeGrid {
+    type Item = f64;
+    fn next(&mut self) -> Option<f64> {
+        if self.next >= self.end {
+            return None;
+        }
+        let k = self.next;
+        self.next += 1;
+        Some(if k == 0 {
+            self.start
+        } else {
+            self.start + k as f64 * self.step
+        })
+    }
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let n = usize::try_from(self.end - self.next).unwrap_or(usize::MAX);
+        (n, Some(n))
+    }
+}
+
+impl ExactSizeIterator for TimeGrid {}
