@@ -1,7 +1,8 @@
 //! The one feasibility rule (`tension::is_feasible`, used by the FMU's `tensionFeasible`, the
-//! day records and the sweep): `Optimal` is feasible, `Infeasible` never, `Degenerate` only when
-//! J_b F = W holds to the SPEC §8 tolerance — checked on answers of the real allocator, with the
-//! residual recomputed here from J_b and F.
+//! day records and the sweep): `Infeasible` never, `Optimal` and `Degenerate` only when
+//! J_b F = W holds by the equality rule (relative to W, with a round-off floor; see
+//! `tests/tension_rule.rs`) — checked on answers of the real allocator, with the residual
+//! recomputed here from J_b and F.
 
 mod tension_support;
 

@@ -7,13 +7,17 @@
 //! with `D` the inverse row norms of `J_b` (moment rows are O(radius) ≫ force rows),
 //! `K = {0}⁶ × R₊^{2M}`; tolerances `1e-12` (absolute/relative gap, feasibility).
 //!
-//! Status mapping: `Solved`/`AlmostSolved` → `Optimal` (`Degenerate` when the SVD rank of
-//! `J_b` is below 6); `PrimalInfeasible`/`AlmostPrimalInfeasible` → `Infeasible`, and then the
+//! Status mapping: `Solved`/`AlmostSolved` → `Optimal` only when `J_b` has rank 6 by the shared
+//! rank test ([`super::structure_rank`]) **and** the snapped, clamped tensions pass the shared
+//! equality rule ([`super::equality_check`]); otherwise `Degenerate` (so an `AlmostSolved`
+//! answer counts as feasible only when its residual passes the same check as the exact
+//! allocator's); `PrimalInfeasible`/`AlmostPrimalInfeasible` → `Infeasible`, and then the
 //! bounded least-squares problem `min ½|J_b F − W|² + ½δ|F − F*|²` over the box is solved
 //! in residual form (δ = 1e-12 in scaled units, a small regularisation that picks —
 //! approximately — the minimiser closest to the target); anything else (iteration limit, numerical error) → `Degenerate` with the
 //! target clamped to the bounds. Tensions within `1e-7·max(1, F_max)` of a bound are snapped
-//! onto it, then all are clamped, so bounds hold exactly. Non-finite input is handled as in
+//! onto it, then all are clamped, so bounds hold exactly; a solved answer then gets one
+//! least-squares refinement step of `J_b F = W` on its free cables (`polish`). Non-finite input is handled as in
 //! the exact allocator.
 
 use clarabel::algebra::CscMatrix;
@@ -21,7 +25,10 @@ use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, S
 use nalgebra::SMatrix;
 
 use super::exact::sanitize;
-use super::{ActiveBound, AllocationStatus, TensionBounds, TensionSolution, Wrench};
+use super::{
+    ActiveBound, AllocationStatus, TensionBounds, TensionSolution, Wrench, equality_check,
+    structure_rank,
+};
 
 fn settings() -> DefaultSettings<f64> {
     DefaultSettings {
@@ -105,9 +112,7 @@ pub fn solve_clarabel<const M: usize>(
             AllocationStatus::Infeasible,
         );
     }
-    let rank = nalgebra::DMatrix::from_column_slice(6, M, structure.as_slice())
-        .svd(false, false)
-        .rank(1e-10 * structure.norm().max(f64::MIN_POSITIVE));
+    let rank = structure_rank(structure).rank;
 
     // Scaled deviations g = (F − F*)/s, s = max(|F_min|, |F_max|, |F*|, 1): O(1) data so that
     // Clarabel's tolerances are relative to the tensions.
@@ -154,12 +159,19 @@ pub fn solve_clarabel<const M: usize>(
     match run(&p, &q, &a, &b, &cones) {
         Some((SolverStatus::Solved | SolverStatus::AlmostSolved, x)) => {
             let x = unscale(x);
-            let status = if rank == 6 {
+            let claimed = if rank == 6 {
                 AllocationStatus::Optimal
             } else {
                 AllocationStatus::Degenerate
             };
-            finish(structure, wrench, x, fmin, fmax, status)
+            let mut sol = finish(structure, wrench, x, fmin, fmax, claimed);
+            polish(structure, wrench, &mut sol, fmin, fmax);
+            if sol.status == AllocationStatus::Optimal
+                && !equality_check(structure, wrench, &sol.tensions).holds()
+            {
+                sol.status = AllocationStatus::Degenerate;
+            }
+            sol
         }
         Some((SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible, _)) => {
             let x =
@@ -250,6 +262,43 @@ fn bounded_least_squares<const M: usize>(
             Some(x.iter().take(M).map(|v| target + s * v).collect())
         }
         _ => None,
+    }
+}
+
+/// One refinement step of `J_b F = W` on the free cables (as in OSQP's solution polishing):
+/// `F_free += J_freeᵀ⁺ (W − J_b F)` (SVD pseudo-inverse), then clamped to the bounds. The interior
+/// point answer is accurate to Clarabel's tolerance (~1e-10 relative in the worst cases
+/// measured), above the equality rule's floor; the step removes that residual without moving
+/// the tensions by more than it. Kept only if it reduces the residual.
+fn polish<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    sol: &mut TensionSolution<M>,
+    fmin: f64,
+    fmax: f64,
+) {
+    let free: Vec<usize> = (0..M)
+        .filter(|&j| sol.active[j] == ActiveBound::Free)
+        .collect();
+    if free.is_empty() {
+        return;
+    }
+    let f = nalgebra::SVector::<f64, M>::from_column_slice(&sol.tensions);
+    let r = wrench - structure * f;
+    let jf = nalgebra::DMatrix::from_fn(6, free.len(), |i, k| structure[(i, free[k])]);
+    let rhs = nalgebra::DVector::from_column_slice(r.as_slice());
+    let Ok(delta) = jf.svd(true, true).solve(&rhs, 1e-12 * structure.norm()) else {
+        return;
+    };
+    let mut tensions = sol.tensions;
+    for (k, &j) in free.iter().enumerate() {
+        tensions[j] = (tensions[j] + delta[k]).clamp(fmin, fmax);
+    }
+    let g = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
+    let residual = (structure * g - wrench).norm();
+    if residual.is_finite() && residual < sol.residual && tensions.iter().all(|t| t.is_finite()) {
+        sol.tensions = tensions;
+        sol.residual = residual;
     }
 }
 

@@ -25,13 +25,19 @@
 //! for other n (M ≠ 8, or rank-deficient `J_b`) the general small dense fallback; both use
 //! stack arrays only.
 //!
-//! # Certificate
+//! # KKT check
 //!
-//! On exit the KKT conditions hold: primal feasibility (all half-planes satisfied up to round-off,
-//! then the tensions are clamped to the bounds so the bounds hold *exactly*), dual feasibility
-//! (bound multipliers `μ ≥ 0`), stationarity `F − F* = J_bᵀ ν + Σ_lower μ_j e_j − Σ_upper μ_j e_j`
-//! (by construction of the dual method) and complementarity (only cables at a bound carry a
-//! multiplier). The multipliers are returned in [`AllocationDiagnostics::bound_multipliers`].
+//! The dual method ends at a KKT point by construction; that is not taken on trust. After the
+//! tensions are assembled (active cables put exactly on their bound, all clamped), a cheap
+//! post-solve check ([`super::verify`], with the null basis `N` already at hand: 8 + 2·8 flops
+//! beyond the residual) verifies primal feasibility (the equality rule
+//! [`super::equality_check`] and the bounds, exactly), the signs of the active multipliers and
+//! complementarity (`μ_j > 0` only on a cable exactly at `F_min`, `μ_j < 0` only at `F_max`)
+//! and stationarity `Nᵀ (F − F* − μ) = 0`, i.e.
+//! `F − F* = J_bᵀ ν + Σ_lower μ_j e_j − Σ_upper μ_j e_j`. The report is returned in
+//! [`AllocationDiagnostics::kkt`]; the status is [`AllocationStatus::Optimal`] only when `J_b`
+//! has rank 6 and the check passed, otherwise [`AllocationStatus::Degenerate`] (never observed
+//! on rank-6 problems). The multipliers are in [`AllocationDiagnostics::bound_multipliers`].
 //!
 //! # Continuity
 //!
@@ -44,14 +50,17 @@
 //!
 //! # Rank deficiency, infeasibility, non-finite input
 //!
-//! - rank `J_b` < 6 (or M < 6): same method in the larger null space; if `w` is consistent
-//!   (`|J_b g_p − w| ≤ 1e-9 (|W| + |J_b|_F max(|F_min|,|F_max|))`) the status is
+//! - rank `J_b` < 6 ([`super::structure_rank`], or M < 6): same method in the larger null
+//!   space; if `w` is consistent (the minimum-norm solution passes the equality rule
+//!   [`super::equality_check`], with tension scale `max(|F_min|, |F_max|)`) the status is
 //!   [`AllocationStatus::Degenerate`], otherwise the problem is infeasible (below).
 //! - Infeasible (empty polygon or inconsistent `w`): the bounded tension minimising
 //!   `|J_b F − W|` is computed exactly by bounded-variable least squares (`bvls` (private module)); its
 //!   image `v* = J_b F` is unique, and among all minimisers the one closest to the target is
 //!   then the exact null-space QP with `W` replaced by `v*`. If that second QP reports its
-//!   (degenerate) polygon empty by round-off, the BVLS minimiser itself is returned. Status
+//!   (degenerate) polygon empty by round-off, or its answer has a larger residual than the
+//!   BVLS minimiser (beyond `1e-9` relative plus the equality floor — seen where `J_b` is
+//!   numerically rank 5), the BVLS minimiser itself is returned. Status
 //!   [`AllocationStatus::Infeasible`].
 //! - `F_min > F_max` (empty box): every tension is set to `F_max` (the hardware limit is kept),
 //!   status `Infeasible`.
@@ -65,13 +74,11 @@ use nalgebra::SMatrix;
 use super::active_set::{NullSpaceQp, QpExit};
 use super::bvls::bvls;
 use super::qr::ColPivQr;
+use super::verify::{EQUALITY_FLOOR, equality_check_scaled, factor_transpose, kkt_with_basis};
 use super::{
     ActiveBound, AllocationDiagnostics, AllocationStatus, SolvePath, TensionBounds,
     TensionSolution, Wrench,
 };
-
-/// Relative tolerance of the consistency test for rank-deficient `J_b`.
-const CONSISTENCY_TOL: f64 = 1e-9;
 
 /// Relative distance to a bound below which a tension is put exactly on the bound (1e-9 N at
 /// 1000 N: round-off of the null-space arithmetic, physically irrelevant).
@@ -115,14 +122,8 @@ pub fn solve_exact<const M: usize>(
         w[i] = wrench[i] - row_sum * target;
     }
 
-    // Column-pivoted QR of J_bᵀ (M × 6).
-    let mut jt = [[0.0; M]; 6];
-    for (i, col) in jt.iter_mut().enumerate() {
-        for (j, v) in col.iter_mut().enumerate() {
-            *v = structure[(i, j)];
-        }
-    }
-    let qr = ColPivQr::<M, 6>::factor(jt, 6);
+    // Column-pivoted QR of J_bᵀ (M × 6): the one rank test.
+    let qr = factor_transpose(structure);
     let rank = qr.rank;
     let n = M - rank;
     diag.rank = rank;
@@ -154,19 +155,24 @@ pub fn solve_exact<const M: usize>(
         particular(&qr, &w)
     };
     let consistent = rank == 6 || {
-        let scale = wrench.norm() + structure.norm() * fmin.abs().max(fmax.abs());
-        residual_of(structure, &gp, &w) <= CONSISTENCY_TOL * scale
+        let mut fp = gp;
+        for v in fp.iter_mut() {
+            *v += target;
+        }
+        equality_check_scaled(structure, wrench, &fp, fmin.abs().max(fmax.abs())).holds()
     };
 
     if consistent && let Some((g, iters, mult, certified)) = null_space_qp(&basis, n, &gp, l, u) {
         diag.iterations = iters;
         diag.bound_multipliers = mult;
-        let status = if rank == 6 && certified {
+        let tensions = assemble(&g, target, fmin, fmax, &mult);
+        let kkt = kkt_with_basis(structure, wrench, bounds, &tensions, &mult, &basis, n);
+        diag.kkt = Some(kkt);
+        let status = if rank == 6 && certified && kkt.verified() {
             AllocationStatus::Optimal
         } else {
             AllocationStatus::Degenerate
         };
-        let tensions = assemble(&g, target, fmin, fmax, &mult);
         return (
             finish(structure, wrench, tensions, fmin, fmax, status),
             diag,
@@ -225,7 +231,25 @@ pub fn solve_exact<const M: usize>(
         fmax,
         AllocationStatus::Infeasible,
     );
-    (sol, diag)
+    // Guard: the closest-to-target minimiser must not have a larger residual than the BVLS
+    // minimiser itself (beyond round-off). Where J_b is numerically rank deficient (the
+    // singular instants of SPEC §6) the second QP and the snapping above work in the truncated
+    // rank-5 system and can miss the weak direction; then the BVLS minimiser is returned.
+    let ls_sol = finish(
+        structure,
+        wrench,
+        assemble(&ls.x, target, fmin, fmax, &[0.0; M]),
+        fmin,
+        fmax,
+        AllocationStatus::Infeasible,
+    );
+    let slack =
+        1e-9 * ls_sol.residual + EQUALITY_FLOOR * structure.norm() * fmin.abs().max(fmax.abs());
+    if sol.residual <= ls_sol.residual + slack {
+        (sol, diag)
+    } else {
+        (ls_sol, diag)
+    }
 }
 
 /// No NaN or ±∞ in `v` (branch-free: an all-ones exponent marks both).
@@ -258,18 +282,6 @@ fn particular_coefficients<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) ->
         y[k] = s * qr.inv_diag[k];
     }
     y
-}
-
-fn residual_of<const M: usize>(j: &SMatrix<f64, 6, M>, g: &[f64; M], w: &[f64; 6]) -> f64 {
-    let mut r2 = 0.0;
-    for i in 0..6 {
-        let mut s = -w[i];
-        for (k, gk) in g.iter().enumerate() {
-            s += j[(i, k)] * gk;
-        }
-        r2 += s * s;
-    }
-    r2.sqrt()
 }
 
 /// QP in null-space coordinates; returns `g = g_p + N λ`, iterations, signed multipliers

@@ -11,7 +11,9 @@
 //!   See [`clarabel`].
 //!
 //! Both allocators never return NaN, always respect the bounds exactly when `F_min ≤ F_max`, and
-//! report [`AllocationStatus`] and the residual `|J_b F − W|`.
+//! report [`AllocationStatus`] and the residual `|J_b F − W|`. Both decide rank deficiency by
+//! [`structure_rank`] and whether `J_b F = W` holds by [`equality_check`]; [`is_feasible`] is the
+//! one feasibility rule (module [`verify`]).
 
 use nalgebra::SMatrix;
 use serde::{Deserialize, Serialize};
@@ -23,9 +25,14 @@ mod bvls;
 pub mod clarabel;
 pub mod exact;
 mod qr;
+pub mod verify;
 
 pub use self::clarabel::solve_clarabel;
 pub use self::exact::solve_exact;
+pub use self::verify::{
+    EQUALITY_FLOOR, EQUALITY_TOLERANCE, EqualityCheck, KktReport, StructureRank, equality_check,
+    is_feasible, structure_rank, verify_kkt,
+};
 
 /// Tension bounds and target of Eqs. 28–29 (N).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -41,12 +48,16 @@ pub struct TensionBounds {
 /// Outcome class of one allocation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum AllocationStatus {
-    /// J_b F = W holds with every bound respected; F is the QP optimum.
+    /// Rank-6 `J_b`, `J_b F = W` holds by [`equality_check`] with every bound respected, and F
+    /// is the QP optimum: for the exact allocator the post-solve KKT check ([`verify_kkt`])
+    /// passed; for Clarabel its status was `Solved`/`AlmostSolved` and the equality rule passed.
     Optimal,
     /// No bounded F satisfies J_b F = W; F is the bounded tension minimising |J_b F − W|.
     Infeasible,
-    /// J_b is rank deficient (or the problem otherwise degenerate); F is still a valid answer
-    /// of the documented fallback.
+    /// J_b is rank deficient, the input is not finite, or the solver's answer could not be
+    /// certified (exact: KKT check failed; Clarabel: stopped early or its residual fails the
+    /// equality rule); F is still a bounded answer of the documented fallback, feasible only
+    /// when [`is_feasible`] says so.
     Degenerate,
 }
 
@@ -69,33 +80,6 @@ pub struct TensionSolution<const M: usize> {
     pub residual: f64,
     /// Active bounds at the solution.
     pub active: [ActiveBound; M],
-}
-
-/// Relative tolerance of "J_b F = W holds" (SPEC §8: |J_b F − W| < 1e-9 relative), relative to
-/// |W| + ‖J_b‖_F · max_j |F_j|.
-pub const EQUALITY_TOLERANCE: f64 = 1e-9;
-
-/// Whether an allocation outcome is a solution of the tension problem: every bound holds (always
-/// true of an allocator's answer) and J_b F = W within [`EQUALITY_TOLERANCE`]. `Optimal` always
-/// is, `Infeasible` never; `Degenerate` (rank-deficient J_b with a consistent wrench, or a
-/// reference solver that stopped early) is when its residual passes the tolerance. This one rule
-/// defines the FMU's `tensionFeasible`, the records' and the sweep's feasibility.
-pub fn is_feasible<const M: usize>(
-    status: AllocationStatus,
-    residual: f64,
-    tensions: &[f64; M],
-    structure: &SMatrix<f64, 6, M>,
-    wrench: &Wrench,
-) -> bool {
-    match status {
-        AllocationStatus::Optimal => true,
-        AllocationStatus::Infeasible => false,
-        AllocationStatus::Degenerate => {
-            let largest = tensions.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
-            let scale = wrench.norm() + structure.norm() * largest;
-            residual.is_finite() && residual <= EQUALITY_TOLERANCE * scale
-        }
-    }
 }
 
 impl<const M: usize> TensionSolution<M> {
@@ -139,7 +123,7 @@ pub enum SolvePath {
     NonFiniteInput,
 }
 
-/// Diagnostics of one exact allocation (the KKT certificate and the conditioning).
+/// Diagnostics of one exact allocation (the KKT check and the conditioning).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AllocationDiagnostics<const M: usize> {
     /// Numerical rank of `J_b` (column-pivoted QR of `J_bᵀ`).
@@ -157,6 +141,9 @@ pub struct AllocationDiagnostics<const M: usize> {
     pub bound_multipliers: [f64; M],
     /// Branch taken.
     pub path: SolvePath,
+    /// The post-solve KKT check of the returned tensions ([`verify_kkt`] with the allocator's
+    /// own null basis); `None` on the infeasible, empty-box and non-finite paths.
+    pub kkt: Option<KktReport>,
 }
 
 impl<const M: usize> AllocationDiagnostics<M> {
@@ -168,6 +155,7 @@ impl<const M: usize> AllocationDiagnostics<M> {
             iterations: 0,
             bound_multipliers: [0.0; M],
             path: SolvePath::NullSpacePolygon,
+            kkt: None,
         }
     }
 }
@@ -183,11 +171,13 @@ pub struct LastSolve {
     pub iterations: usize,
     /// See [`AllocationDiagnostics::path`].
     pub path: SolvePath,
+    /// The post-solve KKT check ran and passed ([`AllocationDiagnostics::kkt`]).
+    pub kkt_verified: bool,
 }
 
 /// The default allocator: exact closest point of the 2-D feasible polygon in null-space
 /// coordinates (SPEC §6), general dense active set when the null space is not 2-D.
-/// See [`exact`] for the algorithm, the certificate and continuity.
+/// See [`exact`] for the algorithm, the KKT check and continuity.
 #[derive(Debug, Clone, Default)]
 pub struct ExactAllocator {
     last: LastSolve,
@@ -213,6 +203,7 @@ impl TensionAllocator for ExactAllocator {
             pivot_ratio: diag.pivot_ratio,
             iterations: diag.iterations,
             path: diag.path,
+            kkt_verified: diag.kkt.is_some_and(|k| k.verified()),
         };
         sol
     }
