@@ -293,3 +293,32 @@ fn config_template_round_trips_every_parameter() {
         assert_eq!(listed, expected, "{}", spec.config_key);
     }
 }
+
+#[test]
+fn write_is_the_inverse_of_read_for_every_output_component() {
+    let mut k = 0.0;
+    let record = DayRecord::from_outputs(-1.0, |spec, _| {
+        k += 1.0;
+        if spec.kind == record::OutputKind::Boolean {
+            1.0
+        } else {
+            k
+        }
+    });
+    let mut expected = 0.0;
+    for c in csv_order() {
+        expected += 1.0;
+        let want = if c.spec.kind == record::OutputKind::Boolean {
+            1.0
+        } else {
+            expected
+        };
+        assert_eq!(
+            c.spec.read(&record, c.index),
+            want,
+            "{}",
+            c.spec.fmi_component_name(c.index)
+        );
+    }
+    assert_eq!(record.time, -1.0);
+}

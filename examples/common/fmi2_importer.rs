@@ -573,6 +573,7 @@ pub fn output_names() -> Vec<String> {
         names.push(format!("cable[{j}].length"));
         names.push(format!("cable[{j}].lengthRate"));
         names.push(format!("cable[{j}].tension"));
+        names.push(format!("cable[{j}].unstretchedLength"));
     }
     for i in 1..=3 {
         names.push(format!("wrench.force[{i}]"));

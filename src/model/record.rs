@@ -53,6 +53,20 @@ pub struct DayRecord {
 }
 
 impl DayRecord {
+    /// A record from the value of every output component (e.g. read back from an FMU by its
+    /// FMI name), `time` set separately. The inverse of [`OutputSpec::read`].
+    pub fn from_outputs(time: f64, mut value: impl FnMut(&OutputSpec, usize) -> f64) -> Self {
+        let mut r = Self {
+            time,
+            ..Self::default()
+        };
+        for c in csv_order() {
+            let x = value(c.spec, c.index);
+            c.spec.write(&mut r, c.index, x);
+        }
+        r
+    }
+
     /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
     /// pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
     /// `feasible` is [`Sample::is_feasible`].
@@ -141,6 +155,7 @@ pub struct OutputSpec {
     /// Description; `#` as above, `@` = body axis (`X_b`, …).
     pub description: &'static str,
     read: fn(&DayRecord, usize) -> f64,
+    write: fn(&mut DayRecord, usize, f64),
 }
 
 impl OutputSpec {
@@ -155,6 +170,10 @@ impl OutputSpec {
     /// Component `k` (0-based) of `record`, SI; Booleans as 1.0 / 0.0.
     pub fn read(&self, record: &DayRecord, k: usize) -> f64 {
         (self.read)(record, k)
+    }
+    /// Store component `k` (SI; Booleans: nonzero = true) into `record`.
+    pub fn write(&self, record: &mut DayRecord, k: usize, value: f64) {
+        (self.write)(record, k, value)
     }
     /// FMI name of component `k`.
     pub fn fmi_component_name(&self, k: usize) -> String {
@@ -241,6 +260,20 @@ fn motion(r: &DayRecord, body: usize) -> &EulerMotion {
     if body == 0 { &r.concentrator } else { &r.pv }
 }
 
+fn motion_mut(r: &mut DayRecord, body: usize) -> &mut EulerMotion {
+    if body == 0 {
+        &mut r.concentrator
+    } else {
+        &mut r.pv
+    }
+}
+
+fn put(values: &mut [f64], k: usize, x: f64) {
+    if let Some(slot) = values.get_mut(k) {
+        *slot = x;
+    }
+}
+
 fn bool_value(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
 }
@@ -280,6 +313,7 @@ macro_rules! euler_outputs {
             vr_stride: 1,
             description: concat!($who, $desc),
             read: |r, _| motion(r, $b).$field[$k],
+            write: |r, _, x| motion_mut(r, $b).$field[$k] = x,
         }
     };
 }
@@ -301,7 +335,7 @@ const fn real(
     value_reference: u32,
     vr_stride: u32,
     description: &'static str,
-    read: fn(&DayRecord, usize) -> f64,
+    (read, write): Access,
 ) -> OutputSpec {
     OutputSpec {
         fmi_name,
@@ -317,15 +351,19 @@ const fn real(
         vr_stride,
         description,
         read,
+        write,
     }
 }
+
+/// How an entry reads and writes its components in a [`DayRecord`].
+type Access = (fn(&DayRecord, usize) -> f64, fn(&mut DayRecord, usize, f64));
 
 const fn boolean(
     fmi_name: &'static str,
     csv_column: &'static str,
     value_reference: u32,
     description: &'static str,
-    read: fn(&DayRecord, usize) -> f64,
+    (read, write): Access,
 ) -> OutputSpec {
     OutputSpec {
         fmi_name,
@@ -341,6 +379,7 @@ const fn boolean(
         vr_stride: 1,
         description,
         read,
+        write,
     }
 }
 
@@ -355,29 +394,29 @@ pub static OUTPUTS: [OutputSpec; 30] = [
     PV_OUTPUTS[0], PV_OUTPUTS[1], PV_OUTPUTS[2], PV_OUTPUTS[3], PV_OUTPUTS[4], PV_OUTPUTS[5],
     PV_OUTPUTS[6], PV_OUTPUTS[7], PV_OUTPUTS[8],
     real("cable[#].length", "cable#_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Geometry, 300, 10,
-        "Length L_# of cable # (Eq. 17)", |r, j| at(&r.lengths, j)),
+        "Length L_# of cable # (Eq. 17)", (|r, j| at(&r.lengths, j), |r, j, x| put(&mut r.lengths, j, x))),
     real("cable[#].lengthRate", "cable#_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Geometry, 301, 10,
-        "Length rate of cable # (Eq. 23 corrected)", |r, j| at(&r.length_rates, j)),
+        "Length rate of cable # (Eq. 23 corrected)", (|r, j| at(&r.length_rates, j), |r, j, x| put(&mut r.length_rates, j, x))),
     real("cable[#].tension", "cable#_tension", Layout::PerCable, Unit::Newton, None, Some(0.0), false, Wrench, 302, 10,
-        "Tension F_# of cable # (Eq. 29)", |r, j| at(&r.tensions, j)),
+        "Tension F_# of cable # (Eq. 29)", (|r, j| at(&r.tensions, j), |r, j, x| put(&mut r.tensions, j, x))),
     real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Wrench, 303, 10,
-        "Unstretched length L0 = L/(1 + F/EA) winch # must pay out (SPEC 12)", |r, j| at(&r.unstretched_lengths, j)),
+        "Unstretched length L0 = L/(1 + F/EA) winch # must pay out (SPEC 12)", (|r, j| at(&r.unstretched_lengths, j), |r, j, x| put(&mut r.unstretched_lengths, j, x))),
     real("wrench.force[#]", "wrench_f%", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
-        "Force the cables must supply, @ (external input subtracted)", |r, k| at(&r.wrench[..3], k)),
+        "Force the cables must supply, @ (external input subtracted)", (|r, k| at(&r.wrench[..3], k), |r, k, x| put(&mut r.wrench[..3], k, x))),
     real("wrench.torque[#]", "wrench_t%", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
-        "Torque about O_b the cables must supply, @", |r, k| at(&r.wrench[3..], k)),
+        "Torque about O_b the cables must supply, @", (|r, k| at(&r.wrench[3..], k), |r, k, x| put(&mut r.wrench[3..], k, x))),
     boolean("tensionFeasible", "feasible", 410,
-        "A tension within the bounds supplies the required wrench", |r, _| bool_value(r.feasible)),
+        "A tension within the bounds supplies the required wrench", (|r, _| bool_value(r.feasible), |r, _, x| r.feasible = x != 0.0)),
     real("tensionResidual", "residual", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 411, 1,
-        "Equality residual |J_b F - W|", |r, _| r.residual),
+        "Equality residual |J_b F - W|", (|r, _| r.residual, |r, _, x| r.residual = x)),
     real("maxTensionStep", "max_tension_step", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 412, 1,
-        "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)", |r, _| r.max_tension_step),
+        "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)", (|r, _| r.max_tension_step, |r, _, x| r.max_tension_step = x)),
     real("maxTensionSecondDifference", "max_tension_second_difference", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 413, 1,
-        "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)", |r, _| r.max_tension_second_difference),
+        "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)", (|r, _| r.max_tension_second_difference, |r, _, x| r.max_tension_second_difference = x)),
     boolean("tensionContinuous", "tension_continuous", 414,
-        "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", |r, _| bool_value(r.tension_continuous)),
+        "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", (|r, _| bool_value(r.tension_continuous), |r, _, x| r.tension_continuous = x != 0.0)),
     real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
-        "Running sum over cables of max_t L_j (Eq. 33)", |r, _| r.reserved_cable_length),
+        "Running sum over cables of max_t L_j (Eq. 33)", (|r, _| r.reserved_cable_length, |r, _, x| r.reserved_cable_length = x)),
 ];
 
 /// One entry of the input table (external wrench on concentrator + PV, SPEC §5, §9).
