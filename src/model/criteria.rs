@@ -14,7 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::CABLE_COUNT;
-use super::scenario::Sample;
+use super::pipeline::Sample;
 
 /// Running design criteria over the samples pushed so far (one per communication point).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

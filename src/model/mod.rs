@@ -35,7 +35,10 @@
 //! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
-//! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set; [`Model::run`] for a day |
+//! | [`pipeline`] | Secs. 3–4 | the one evaluation pipeline: [`Mechanism`] (steps 1–5 at time t: attitude → kinematics → wrench → allocation → criteria), [`Model`] (a parameter set + its mechanism), [`time_grid`] |
+//! | [`parameters`] | Table 1, SPEC §9 | [`Parameters`] and the one parameter table [`PARAMETERS`] |
+//! | [`record`] | SPEC §9 | [`DayRecord`] and the one output table [`OUTPUTS`] (+ [`INPUTS`]) |
+//! | [`units`] | — | SI units and the display units of the edges |
 
 pub mod attitude;
 pub mod criteria;
@@ -43,8 +46,8 @@ pub mod dynamics;
 pub mod geometry;
 pub mod kinematics;
 pub mod parameters;
+pub mod pipeline;
 pub mod record;
-pub mod scenario;
 pub mod tension;
 pub mod units;
 
@@ -57,8 +60,8 @@ pub use parameters::{
     AllocatorKind, GravityModel, PARAMETERS, ParameterError, ParameterSpec, Parameters, RigidBody,
     Vocabulary,
 };
+pub use pipeline::{Mechanics, Mechanism, Model, Sample, SharedMechanics, TimeGrid, time_grid};
 pub use record::{DayRecord, INPUTS, OUTPUTS, OutputSpec};
-pub use scenario::{Mechanics, Mechanism, Model, Sample, SharedMechanics, TimeGrid, time_grid};
 
 /// Number of cables of the OMEGA layout (four up, four down).
 pub const CABLE_COUNT: usize = 8;
