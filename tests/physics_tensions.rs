@@ -41,7 +41,8 @@ fn exact_tensions_are_continuous_at_one_second_resolution() {
 
 /// With no bound active (true along the default day: 16.4…289.3 N inside 1…1000 N) the QP
 /// optimum is the closed form F = F* 1 + J_b⁺ (W − J_b F* 1) (pseudo-inverse, independent of
-/// both allocators). Checked every 360 s for the exact allocator to 1e-9 relative.
+/// both allocators). Checked every 360 s for the exact allocator: |J_b F − W| to 2e-11 and
+/// |F − F_closed| to 2e-12 of Σ|F_j| (measured: 2.4e-13 and 2.8e-14).
 #[test]
 fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
     let mut model = Model::new(Parameters::default()).unwrap();
@@ -55,7 +56,7 @@ fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
         let closed = target + j.transpose() * y;
         let scale: f64 = s.tensions.iter().map(|f| f.abs()).sum();
         assert!(
-            s.residual <= 1e-9 * scale,
+            s.residual <= 2e-11 * scale,
             "t = {}: residual {}",
             s.time,
             s.residual
@@ -64,7 +65,7 @@ fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
             assert!(*f > 1.0 && *f < 1000.0, "bound active at t = {}", s.time);
             let d = (f - closed[k]).abs();
             assert!(
-                d <= 1e-9 * scale,
+                d <= 2e-12 * scale,
                 "t = {}, cable {}: {f} vs {}",
                 s.time,
                 k + 1,
@@ -75,8 +76,8 @@ fn exact_allocator_matches_closed_form_when_no_bound_is_active() {
 }
 
 /// The exact allocator against the Clarabel reference selected through
-/// `Parameters::allocator`, every 15 min, to 1e-4 N (SPEC §8), including the near-singular
-/// instants 0 h and 12 h (σ_min(J_b) ≈ 0.019).
+/// `Parameters::allocator`, every 15 min, including the near-singular instants 0 h and 12 h
+/// (σ_min(J_b) ≈ 0.019): to 5e-9 N (measured 6.9e-11 N; SPEC §8 asks for 1e-4 N).
 #[test]
 fn exact_allocator_matches_clarabel_reference() {
     let mut exact = Model::new(Parameters::default()).unwrap();
@@ -98,7 +99,7 @@ fn exact_allocator_matches_clarabel_reference() {
                 worst = (d, t);
             }
             assert!(
-                d <= 1e-4,
+                d <= 5e-9,
                 "t = {t}, cable {}: {} vs {}",
                 j + 1,
                 a.tensions[j],
@@ -113,7 +114,8 @@ fn exact_allocator_matches_clarabel_reference() {
 }
 
 /// An external wrench (here a small constant torque and force) is carried by the cables:
-/// W = −W_ext under uniform gravity, J_b F = W to 1e-9 relative, tensions change.
+/// W = −W_ext under uniform gravity (to 2e-9 N, measured 2.2e-11 N), J_b F = W to 1e-11 of
+/// Σ|F_j| (measured 1.2e-13), tensions change.
 #[test]
 fn external_wrench_is_carried_by_the_cables() {
     let external = Wrench::new(0.0, 0.5, 0.2, 100.0, -50.0, 30.0);
@@ -124,11 +126,11 @@ fn external_wrench_is_carried_by_the_cables() {
         .run_with(0.0, 86400.0, 3600.0, move |_| external)
         .zip(&free_day)
     {
-        assert!((s.wrench + external).norm() < 1e-9, "t = {}", s.time);
+        assert!((s.wrench + external).norm() < 2e-9, "t = {}", s.time);
         assert!(s.is_feasible(), "t = {}: {:?}", s.time, s.status);
         let jf = s.structure * nalgebra::SVector::<f64, 8>::from(s.tensions);
         let scale: f64 = s.tensions.iter().map(|f| f.abs()).sum();
-        assert!((jf - s.wrench).norm() <= 1e-9 * scale, "t = {}", s.time);
+        assert!((jf - s.wrench).norm() <= 1e-11 * scale, "t = {}", s.time);
         let change: f64 = (0..8).map(|j| (s.tensions[j] - f.tensions[j]).abs()).sum();
         assert!(change > 1e-3, "t = {}: tensions unchanged", s.time);
     }
@@ -150,8 +152,9 @@ fn singular_instants_stay_feasible_and_continuous_with_zero_wrench() {
         );
         assert!(s.is_feasible(), "t = {t}: residual {:e}", s.residual);
         let f = SVector::<f64, 8>::from(s.tensions);
+        // Measured 1.7e-16 and 5.0e-17 of |J_b| max|F_j|.
         assert!(
-            (s.structure * f).norm() < 1e-9 * s.structure.norm() * f.amax(),
+            (s.structure * f).norm() < 1e-14 * s.structure.norm() * f.amax(),
             "t = {t}"
         );
         for dt in [-1.0, 1.0] {
@@ -159,6 +162,7 @@ fn singular_instants_stay_feasible_and_continuous_with_zero_wrench() {
             assert!(n.is_feasible());
             for j in 0..8 {
                 assert!(
+                    // Measured 0.0073 N.
                     (n.tensions[j] - s.tensions[j]).abs() < 0.02,
                     "t = {t}, cable {j}"
                 );
