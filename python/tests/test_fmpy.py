@@ -1,8 +1,11 @@
 """fmpy as a real importer of target/fmu/OmegaCable.fmu (validate, simulate, inputs, start
-values, FMU state, reset). Figures are SPEC §8 with its tolerances."""
+values, FMU state, reset). Figures and tolerances are SPEC §8's, read from
+reference/spec8.toml."""
 
 import math
 import shutil
+import tomllib
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,6 +21,13 @@ from conftest import (
     max_abs,
     predict,
 )
+
+SPEC8 = {
+    f["id"]: f
+    for f in tomllib.loads(
+        (Path(__file__).resolve().parents[2] / "reference" / "spec8.toml").read_text(encoding="utf-8")
+    )["figure"]
+}
 
 OUTPUTS = (
     [f"concentrator.{a}{s}" for a in ("alpha", "beta", "gamma") for s in ("", "Rate", "Acc")]
@@ -63,29 +73,33 @@ def test_default_experiment_reproduces_spec_figures(default_day):
     def close(what, actual, expected, tol):
         assert abs(actual - expected) <= tol, f"{what}: expected {expected} ± {tol} but was {actual}"
 
-    close("α1 amplitude", max_abs(r, "concentrator.alpha") * deg, 23.4333, 0.01)
-    close("β1 amplitude", max_abs(r, "concentrator.beta") * deg, 2.3635, 0.01)
-    close("max |α̇1|", max_abs(r, "concentrator.alphaRate") * RAD_S_TO_DEG_H, 5.9652, 0.01)
-    close("max |γ̈1|", max_abs(r, "concentrator.gammaAcc") * RAD_S2_TO_DEG_H2, 1.6905, 0.01)
-    close("max |β̇1|", max_abs(r, "concentrator.betaRate") * RAD_S_TO_DEG_H, 1.2371, 0.01)
-    close("max |β̈1|", max_abs(r, "concentrator.betaAcc") * RAD_S2_TO_DEG_H2, 0.6483, 0.01)
-    close("PV max |α̇2|", max_abs(r, "pv.alphaRate") * RAD_S_TO_DEG_H, 6.5014, 0.01)
-    close("PV max |β̇2|", max_abs(r, "pv.betaRate") * RAD_S_TO_DEG_H, 5.9652, 0.01)
-    close("PV min γ̇2", float(np.min(r["pv.gammaRate"])) * RAD_S_TO_DEG_H, 13.7629, 0.01)
-    close("PV max γ̇2", float(np.max(r["pv.gammaRate"])) * RAD_S_TO_DEG_H, 16.3484, 0.01)
+    def spec(figure_id, actual):
+        f = SPEC8[figure_id]
+        close(f"{f['quantity']} ({f['unit']})", actual, f["exact"], f["tolerance"])
+
+    spec("concentrator_alpha_amplitude", max_abs(r, "concentrator.alpha") * deg)
+    spec("concentrator_beta_amplitude", max_abs(r, "concentrator.beta") * deg)
+    spec("concentrator_max_rate_alpha", max_abs(r, "concentrator.alphaRate") * RAD_S_TO_DEG_H)
+    spec("concentrator_max_acc_gamma", max_abs(r, "concentrator.gammaAcc") * RAD_S2_TO_DEG_H2)
+    spec("concentrator_max_rate_beta", max_abs(r, "concentrator.betaRate") * RAD_S_TO_DEG_H)
+    spec("concentrator_max_acc_beta", max_abs(r, "concentrator.betaAcc") * RAD_S2_TO_DEG_H2)
+    spec("pv_max_rate_alpha", max_abs(r, "pv.alphaRate") * RAD_S_TO_DEG_H)
+    spec("pv_max_rate_beta", max_abs(r, "pv.betaRate") * RAD_S_TO_DEG_H)
+    spec("pv_min_rate_gamma", float(np.min(r["pv.gammaRate"])) * RAD_S_TO_DEG_H)
+    spec("pv_max_rate_gamma", float(np.max(r["pv.gammaRate"])) * RAD_S_TO_DEG_H)
     lengths = np.array([r[n] for n in LENGTHS])
-    close("max cable length", float(lengths.max()), 1339.02, 0.1)
-    close("min cable length", float(lengths.min()), 1049.93, 0.1)
-    close("max daily length change", float((lengths.max(axis=1) - lengths.min(axis=1)).max()), 289.09, 0.1)
+    spec("max_cable_length", float(lengths.max()))
+    spec("min_cable_length", float(lengths.min()))
+    spec("max_length_change", float((lengths.max(axis=1) - lengths.min(axis=1)).max()))
     rates = np.array([r[f"cable[{j}].lengthRate"] for j in range(1, 9)])
-    close("max |L̇| (m/h)", float(np.abs(rates).max()) * 3600.0, 42.51, 0.05)
+    spec("max_length_rate", float(np.abs(rates).max()) * 3600.0)
     tensions = np.array([r[n] for n in TENSIONS])
-    close("min tension", float(tensions.min()), 16.37, 0.05)
-    close("max tension", float(tensions.max()), 289.30, 0.05)
+    spec("min_tension", float(tensions.min()))
+    spec("max_tension", float(tensions.max()))
     step = float(np.abs(np.diff(tensions, axis=1)).max())
     second = float(np.abs(np.diff(tensions, n=2, axis=1)).max())
-    close("max |ΔF| per step", step, 5.25, 0.05)
-    close("max 2nd difference", second, 0.214, 0.05)
+    spec("max_tension_step", step)
+    spec("max_tension_second_difference", second)
     # The FMU's running criteria agree with what we compute from its tensions here.
     close("maxTensionStep output", float(r["maxTensionStep"][-1]), step, 1e-9)
     close("maxTensionSecondDifference output", float(r["maxTensionSecondDifference"][-1]), second, 1e-9)
