@@ -8,13 +8,13 @@ use super::reference::FigureId;
 use crate::model::{CABLE_COUNT, DayRecord};
 
 /// Degrees per radian.
-const DEG: f64 = 180.0 / std::f64::consts::PI;
+pub(crate) const DEG: f64 = 180.0 / std::f64::consts::PI;
 /// rad/s → °/h.
-const RATE_DEG_PER_H: f64 = DEG * 3600.0;
+pub(crate) const RATE_DEG_PER_H: f64 = DEG * 3600.0;
 /// rad/s² → °/h².
-const ACC_DEG_PER_H2: f64 = DEG * 3600.0 * 3600.0;
+pub(crate) const ACC_DEG_PER_H2: f64 = DEG * 3600.0 * 3600.0;
 /// m/s → m/h.
-const M_PER_H: f64 = 3600.0;
+pub(crate) const M_PER_H: f64 = 3600.0;
 
 /// Every SPEC §8 figure measured on a run, in the paper's display units (named in each field).
 ///
@@ -98,7 +98,8 @@ fn angle_difference(to: f64, from: f64) -> f64 {
     d.sin().atan2(d.cos())
 }
 
-/// Forward-difference first and second derivatives of angle series `k` of `pick`.
+/// The angle `pick` differenced between consecutive records: first differences per unit time
+/// (each wrapped to (−π, π]) and the second differences of those over the mean spacing.
 fn forward_differences(
     records: &[DayRecord],
     pick: impl Fn(&DayRecord) -> f64,

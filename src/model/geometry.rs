@@ -20,11 +20,6 @@ use super::{CABLE_COUNT, ParameterError, Parameters};
 /// The eight attachment-point pairs of SPEC §3.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CableGeometry {
-    phi: f64,
-    theta: f64,
-    latitude: f64,
-    concentrator_radius: f64,
-    antenna_radius: f64,
     antenna_points: [Vector3<f64>; CABLE_COUNT],
     concentrator_points: [Vector3<f64>; CABLE_COUNT],
 }
@@ -72,11 +67,6 @@ impl CableGeometry {
             concentrator_points[j + 4] = -v;
         }
         Ok(Self {
-            phi,
-            theta,
-            latitude,
-            concentrator_radius,
-            antenna_radius,
             antenna_points,
             concentrator_points,
         })
@@ -102,27 +92,6 @@ impl CableGeometry {
     /// Concentrator attachment points V_j^1, concentrator frame 1 (m).
     pub fn concentrator_points(&self) -> &[Vector3<f64>; CABLE_COUNT] {
         &self.concentrator_points
-    }
-
-    /// φ (rad).
-    pub fn phi(&self) -> f64 {
-        self.phi
-    }
-    /// θ, azimuth (rad).
-    pub fn theta(&self) -> f64 {
-        self.theta
-    }
-    /// λ, latitude (rad).
-    pub fn latitude(&self) -> f64 {
-        self.latitude
-    }
-    /// R_1 (m).
-    pub fn concentrator_radius(&self) -> f64 {
-        self.concentrator_radius
-    }
-    /// R_B (m).
-    pub fn antenna_radius(&self) -> f64 {
-        self.antenna_radius
     }
 }
 

@@ -31,11 +31,5 @@ pub use plot::{HeatCell, plot_day, plot_heat_map};
 pub use crate::analysis::DayFigures;
 pub use crate::model::record::DayRecord;
 
-/// Degrees per radian.
-pub(crate) const DEG: f64 = 180.0 / std::f64::consts::PI;
-/// rad/s → °/h.
-pub(crate) const RATE_DEG_PER_H: f64 = DEG * 3600.0;
-/// rad/s² → °/h².
-pub(crate) const ACC_DEG_PER_H2: f64 = DEG * 3600.0 * 3600.0;
-/// m/s → m/h.
-pub(crate) const M_PER_H: f64 = 3600.0;
+/// The display-unit factors (°, °/h, °/h², m/h), shared with the analysis that measures in them.
+pub(crate) use crate::analysis::figures::{ACC_DEG_PER_H2, DEG, M_PER_H, RATE_DEG_PER_H};
