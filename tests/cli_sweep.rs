@@ -70,8 +70,9 @@ fn ranking_is_consistent_with_per_layout_day_runs() {
             ("infeasible_steps", "infeasible_samples"),
         ] {
             let (a, b) = (s[sweep_key].as_f64().unwrap(), f[day_key].as_f64().unwrap());
+            // Bit-identical in memory (src/analysis/sweep.rs); reading JSON may round by an ulp.
             assert!(
-                (a - b).abs() <= 1e-9 * (1.0 + a.abs()),
+                (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(b.abs()),
                 "layout {i} {sweep_key}: sweep {a} vs day {b}"
             );
         }

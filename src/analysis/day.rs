@@ -22,3 +22,41 @@ pub fn run_day(model: &mut Model, step: f64, days: f64, mut on_record: impl FnMu
         on_record(DayRecord::from_sample(&sample, &monitor));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Parameters;
+
+    #[test]
+    fn the_time_grid_rule() {
+        let day: Vec<f64> = time_grid(0.0, DAY_S, 360.0).collect();
+        assert_eq!(day.len(), 241);
+        assert_eq!(instant_count(360.0, 1.0), 241);
+        assert!(day.iter().enumerate().all(|(k, &t)| t == k as f64 * 360.0));
+        assert_eq!(day[240], DAY_S);
+        // `stop` a hair (< 1e-9 step) short of a grid point still includes it; more does not.
+        assert_eq!(time_grid(0.0, 3.0 - 1e-10, 1.0).len(), 4);
+        assert_eq!(time_grid(0.0, 3.0 - 1e-6, 1.0).len(), 3);
+        let shifted: Vec<f64> = time_grid(0.1, 0.35, 0.1).collect();
+        assert_eq!(shifted, [0.1, 0.1 + 0.1, 0.1 + 2.0 * 0.1]);
+        for (start, stop, step) in [(0.0, 1.0, 0.0), (0.0, 1.0, -1.0), (2.0, 1.0, 1.0)] {
+            assert_eq!(time_grid(start, stop, step).collect::<Vec<_>>(), [start]);
+        }
+        assert_eq!(time_grid(0.0, 1.0, f64::NAN).len(), 1);
+    }
+
+    #[test]
+    fn a_day_run_is_the_model_run_with_running_criteria() {
+        let mut model = Model::new(Parameters::default()).unwrap();
+        let mut records = Vec::new();
+        run_day(&mut model, 3600.0, 1.0, |r| records.push(r));
+        let mut monitor = model.criteria_monitor();
+        let samples: Vec<_> = model.run(0.0, DAY_S, 3600.0).collect();
+        assert_eq!(records.len(), samples.len());
+        for (r, s) in records.iter().zip(&samples) {
+            monitor.push_sample(s);
+            assert_eq!(*r, DayRecord::from_sample(s, &monitor));
+        }
+    }
+}

@@ -10,9 +10,9 @@
 //! |---|---|---|
 //! | [`day`] | Sec. 4.3 | [`run_day`]: one [`DayRecord`] per instant with the running criteria (Eqs. 30–33) |
 //! | [`figures`] | SPEC §8 | [`DayFigures`]: every SPEC §8 figure and Eqs. 30, 31, 33 measured on a run |
-//! | [`reference`] | SPEC §8 | [`spec8`]: the reference figures of `reference/spec8.toml` |
+//! | [`reference`](mod@reference) | SPEC §8 | [`spec8`]: the reference figures of `reference/spec8.toml` |
 //! | [`sweep`] | Sec. 4.3, SPEC §7 | [`run_sweep`]: every layout of a (φ, θ, λ) grid over a day |
-//! | [`ranking`] | Sec. 4.3, SPEC §7 | [`ranking()`], [`pareto_front`], [`SweepReport`] |
+//! | [`ranking`](mod@ranking) | Sec. 4.3, SPEC §7 | [`ranking()`], [`pareto_front`], [`SweepReport`] |
 //!
 //! [`Model::run`]: crate::model::Model::run
 //! [`Model::evaluate_with`]: crate::model::Model::evaluate_with

@@ -11,7 +11,7 @@
 //! collects them in grid order, so results are bit-identical whatever the number of threads.
 //! Layouts that [`Model::new`] rejects are reported with the reason.
 //!
-//! Ranking and the Pareto front of the results: [`super::ranking`].
+//! Ranking and the Pareto front of the results: [`ranking`](mod@super::ranking).
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -319,4 +319,52 @@ pub fn run_sweep(
             s
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::{DayFigures, run_day};
+
+    /// A sweep layout's figures are bit-identical to the figures measured on its own day run
+    /// (the same model pipeline, the same instants); a layout outside (0, π/2) is rejected.
+    #[test]
+    fn sweep_figures_are_those_of_the_day_run_of_each_layout() {
+        let base = Parameters::default();
+        let grid = SweepGrid::new(
+            &GridAxis {
+                start: 0.0,
+                stop: 60.0,
+                step: 30.0,
+            },
+            &GridAxis::single(60.0),
+            &GridAxis::single(60.0),
+        );
+        let layouts = run_sweep(&base, &grid, 1800.0, 1.0, &|| {});
+        assert_eq!(layouts.len(), 3);
+        assert_eq!(layouts[0].class, LayoutClass::Rejected);
+        assert!(layouts[0].rejected.as_deref().unwrap().contains("phi"));
+        for s in &layouts[1..] {
+            let sweep = s.figures.expect("a valid layout");
+            let mut model = Model::new(layout_parameters(
+                &base,
+                (s.phi_deg, s.theta_deg, s.latitude_deg),
+            ))
+            .unwrap();
+            let mut records = Vec::new();
+            run_day(&mut model, 1800.0, 1.0, |r| records.push(r));
+            let day = DayFigures::from_records(&records);
+            assert_eq!(sweep.steps, day.samples);
+            assert_eq!(sweep.infeasible_steps, day.infeasible_samples);
+            assert_eq!(sweep.max_tension_step_n, day.max_tension_step_n);
+            assert_eq!(
+                sweep.max_tension_second_difference_n,
+                day.max_tension_second_difference_n
+            );
+            assert_eq!(sweep.reserved_cable_length_m, day.reserved_cable_length_m);
+            assert_eq!(sweep.min_tension_n, day.min_tension_n);
+            assert_eq!(sweep.max_tension_n, day.max_tension_n);
+            assert_eq!(sweep.max_residual_n, day.max_residual_n);
+        }
+    }
 }
