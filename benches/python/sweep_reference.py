@@ -3,7 +3,7 @@
 
 The speed reference of `cargo bench --bench sweep` and an independent cross-check of the
 Rust sweep figures. Same conventions as SPEC.md (§1-§7), same work per layout as
-`omega_cable::report::sweep::evaluate_layout` with uniform gravity and no external wrench:
+`omega_cable::analysis::evaluate_layout` with uniform gravity and no external wrench:
 for each instant t_k = k*step (k = 0..n) of the day
 
   - attitudes A^(1b) (SPEC §2, Eq. 3 solved) and A^(2b) = A^(12)^T A^(1b) (Eqs. 11, 14),

@@ -356,8 +356,9 @@ fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
 
 fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     check_time(&args.model)?;
-    // Validate the base parameters with the grid's first layout angles (the others are checked
-    // per layout: rejected layouts are reported, not fatal).
+    // The base parameters are validated with the config's layout; every grid layout is then
+    // checked by the sweep (rejected layouts are reported, not fatal). The report's base
+    // carries the grid's first layout angles.
     let mut base = parameters(&args.model, None, None, None)?;
     let latitude = args
         .latitude

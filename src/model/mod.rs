@@ -32,7 +32,7 @@
 //! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
-//! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set; [`Model::run`] for a day |
+//! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set ([`Model::evaluate`] = [`Model::shared_mechanics`] then [`Model::evaluate_with`]); [`Model::run`] over the one [`time_grid`] |
 
 pub mod attitude;
 pub mod criteria;
