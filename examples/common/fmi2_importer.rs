@@ -573,7 +573,6 @@ pub fn output_names() -> Vec<String> {
         names.push(format!("cable[{j}].length"));
         names.push(format!("cable[{j}].lengthRate"));
         names.push(format!("cable[{j}].tension"));
-        names.push(format!("cable[{j}].unstretchedLength"));
     }
     for i in 1..=3 {
         names.push(format!("wrench.force[{i}]"));
@@ -588,6 +587,9 @@ pub fn output_names() -> Vec<String> {
         "reservedCableLength",
     ] {
         names.push(n.to_string());
+    }
+    for j in 1..=8 {
+        names.push(format!("cable[{j}].unstretchedLength"));
     }
     names
 }
