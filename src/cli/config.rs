@@ -15,11 +15,13 @@ use serde::ser::{Serialize, SerializeMap, Serializer};
 use serde_json::Value as Json;
 
 pub use crate::model::parameters::tidy;
-use crate::model::parameters::{Exposure, ParameterKind, ParameterSpec, Value, by_config_key};
+use crate::model::parameters::{
+    Exposure, ParameterInfo, ParameterKind, ParameterSpec, Value, by_config_key,
+};
 use crate::model::{PARAMETERS, ParameterError, Parameters, Vocabulary};
 
 /// The config file's contents: the keys present, converted to SI values.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default)]
 pub struct ConfigFile {
     entries: Vec<(&'static ParameterSpec, Vec<Value>)>,
 }
@@ -203,7 +205,7 @@ impl Serialize for ConfigFile {
 }
 
 /// The command-line flag that sets a parameter, if any.
-fn flag_of(spec: &ParameterSpec) -> Option<&'static str> {
+fn flag_of(spec: &ParameterInfo) -> Option<&'static str> {
     match spec.fmi_name {
         "phi" => Some("--phi"),
         "theta" => Some("--theta"),

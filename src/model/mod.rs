@@ -48,6 +48,7 @@ pub mod kinematics;
 pub mod parameters;
 pub mod pipeline;
 pub mod record;
+pub mod table;
 pub mod tension;
 pub mod units;
 

@@ -10,6 +10,9 @@
 //! - the keys of the command line's config file (`crate::cli::config`);
 //! - the parameter tables of the README and the FMU documentation ([`markdown_table`]).
 //!
+//! Longer than 600 lines only because the table is: about 350 lines are the declarations of
+//! the 23 parameters themselves.
+//!
 //! Adding a parameter: one [`ParameterSpec`] entry (plus its field in [`Parameters`] and its
 //! use in the physics).
 //!
@@ -19,6 +22,10 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use super::table::{
+    Bound, Choice, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind, Range, Value,
+    Vocabulary, component_label, edge_value_text, tidy,
+};
 use super::units::{DEG_PER_RAD, DisplayUnit, EdgeUnit, Unit};
 
 /// Mass properties of one rigid body: mass and principal inertia about its own centre of mass,
@@ -105,282 +112,8 @@ pub struct Parameters {
     pub cable_stiffness: f64,
 }
 
-/// One end of an admissible range.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Bound {
-    /// No bound (any finite value).
-    Unbounded,
-    /// The value itself is admissible.
-    Closed(f64),
-    /// The value itself is not admissible.
-    Open(f64),
-}
-
-/// The admissible values of a Real parameter (always finite).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Range {
-    pub min: Bound,
-    pub max: Bound,
-}
-
-impl Range {
-    /// Any finite value.
-    pub const ANY: Range = Range {
-        min: Bound::Unbounded,
-        max: Bound::Unbounded,
-    };
-    /// (0, ∞).
-    pub const POSITIVE: Range = Range {
-        min: Bound::Open(0.0),
-        max: Bound::Unbounded,
-    };
-    /// (0, π/2).
-    pub const OPEN_QUARTER_TURN: Range = Range {
-        min: Bound::Open(0.0),
-        max: Bound::Open(std::f64::consts::FRAC_PI_2),
-    };
-
-    /// Is the (finite) `x` admissible?
-    pub fn contains(&self, x: f64) -> bool {
-        let above = match self.min {
-            Bound::Unbounded => true,
-            Bound::Closed(a) => x >= a,
-            Bound::Open(a) => x > a,
-        };
-        let below = match self.max {
-            Bound::Unbounded => true,
-            Bound::Closed(b) => x <= b,
-            Bound::Open(b) => x < b,
-        };
-        x.is_finite() && above && below
-    }
-
-    /// The smallest admissible double (for the FMI `min`, which is inclusive): the bound
-    /// itself when closed, the next double above it when open.
-    pub fn inclusive_min(&self) -> Option<f64> {
-        match self.min {
-            Bound::Unbounded => None,
-            Bound::Closed(a) => Some(a),
-            Bound::Open(a) => Some(a.next_up()),
-        }
-    }
-
-    /// The largest admissible double (for the FMI `max`).
-    pub fn inclusive_max(&self) -> Option<f64> {
-        match self.max {
-            Bound::Unbounded => None,
-            Bound::Closed(b) => Some(b),
-            Bound::Open(b) => Some(b.next_down()),
-        }
-    }
-
-    /// Interval notation in the unit `edge` (`(0, 90) deg`, `[0, inf) N`, `any finite m`).
-    pub fn text(&self, edge: EdgeUnit) -> String {
-        let unit = match edge.display {
-            Some(d) => d.fmi_name(),
-            None => edge.unit.fmi_name().unwrap_or(""),
-        };
-        let shown = |x: f64| format!("{}", edge.to_edge(x));
-        let lo = match self.min {
-            Bound::Unbounded => "(-inf".to_string(),
-            Bound::Closed(a) => format!("[{}", shown(a)),
-            Bound::Open(a) => format!("({}", shown(a)),
-        };
-        let hi = match self.max {
-            Bound::Unbounded => "inf)".to_string(),
-            Bound::Closed(b) => format!("{}]", shown(b)),
-            Bound::Open(b) => format!("{})", shown(b)),
-        };
-        if self.min == Bound::Unbounded && self.max == Bound::Unbounded {
-            format!("any finite value {unit}").trim_end().to_string()
-        } else {
-            format!("in {lo}, {hi} {unit}").trim_end().to_string()
-        }
-    }
-}
-
-/// One named value of an Integer parameter (FMI Integer code, config label).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Choice {
-    pub code: i32,
-    pub label: &'static str,
-    pub description: &'static str,
-}
-
-/// What kind of value a parameter holds.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ParameterKind {
-    /// A Real in `unit` (SI), shown in `display` at the edges, admissible in `range`.
-    Real {
-        unit: Unit,
-        display: Option<DisplayUnit>,
-        range: Range,
-    },
-    /// One of a list (FMI Integer with min/max of the codes, config label string).
-    Choice(&'static [Choice]),
-    /// On/off (FMI Boolean, config bool).
-    Flag,
-}
-
-/// A parameter value.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
-
-/// Which outputs a parameter can change (for the FMI `InitialUnknowns` dependencies, an honest
-/// over-approximation at this granularity).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Influence {
-    /// Changes the attitude law (and so everything).
-    Attitude,
-    /// Changes the cable layout (lengths and everything computed from them).
-    Geometry,
-    /// Changes only the wrench, the tensions and what is computed from them.
-    Wrench,
-    /// Changes no output (FMU behaviour only).
-    Nothing,
-}
-
-/// Where a parameter is exposed beyond the Rust API.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Exposure {
-    /// FMU variable and config key.
-    Everywhere,
-    /// FMU variable only (behaviour of the FMU, meaningless for the command line).
-    FmuOnly,
-}
-
-/// One entry of the parameter table.
-#[derive(Debug, Clone, Copy)]
-pub struct ParameterSpec {
-    /// FMI variable name (scalar), or its base name for a vector (`concentratorInertia`
-    /// gives `concentratorInertia[1..3]`).
-    pub fmi_name: &'static str,
-    /// Rust field path of each component (`concentrator.inertia[0]` …). In the description,
-    /// `@` stands for the component's label ([`component_label`]: `xx`, `yy`, `zz`).
-    pub fields: &'static [&'static str],
-    /// Config-file key, unit in the name; a vector is one array-valued key.
-    pub config_key: &'static str,
-    /// Symbol in the paper / SPEC (for documentation).
-    pub symbol: &'static str,
-    pub kind: ParameterKind,
-    /// Default of each component (SI).
-    pub defaults: &'static [Value],
-    /// Tunable (may change between communication points) rather than fixed.
-    pub tunable: bool,
-    pub exposure: Exposure,
-    pub influence: Influence,
-    /// First value reference of the FMI variable(s); components take consecutive ones.
-    pub value_reference: u32,
-    pub description: &'static str,
-    get: fn(&Parameters, usize) -> Value,
-    set: fn(&mut Parameters, usize, Value),
-}
-
-impl ParameterSpec {
-    /// Number of scalar components (1, or 3 for inertias).
-    pub fn len(&self) -> usize {
-        self.fields.len()
-    }
-    /// True if the parameter has no component (never: every entry has at least one).
-    pub fn is_empty(&self) -> bool {
-        self.fields.is_empty()
-    }
-    /// The FMI name of component `k` (`concentratorInertia[k+1]` for vectors).
-    pub fn fmi_component_name(&self, k: usize) -> String {
-        if self.len() == 1 {
-            self.fmi_name.to_string()
-        } else {
-            format!("{}[{}]", self.fmi_name, k + 1)
-        }
-    }
-    /// The config name of component `k` (`concentrator_inertia_kg_m2[k]` for vectors).
-    pub fn config_component_name(&self, k: usize) -> String {
-        if self.len() == 1 {
-            self.config_key.to_string()
-        } else {
-            format!("{}[{k}]", self.config_key)
-        }
-    }
-    /// Component `k` of `p`.
-    pub fn get(&self, p: &Parameters, k: usize) -> Value {
-        (self.get)(p, k)
-    }
-    /// Store component `k` without checking (see [`Self::check`]). A value of the wrong
-    /// kind is ignored.
-    pub fn set(&self, p: &mut Parameters, k: usize, value: Value) {
-        (self.set)(p, k, value)
-    }
-    /// Unit at the edges (display unit if any), for Real parameters.
-    pub fn edge_unit(&self) -> Option<EdgeUnit> {
-        match self.kind {
-            ParameterKind::Real { unit, display, .. } => Some(EdgeUnit { unit, display }),
-            _ => None,
-        }
-    }
-    /// Unit of the config key: degrees for angles (the command line's promise), SI
-    /// otherwise. The key's name ends with this unit's suffix (tested).
-    pub fn config_unit(&self) -> Option<EdgeUnit> {
-        self.edge_unit().map(|e| match e.unit {
-            Unit::Radian => e,
-            _ => EdgeUnit { display: None, ..e },
-        })
-    }
-    /// Check one component value against this entry (kind, finiteness, range, choice).
-    pub fn check(&'static self, k: usize, value: Value) -> Result<(), ParameterError> {
-        let name = self.fields.get(k).copied().unwrap_or(self.fmi_name);
-        match (self.kind, value) {
-            (ParameterKind::Real { range, .. }, Value::Real(x)) => {
-                if !x.is_finite() {
-                    Err(ParameterError::NonFinite {
-                        name,
-                        value: x,
-                        spec: self,
-                        index: k,
-                    })
-                } else if !range.contains(x) {
-                    Err(ParameterError::OutOfRange {
-                        name,
-                        value: x,
-                        range,
-                        spec: self,
-                        index: k,
-                    })
-                } else {
-                    Ok(())
-                }
-            }
-            (ParameterKind::Choice(choices), Value::Integer(code)) => {
-                if choices.iter().any(|c| c.code == code) {
-                    Ok(())
-                } else {
-                    Err(ParameterError::UnknownChoice {
-                        name,
-                        code,
-                        spec: self,
-                    })
-                }
-            }
-            (ParameterKind::Flag, Value::Boolean(_)) => Ok(()),
-            _ => Err(ParameterError::WrongKind { name, spec: self }),
-        }
-    }
-}
-
-/// Label of component `k` of a 3-vector parameter (principal axes `xx`, `yy`, `zz`).
-pub fn component_label(k: usize) -> &'static str {
-    ["xx", "yy", "zz"].get(k).copied().unwrap_or("?")
-}
-
-impl ParameterSpec {
-    /// Description of component `k` (`@` replaced by [`component_label`]).
-    pub fn component_description(&self, k: usize) -> String {
-        self.description.replace('@', component_label(k))
-    }
-}
+/// One entry of [`PARAMETERS`].
+pub type ParameterSpec = super::table::ParameterSpec<Parameters>;
 
 /// Look a parameter up by its FMI (base) name.
 pub fn by_fmi_name(name: &str) -> Option<&'static ParameterSpec> {
@@ -390,165 +123,6 @@ pub fn by_fmi_name(name: &str) -> Option<&'static ParameterSpec> {
 /// Look a parameter up by its config key.
 pub fn by_config_key(key: &str) -> Option<&'static ParameterSpec> {
     PARAMETERS.iter().find(|s| s.config_key == key)
-}
-
-/// In whose terms a parameter is named in a message.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Vocabulary {
-    /// Rust field paths, SI values (`concentrator.inertia[0]`).
-    Rust,
-    /// FMU variable names, SI values (`concentratorInertia[1]`).
-    Fmi,
-    /// Config-file keys, values in the key's unit (`concentrator_inertia_kg_m2[0]`, `phi_deg`).
-    Config,
-}
-
-/// Why a parameter set was rejected. `name` is the Rust field path of the offending component;
-/// [`ParameterError::describe`] names it in the caller's vocabulary.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ParameterError {
-    /// A value is NaN or infinite.
-    NonFinite {
-        name: &'static str,
-        value: f64,
-        spec: &'static ParameterSpec,
-        index: usize,
-    },
-    /// A value lies outside its admissible range.
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        range: Range,
-        spec: &'static ParameterSpec,
-        index: usize,
-    },
-    /// An Integer parameter has no such choice.
-    UnknownChoice {
-        name: &'static str,
-        code: i32,
-        spec: &'static ParameterSpec,
-    },
-    /// A value of the wrong kind (e.g. a Real for a Boolean parameter).
-    WrongKind {
-        name: &'static str,
-        spec: &'static ParameterSpec,
-    },
-    /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max).
-    InconsistentTensionBounds { min: f64, target: f64, max: f64 },
-}
-
-impl std::fmt::Display for ParameterError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "parameter {}", self.describe(Vocabulary::Rust))
-    }
-}
-
-impl std::error::Error for ParameterError {}
-
-impl PartialEq for ParameterSpec {
-    fn eq(&self, other: &Self) -> bool {
-        self.fmi_name == other.fmi_name
-    }
-}
-
-const SI_ONE: EdgeUnit = EdgeUnit {
-    unit: Unit::One,
-    display: None,
-};
-
-impl ParameterError {
-    /// The message in `vocabulary`: the parameter's name there, the expected range and the
-    /// value (config: in the key's unit, e.g. degrees).
-    pub fn describe(&self, vocabulary: Vocabulary) -> String {
-        let name_of = |spec: &ParameterSpec, k: usize, rust: &str| match vocabulary {
-            Vocabulary::Rust => rust.to_string(),
-            Vocabulary::Fmi => spec.fmi_component_name(k),
-            Vocabulary::Config => spec.config_component_name(k),
-        };
-        let edge = |spec: &ParameterSpec| match vocabulary {
-            Vocabulary::Config => spec.config_unit().unwrap_or(SI_ONE),
-            _ => EdgeUnit {
-                display: None,
-                ..spec.edge_unit().unwrap_or(SI_ONE)
-            },
-        };
-        let unit_name = |e: EdgeUnit| match e.display {
-            Some(d) => format!(" {}", d.fmi_name()),
-            None => e
-                .unit
-                .fmi_name()
-                .map(|u| format!(" {u}"))
-                .unwrap_or_default(),
-        };
-        match self {
-            ParameterError::NonFinite {
-                name,
-                value,
-                spec,
-                index,
-            } => format!(
-                "{}: expected a finite value but was {value}",
-                name_of(spec, *index, name)
-            ),
-            ParameterError::OutOfRange {
-                name,
-                value,
-                range,
-                spec,
-                index,
-            } => {
-                let e = edge(spec);
-                format!(
-                    "{}: expected a value {} but was {}{}",
-                    name_of(spec, *index, name),
-                    range.text(e),
-                    e.to_edge(*value),
-                    unit_name(e)
-                )
-            }
-            ParameterError::UnknownChoice { name, code, spec } => {
-                let choices = match spec.kind {
-                    ParameterKind::Choice(c) => c,
-                    _ => &[],
-                };
-                let listed: Vec<String> = choices
-                    .iter()
-                    .map(|c| match vocabulary {
-                        Vocabulary::Config => format!("\"{}\"", c.label),
-                        _ => format!("{} ({})", c.code, c.label),
-                    })
-                    .collect();
-                format!(
-                    "{}: expected one of {} but was {code}",
-                    name_of(spec, 0, name),
-                    listed.join(", ")
-                )
-            }
-            ParameterError::WrongKind { name, spec } => {
-                format!("{}: value of the wrong type", name_of(spec, 0, name))
-            }
-            ParameterError::InconsistentTensionBounds { min, target, max } => {
-                let [a, b, c] =
-                    [TENSION_MIN, TENSION_TARGET, TENSION_MAX].map(|s| name_of(s, 0, s.fields[0]));
-                format!(
-                    "{a}, {b}, {c}: expected 0 < {a} <= {b} <= {c} but was {min} <= {target} <= {max}"
-                )
-            }
-        }
-    }
-
-    /// The table entries of the parameters involved.
-    pub fn parameters(&self) -> Vec<&'static ParameterSpec> {
-        match self {
-            ParameterError::NonFinite { spec, .. }
-            | ParameterError::OutOfRange { spec, .. }
-            | ParameterError::UnknownChoice { spec, .. }
-            | ParameterError::WrongKind { spec, .. } => vec![*spec],
-            ParameterError::InconsistentTensionBounds { .. } => {
-                vec![TENSION_MIN, TENSION_TARGET, TENSION_MAX]
-            }
-        }
-    }
 }
 
 impl Default for Parameters {
@@ -653,21 +227,23 @@ macro_rules! real_parameter {
         tunable: $tunable:literal, influence: $influence:expr, vr: $vr:literal, $desc:literal
     ) => {
         ParameterSpec {
-            fmi_name: $fmi,
-            fields: &[stringify!($field)],
-            config_key: $key,
-            symbol: $sym,
-            kind: ParameterKind::Real {
-                unit: $unit,
-                display: $display,
-                range: $range,
+            info: ParameterInfo {
+                fmi_name: $fmi,
+                fields: &[stringify!($field)],
+                config_key: $key,
+                symbol: $sym,
+                kind: ParameterKind::Real {
+                    unit: $unit,
+                    display: $display,
+                    range: $range,
+                },
+                defaults: &[real($default)],
+                tunable: $tunable,
+                exposure: Exposure::Everywhere,
+                influence: $influence,
+                value_reference: $vr,
+                description: $desc,
             },
-            defaults: &[real($default)],
-            tunable: $tunable,
-            exposure: Exposure::Everywhere,
-            influence: $influence,
-            value_reference: $vr,
-            description: $desc,
             get: |p, _| Value::Real(p.$field),
             set: |p, _, v| {
                 if let Some(x) = as_real(v) {
@@ -683,21 +259,23 @@ macro_rules! body_parameters {
     ($body:ident, $name:literal, $key:literal, $sym:literal, $who:literal, $mass:expr, $inertia:expr, $vr:literal) => {
         [
             ParameterSpec {
-                fmi_name: concat!($name, "Mass"),
-                fields: &[concat!(stringify!($body), ".mass")],
-                config_key: concat!($key, "_mass_kg"),
-                symbol: concat!("M_", $sym),
-                kind: ParameterKind::Real {
-                    unit: Unit::Kilogram,
-                    display: None,
-                    range: Range::POSITIVE,
+                info: ParameterInfo {
+                    fmi_name: concat!($name, "Mass"),
+                    fields: &[concat!(stringify!($body), ".mass")],
+                    config_key: concat!($key, "_mass_kg"),
+                    symbol: concat!("M_", $sym),
+                    kind: ParameterKind::Real {
+                        unit: Unit::Kilogram,
+                        display: None,
+                        range: Range::POSITIVE,
+                    },
+                    defaults: &[real($mass)],
+                    tunable: false,
+                    exposure: Exposure::Everywhere,
+                    influence: Influence::Wrench,
+                    value_reference: $vr,
+                    description: concat!($who, " mass M_", $sym, " (Table 1)"),
                 },
-                defaults: &[real($mass)],
-                tunable: false,
-                exposure: Exposure::Everywhere,
-                influence: Influence::Wrench,
-                value_reference: $vr,
-                description: concat!($who, " mass M_", $sym, " (Table 1)"),
                 get: |p, _| Value::Real(p.$body.mass),
                 set: |p, _, v| {
                     if let Some(x) = as_real(v) {
@@ -706,25 +284,27 @@ macro_rules! body_parameters {
                 },
             },
             ParameterSpec {
-                fmi_name: concat!($name, "Inertia"),
-                fields: &[
-                    concat!(stringify!($body), ".inertia[0]"),
-                    concat!(stringify!($body), ".inertia[1]"),
-                    concat!(stringify!($body), ".inertia[2]"),
-                ],
-                config_key: concat!($key, "_inertia_kg_m2"),
-                symbol: concat!("I_", $sym),
-                kind: ParameterKind::Real {
-                    unit: Unit::KilogramMetre2,
-                    display: None,
-                    range: Range::POSITIVE,
+                info: ParameterInfo {
+                    fmi_name: concat!($name, "Inertia"),
+                    fields: &[
+                        concat!(stringify!($body), ".inertia[0]"),
+                        concat!(stringify!($body), ".inertia[1]"),
+                        concat!(stringify!($body), ".inertia[2]"),
+                    ],
+                    config_key: concat!($key, "_inertia_kg_m2"),
+                    symbol: concat!("I_", $sym),
+                    kind: ParameterKind::Real {
+                        unit: Unit::KilogramMetre2,
+                        display: None,
+                        range: Range::POSITIVE,
+                    },
+                    defaults: &[real($inertia[0]), real($inertia[1]), real($inertia[2])],
+                    tunable: false,
+                    exposure: Exposure::Everywhere,
+                    influence: Influence::Wrench,
+                    value_reference: $vr + 1,
+                    description: concat!($who, " principal inertia I_@ in frame ", $sym),
                 },
-                defaults: &[real($inertia[0]), real($inertia[1]), real($inertia[2])],
-                tunable: false,
-                exposure: Exposure::Everywhere,
-                influence: Influence::Wrench,
-                value_reference: $vr + 1,
-                description: concat!($who, " principal inertia I_@ in frame ", $sym),
                 get: |p, k| Value::Real(p.$body.inertia.get(k).copied().unwrap_or(f64::NAN)),
                 set: |p, k, v| {
                     if let (Some(x), Some(slot)) = (as_real(v), p.$body.inertia.get_mut(k)) {
@@ -834,17 +414,19 @@ pub static PARAMETERS: [ParameterSpec; 23] = [
         default: 3.986004418e14, tunable: false, influence: Influence::Wrench, vr: 17,
         "Gravitational parameter mu of the Earth"),
     ParameterSpec {
-        fmi_name: "gravityModel",
-        fields: &["gravity"],
-        config_key: "gravity",
-        symbol: "",
-        kind: ParameterKind::Choice(GRAVITY_CHOICES),
-        defaults: &[Value::Integer(1)],
-        tunable: false,
-        exposure: Exposure::Everywhere,
-        influence: Influence::Wrench,
-        value_reference: 18,
-        description: "Gravity model: 1 uniform, 2 gradient (SPEC 5)",
+        info: ParameterInfo {
+            fmi_name: "gravityModel",
+            fields: &["gravity"],
+            config_key: "gravity",
+            symbol: "",
+            kind: ParameterKind::Choice(GRAVITY_CHOICES),
+            defaults: &[Value::Integer(1)],
+            tunable: false,
+            exposure: Exposure::Everywhere,
+            influence: Influence::Wrench,
+            value_reference: 18,
+            description: "Gravity model: 1 uniform, 2 gradient (SPEC 5)",
+        },
         get: |p, _| {
             Value::Integer(match p.gravity {
                 GravityModel::Uniform => 1,
@@ -858,17 +440,19 @@ pub static PARAMETERS: [ParameterSpec; 23] = [
         },
     },
     ParameterSpec {
-        fmi_name: "allocator",
-        fields: &["allocator"],
-        config_key: "allocator",
-        symbol: "",
-        kind: ParameterKind::Choice(ALLOCATOR_CHOICES),
-        defaults: &[Value::Integer(1)],
-        tunable: false,
-        exposure: Exposure::Everywhere,
-        influence: Influence::Wrench,
-        value_reference: 19,
-        description: "Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)",
+        info: ParameterInfo {
+            fmi_name: "allocator",
+            fields: &["allocator"],
+            config_key: "allocator",
+            symbol: "",
+            kind: ParameterKind::Choice(ALLOCATOR_CHOICES),
+            defaults: &[Value::Integer(1)],
+            tunable: false,
+            exposure: Exposure::Everywhere,
+            influence: Influence::Wrench,
+            value_reference: 19,
+            description: "Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)",
+        },
         get: |p, _| {
             Value::Integer(match p.allocator {
                 AllocatorKind::Exact => 1,
@@ -882,17 +466,19 @@ pub static PARAMETERS: [ParameterSpec; 23] = [
         },
     },
     ParameterSpec {
-        fmi_name: "failOnInfeasible",
-        fields: &["fail_on_infeasible"],
-        config_key: "fail_on_infeasible",
-        symbol: "",
-        kind: ParameterKind::Flag,
-        defaults: &[Value::Boolean(false)],
-        tunable: false,
-        exposure: Exposure::FmuOnly,
-        influence: Influence::Nothing,
-        value_reference: 20,
-        description: "Return fmi2Error instead of fmi2Warning when the tension problem is infeasible",
+        info: ParameterInfo {
+            fmi_name: "failOnInfeasible",
+            fields: &["fail_on_infeasible"],
+            config_key: "fail_on_infeasible",
+            symbol: "",
+            kind: ParameterKind::Flag,
+            defaults: &[Value::Boolean(false)],
+            tunable: false,
+            exposure: Exposure::FmuOnly,
+            influence: Influence::Nothing,
+            value_reference: 20,
+            description: "Return fmi2Error instead of fmi2Warning when the tension problem is infeasible",
+        },
         get: |p, _| Value::Boolean(p.fail_on_infeasible),
         set: |p, _, v| {
             if let Value::Boolean(b) = v {
@@ -950,43 +536,6 @@ pub fn check_field(field: &str, value: f64) -> Result<(), ParameterError> {
         }
     }
     Ok(())
-}
-
-/// Text of a parameter value at the edge (display unit, shortest round trip).
-pub fn edge_value_text(spec: &ParameterSpec, v: Value) -> String {
-    match (spec.kind, v) {
-        (ParameterKind::Real { unit, display, .. }, Value::Real(x)) => match display {
-            Some(_) => tidy_text(EdgeUnit { unit, display }.to_edge(x)),
-            None => shortest_text(x),
-        },
-        (ParameterKind::Choice(c), Value::Integer(code)) => c
-            .iter()
-            .find(|c| c.code == code)
-            .map_or_else(|| code.to_string(), |c| format!("{code} ({})", c.label)),
-        (_, Value::Boolean(b)) => b.to_string(),
-        (_, Value::Integer(i)) => i.to_string(),
-        (_, Value::Real(x)) => x.to_string(),
-    }
-}
-
-/// A display value rounded to 12 significant decimals when that is exact to 1e-12 relative
-/// (60 rather than 59.99999999999999), else the shortest round trip.
-pub fn tidy(x: f64) -> f64 {
-    let r: f64 = format!("{x:.12e}").parse().unwrap_or(x);
-    if (r - x).abs() <= 1e-12 * x.abs() {
-        r
-    } else {
-        x
-    }
-}
-
-fn tidy_text(x: f64) -> String {
-    shortest_text(tidy(x))
-}
-
-fn shortest_text(x: f64) -> String {
-    let (plain, sci) = (format!("{x}"), format!("{x:e}"));
-    if sci.len() < plain.len() { sci } else { plain }
 }
 
 /// The parameter table as Markdown (README and FMU documentation): FMI name, config key,

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use super::attitude::EulerMotion;
 use super::criteria::CriteriaMonitor;
 use super::parameters::{Influence, Parameters};
-use super::units::{DisplayUnit, EdgeUnit, Unit};
+use super::units::{DisplayUnit, Unit};
 use super::{CABLE_COUNT, Sample};
 
 /// One row of a run: what the FMU outputs at a communication point (SI units).
@@ -99,161 +99,20 @@ impl DayRecord {
     }
 }
 
-/// Value type of an output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum OutputKind {
-    Real,
-    Boolean,
-}
-
-/// How an output's components are laid out.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Layout {
-    /// A scalar.
-    Scalar,
-    /// A 3-vector or 6-vector (`name[1..n]`).
-    Vector(usize),
-    /// One value per cable j = 1…8. Consecutive per-cable entries form a block: the FMI
-    /// variables list them cable by cable (`cable[1].length`, `cable[1].lengthRate`, …), the
-    /// CSV quantity by quantity.
-    PerCable,
-}
-
-impl Layout {
-    /// Number of scalar components.
-    pub const fn len(self) -> usize {
-        match self {
-            Layout::Scalar => 1,
-            Layout::Vector(n) => n,
-            Layout::PerCable => CABLE_COUNT,
-        }
-    }
-}
-
-/// One entry of the output table.
-#[derive(Debug, Clone, Copy)]
-pub struct OutputSpec {
-    /// FMI name; `#` stands for the 1-based component index (`cable[#].tension`,
-    /// `wrench.force[#]`).
-    pub fmi_name: &'static str,
-    /// CSV column without unit suffix; `#` as above, `%` = axis letter (`x`, `y`, `z`).
-    pub csv_column: &'static str,
-    pub layout: Layout,
-    pub kind: OutputKind,
-    pub unit: Unit,
-    pub display: Option<DisplayUnit>,
-    /// Lower bound of the value (FMI `min`), if any.
-    pub min: Option<f64>,
-    /// Running criterion: changes only at communication points (FMI `discrete`).
-    pub discrete: bool,
-    /// What the output depends on: `Attitude`/`Geometry` = time and parameters only,
-    /// `Wrench` = also the external-wrench inputs.
-    pub depends_on: Influence,
-    /// First value reference; component k has `value_reference + k · vr_stride`.
-    pub value_reference: u32,
-    pub vr_stride: u32,
-    /// Description; `#` as above, `@` = body axis (`X_b`, …).
-    pub description: &'static str,
-    read: fn(&DayRecord, usize) -> f64,
-    write: fn(&mut DayRecord, usize, f64),
-}
-
-impl OutputSpec {
-    /// Number of scalar components.
-    pub fn len(&self) -> usize {
-        self.layout.len()
-    }
-    /// True for an entry without components (never).
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-    /// Component `k` (0-based) of `record`, SI; Booleans as 1.0 / 0.0.
-    pub fn read(&self, record: &DayRecord, k: usize) -> f64 {
-        (self.read)(record, k)
-    }
-    /// Store component `k` (SI; Booleans: nonzero = true) into `record`.
-    pub fn write(&self, record: &mut DayRecord, k: usize, value: f64) {
-        (self.write)(record, k, value)
-    }
-    /// FMI name of component `k`.
-    pub fn fmi_component_name(&self, k: usize) -> String {
-        self.fmi_name.replace('#', &(k + 1).to_string())
-    }
-    /// Description of component `k`.
-    pub fn component_description(&self, k: usize) -> String {
-        component_text(self.description, k)
-    }
-    /// CSV column of component `k`, unit suffix appended (`cable3_tension_N`).
-    pub fn csv_component_column(&self, k: usize) -> String {
-        let axis = ["x", "y", "z"].get(k).copied().unwrap_or("?");
-        let base = self
-            .csv_column
-            .replace('#', &(k + 1).to_string())
-            .replace('%', axis);
-        let suffix = self.edge_unit().suffix();
-        if suffix.is_empty() || self.kind == OutputKind::Boolean {
-            base
-        } else {
-            format!("{base}_{suffix}")
-        }
-    }
-    /// Value reference of component `k`.
-    pub fn component_value_reference(&self, k: usize) -> u32 {
-        self.value_reference + k as u32 * self.vr_stride
-    }
-    /// Unit at the edges.
-    pub fn edge_unit(&self) -> EdgeUnit {
-        EdgeUnit {
-            unit: self.unit,
-            display: self.display,
-        }
-    }
-}
-
-/// One component of an output entry.
-#[derive(Debug, Clone, Copy)]
-pub struct OutputComponent {
-    pub spec: &'static OutputSpec,
-    pub index: usize,
-}
+/// One entry of [`OUTPUTS`].
+pub type OutputSpec = super::table::OutputSpec<DayRecord>;
+/// One component of an entry of [`OUTPUTS`].
+pub type OutputComponent = super::table::OutputComponent<DayRecord>;
+pub use super::table::{Layout, OutputKind, component_text};
 
 /// Every output component in FMI `ModelVariables` order (per-cable blocks cable by cable).
 pub fn fmi_order() -> Vec<OutputComponent> {
-    let mut out = Vec::new();
-    let mut i = 0;
-    while i < OUTPUTS.len() {
-        if OUTPUTS[i].layout == Layout::PerCable {
-            let block_end = (i..OUTPUTS.len())
-                .find(|&e| OUTPUTS[e].layout != Layout::PerCable)
-                .unwrap_or(OUTPUTS.len());
-            for j in 0..CABLE_COUNT {
-                for spec in &OUTPUTS[i..block_end] {
-                    out.push(OutputComponent { spec, index: j });
-                }
-            }
-            i = block_end;
-        } else {
-            let spec = &OUTPUTS[i];
-            for k in 0..spec.len() {
-                out.push(OutputComponent { spec, index: k });
-            }
-            i += 1;
-        }
-    }
-    out
+    super::table::fmi_order_of(&OUTPUTS)
 }
 
 /// Every output component in CSV column order (entry by entry).
 pub fn csv_order() -> impl Iterator<Item = OutputComponent> {
-    OUTPUTS
-        .iter()
-        .flat_map(|spec| (0..spec.len()).map(move |index| OutputComponent { spec, index }))
-}
-
-/// `text` for component `k` (0-based): `#` → `k + 1`, `@` → body axis `X_b`/`Y_b`/`Z_b`.
-pub fn component_text(text: &str, k: usize) -> String {
-    let axis = ["X_b", "Y_b", "Z_b"].get(k).copied().unwrap_or("?");
-    text.replace('#', &(k + 1).to_string()).replace('@', axis)
+    super::table::csv_order_of(&OUTPUTS)
 }
 
 fn motion(r: &DayRecord, body: usize) -> &EulerMotion {
