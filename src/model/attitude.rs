@@ -10,7 +10,11 @@
 //!   Eq. 13).
 //! - With c = cos ω_E t, s = sin ω_E t, C = cos ε, S = sin ε (SPEC §2):
 //!   `A^(1b)` = `[[c²+Cs², −Ss, −(1−C)sc], [Ss, C, Sc], [−(1−C)sc, −Sc, s²+Cc²]]` (Eq. 3 solved with
-//!   the corrected Eq. 5), `A^(2b) = A^(21) A^(1b)` with `A^(12)` of Eq. 11 (Eq. 14).
+//!   Eq. 1 `A^(1S)`, Eq. 2 (the base vectors of frame 1 in S), Eq. 4 `A^(ES)` and the corrected
+//!   Eq. 5 `A^(bE)`), `A^(2b) = A^(21) A^(1b)` with `A^(12)` of Eq. 11 (Eq. 14).
+//! - The PV rotation angle Φ = ω_E t (Eq. 13) is the solution of Eq. 12 (Z_2 anti-parallel to the
+//!   sunlight of Eq. 8, carried into frame 1 by Eq. 9 and compared with e_z^2 of Eq. 10); the
+//!   model uses Eq. 13 directly (the environment module evaluates the Sun direction itself).
 //! - Concentrator Euler angles x-y-z: `A^(1b) = R_z(γ1) R_y(β1) R_x(α1)` (Eq. 6), extracted with
 //!   α1 = atan2(−a32, a33), β1 = asin(a31), γ1 = atan2(−a21, a11) (Eq. 7).
 //! - PV Euler angles z-x-y: `A^(2b) = R_y(γ2) R_x(β2) R_z(α2)` (Eq. 15 corrected), extracted with

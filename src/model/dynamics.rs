@@ -1,4 +1,5 @@
-//! Required wrench (Sec. 4.2, Eqs. 24–26 corrected as SPEC §5).
+//! Required wrench (Sec. 4.2, Eqs. 24–26 corrected as SPEC §5: Eq. 24 the force balance, Eq. 25
+//! the moment balance about O_b, Eq. 26 their right-hand side [F; T] = J_b F_l).
 //!
 //! Bodies i = 1 (concentrator, centre r_1 = 0 at O_b) and 2 (PV array, centre
 //! r_2 = −d2 e_z^2 with the offset d2 = `pv_offset`). Everything in body (b) coordinates, time

@@ -5,7 +5,8 @@
 //! - Eq. 17: L_j = |U_j − V_j^b|, unit vector l_j = (U_j − V_j^b)/L_j from the concentrator point
 //!   to the antenna point (the direction in which cable j pulls the concentrator);
 //! - Eq. 26: column j of J_b = [l_j ; V_j^b × l_j]; the cable wrench on the concentrator is J_b F;
-//! - Eqs. 22–23 corrected: L̇ = −J_bᵀ q̇ with the twist q̇ = [ṙ_1^b ; ω_1/b^b] (concentrator
+//! - Eqs. 19–21 are the paper's derivation of L̇ (time derivative of Eq. 17, projected on l_j);
+//!   their result, Eqs. 22–23 corrected: L̇ = −J_bᵀ q̇ with the twist q̇ = [ṙ_1^b ; ω_1/b^b] (concentrator
 //!   velocity and angular velocity relative to b, body coordinates). Because J_b takes moments
 //!   about O_b, the translational part is, strictly, the velocity of the concentrator point
 //!   momentarily at O_b, ṙ_1 − ω_1/b × r_1; it equals ṙ_1 for the model's r_1 = 0.
