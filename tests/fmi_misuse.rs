@@ -328,6 +328,45 @@ fn do_step_checks_time_step_size_and_stop_time() {
 }
 
 #[test]
+fn do_step_rejects_a_step_whose_end_is_not_finite() {
+    // tc and h are finite, their sum overflows to +inf.
+    let big = f64::MAX / 2.0 * 1.5;
+    let f = Fmu::new("overflow");
+    assert_eq!(f.setup(big, None), FMI2_OK);
+    assert_eq!(f.enter_init(), FMI2_OK);
+    let s = f.exit_init();
+    assert!(s == FMI2_OK || s == FMI2_WARNING, "{:?}", f.sink.messages());
+    let before = f.all_reals();
+    assert_eq!(f.do_step(big, big), FMI2_ERROR);
+    let r = f.sink.last().unwrap();
+    assert_eq!(r.status, FMI2_ERROR);
+    assert_eq!(
+        r.message,
+        "fmi2DoStep: expected a finite currentCommunicationPoint + communicationStepSize but was inf"
+    );
+    assert_eq!(
+        f.state(),
+        State::StepComplete,
+        "a rejected step leaves the instance usable"
+    );
+    assert_eq!(
+        f.all_reals(),
+        before,
+        "a rejected step leaves the outputs unchanged"
+    );
+    assert_eq!(f.get_real("time"), big);
+    let mut t = 0.0;
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        FMI2_OK
+    );
+    assert_eq!(t, big);
+    // The instance still steps normally afterwards.
+    let s = f.do_step(big, 1.0e292);
+    assert!(s == FMI2_OK || s == FMI2_WARNING, "{:?}", f.sink.messages());
+}
+
+#[test]
 fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
     for (name, value, needle) in [
         ("concentratorRadius", -1.0, "concentratorRadius"),

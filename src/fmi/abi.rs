@@ -1053,6 +1053,11 @@ pub unsafe extern "C" fn fmi2DoStep(
                 )));
             }
             let mut t_end = tc + h;
+            if !t_end.is_finite() {
+                return Err(reject(format!(
+                    "expected a finite currentCommunicationPoint + communicationStepSize but was {t_end}"
+                )));
+            }
             if let Some(stop) = inst.data.stop_time {
                 if close(t_end, stop) {
                     t_end = stop;
