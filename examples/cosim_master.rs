@@ -15,10 +15,8 @@
 //!
 //! `cargo run --example cosim_master [-- <fmu>]`
 
-#[path = "common/fmi2_importer.rs"]
-mod importer;
-
-use importer::{Fmu, OutputReader, default_fmu_path};
+use fmi_importer::{Fmu, OutputReader, Sample, packaged_fmu};
+use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
@@ -52,12 +50,18 @@ fn step_size(t: f64) -> f64 {
     }
 }
 
+/// The tension of cable j (1-based) at a communication point.
+fn tension(s: &Sample, j: usize) -> Result<f64, String> {
+    let name = format!("cable[{j}].tension");
+    s.real(&name).ok_or(format!("no output {name}"))
+}
+
 fn run() -> Result<(), Box<dyn std::error::Error>> {
     let fmu_path = std::env::args()
         .nth(1)
-        .map_or_else(default_fmu_path, PathBuf::from);
+        .map_or_else(|| packaged_fmu(MODEL_IDENTIFIER), PathBuf::from);
     let fmu = Fmu::load(&fmu_path)?;
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     let disturbed = fmu.instantiate_with("srpCoupled", false, true)?;
     let reference = fmu.instantiate_with("undisturbed", false, true)?;
     disturbed.initialize(0.0, Some(DAY))?;
@@ -82,11 +86,12 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
         h_min = h_min.min(h);
         h_max = h_max.max(h);
         let (a, b) = (reader.read(&disturbed, t)?, reader.read(&reference, t)?);
-        infeasible += usize::from(!a.feasible);
+        infeasible += usize::from(!a.boolean("tensionFeasible").ok_or("no tensionFeasible")?);
         for j in 1..=8 {
-            max_diff = max_diff.max((a.tension(j) - b.tension(j)).abs());
-            f_min = f_min.min(a.tension(j));
-            f_max = f_max.max(a.tension(j));
+            let (fa, fb) = (tension(&a, j)?, tension(&b, j)?);
+            max_diff = max_diff.max((fa - fb).abs());
+            f_min = f_min.min(fa);
+            f_max = f_max.max(fa);
         }
     }
     disturbed.terminate()?;

@@ -2,19 +2,16 @@
 //! free → terminate → free cycles on the packaged FMU. Run under
 //! `valgrind --error-exitcode=1 --leak-check=full` by `tests/fmu_valgrind.rs`.
 
-#[path = "common/fmi2_importer.rs"]
-mod importer;
+use fmi_importer::{Fmu, OutputReader};
 
-use importer::{Fmu, OutputReader};
-
-fn run() -> Result<(), String> {
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [fmu_path, n] = args.as_slice() else {
         return Err("usage: cycles <fmu> <n>".into());
     };
     let n: usize = n.parse().map_err(|e| format!("{n:?}: {e}"))?;
     let fmu = Fmu::load(std::path::Path::new(fmu_path))?;
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     let mut checksum = 0.0;
     for cycle in 0..n {
         let inst = fmu.instantiate(&format!("cycle{cycle}"))?;
@@ -30,7 +27,10 @@ fn run() -> Result<(), String> {
         let restored = inst.deserialize(&bytes)?;
         inst.set_state(restored)?;
         inst.free_state(restored)?;
-        checksum += reader.read(&inst, 1080.0)?.tension(1);
+        checksum += reader
+            .read(&inst, 1080.0)?
+            .real("cable[1].tension")
+            .ok_or("no output cable[1].tension")?;
         inst.terminate()?;
     }
     drop(reader);

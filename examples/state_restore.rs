@@ -3,12 +3,9 @@
 //!
 //! `state_restore <fmu> <state-file> <t> <h> <n>` (used by `tests/fmu_harness.rs`).
 
-#[path = "common/fmi2_importer.rs"]
-mod importer;
+use fmi_importer::{Fmu, OutputReader};
 
-use importer::{Fmu, OutputReader};
-
-fn run() -> Result<(), String> {
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [fmu_path, state_file, t, h, n] = args.as_slice() else {
         return Err("usage: state_restore <fmu> <state-file> <t> <h> <n>".into());
@@ -22,14 +19,19 @@ fn run() -> Result<(), String> {
     let state = inst.deserialize(&bytes)?;
     inst.set_state(state)?;
     inst.free_state(state)?;
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     for k in 0..n {
         inst.do_step(t0 + k as f64 * h, h)?;
         let o = reader.read(&inst, t0 + (k + 1) as f64 * h)?;
         for x in &o.reals {
             println!("{:016x}", x.to_bits());
         }
-        println!("{} {}", o.feasible, o.continuous);
+        let flag = |name: &str| o.boolean(name).ok_or(format!("no Boolean output {name}"));
+        println!(
+            "{} {}",
+            flag("tensionFeasible")?,
+            flag("tensionContinuous")?
+        );
     }
     Ok(())
 }

@@ -51,10 +51,11 @@ step cargo-test cargo test --workspace
 step python-env python_env
 step pytest .venv/bin/python -m pytest python/tests -q
 step cosim_master cargo run --quiet --example cosim_master
-# The main job (scripts/paper-day.sh runs the same example with --release; the dev build made by
-# cargo test is used here to keep CI short: the physics runs in the release FMU either way).
+# The main job (scripts/paper-day.sh runs the same binary of paper-day/ with --release; the dev
+# build made by cargo test is used here to keep CI short: the physics runs in the release FMU
+# either way).
 step paper-day.sh-syntax bash -n scripts/paper-day.sh
-step paper_day cargo run --quiet --example paper_day -- "${CARGO_TARGET_DIR:-target}/fmu/OmegaCable.fmu" out
+step paper_day cargo run --quiet -p paper-day -- "${CARGO_TARGET_DIR:-target}/fmu/OmegaCable.fmu" out
 if [ -f scripts/fuzz.sh ]; then
     step fuzz bash scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
 else

@@ -4,14 +4,10 @@
 //!
 //! Run `cargo run --release -p fmu-build` first (scripts/test.sh does); a missing FMU fails.
 
-#[path = "../examples/common/fmi2_importer.rs"]
-mod importer;
-
-use importer::{
-    COMMON_FUNCTIONS, CS_FUNCTIONS, FMI2_ERROR, Fmu, ME_FUNCTIONS, OutputReader, Outputs, run_fixed,
-};
+use fmi_importer::{Fmu, OutputReader, Sample, Status, functions, packaged_fmu, run_fixed};
+use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
 use std::f64::consts::PI;
-use std::ffi::CStr;
+use std::ffi::{CStr, c_int};
 
 const DAY: f64 = 86_400.0;
 const RAD_S_TO_DEG_H: f64 = 180.0 / PI * 3600.0;
@@ -19,20 +15,49 @@ const RAD_S2_TO_DEG_H2: f64 = 180.0 / PI * 3600.0 * 3600.0;
 const M_S_TO_M_H: f64 = 3600.0;
 
 fn load() -> Fmu {
-    match Fmu::load_default() {
-        Ok(f) => f,
-        Err(e) => panic!("{e}"),
-    }
+    ok(Fmu::load(&packaged_fmu(MODEL_IDENTIFIER)))
 }
 
-fn ok<T>(r: Result<T, String>) -> T {
+fn ok<T, E: std::fmt::Display>(r: Result<T, E>) -> T {
     match r {
         Ok(v) => v,
         Err(e) => panic!("{e}"),
     }
 }
 
-fn max_abs(records: &[Outputs], name: &str) -> f64 {
+/// This FMU's outputs by name (a missing output fails the test with its name).
+trait Outputs {
+    fn get(&self, name: &str) -> f64;
+    fn flag(&self, name: &str) -> bool;
+    fn length(&self, j: usize) -> f64 {
+        self.get(&format!("cable[{j}].length"))
+    }
+    fn length_rate(&self, j: usize) -> f64 {
+        self.get(&format!("cable[{j}].lengthRate"))
+    }
+    fn tension(&self, j: usize) -> f64 {
+        self.get(&format!("cable[{j}].tension"))
+    }
+    fn feasible(&self) -> bool {
+        self.flag("tensionFeasible")
+    }
+    fn continuous(&self) -> bool {
+        self.flag("tensionContinuous")
+    }
+}
+
+impl Outputs for Sample {
+    fn get(&self, name: &str) -> f64 {
+        self.real(name)
+            .unwrap_or_else(|| panic!("modelDescription.xml declares no Real output {name:?}"))
+    }
+    fn flag(&self, name: &str) -> bool {
+        self.boolean(name)
+            .unwrap_or_else(|| panic!("modelDescription.xml declares no Boolean output {name:?}"))
+    }
+}
+
+fn max_abs(records: &[Sample], name: &str) -> f64 {
     records
         .iter()
         .map(|r| r.get(name).abs())
@@ -46,16 +71,16 @@ fn assert_close(what: &str, actual: f64, expected: f64, tol: f64) {
     );
 }
 
-fn day(fmu: &Fmu, h: f64) -> Vec<Outputs> {
+fn day(fmu: &Fmu, h: f64) -> Vec<Sample> {
     let inst = ok(fmu.instantiate_with("day", false, false));
     ok(inst.initialize(0.0, Some(DAY)));
-    let reader = OutputReader::new(fmu);
+    let reader = OutputReader::new(&fmu.md);
     let n = (DAY / h).round() as usize;
     ok(run_fixed(&inst, &reader, 0.0, h, n))
 }
 
 /// The SPEC §8 kinematic figures (Sec. 3 and 4.1), measured on the FMU outputs.
-fn check_kinematics(records: &[Outputs]) {
+fn check_kinematics(records: &[Sample]) {
     let deg = 180.0 / PI;
     let amp = |n: &str| max_abs(records, n) * deg;
     let rate = |n: &str| max_abs(records, n) * RAD_S_TO_DEG_H;
@@ -188,7 +213,7 @@ fn check_kinematics(records: &[Outputs]) {
 }
 
 /// Tension range over 8 cables and feasibility (±0.05 N).
-fn check_tension_range(records: &[Outputs]) {
+fn check_tension_range(records: &[Sample]) {
     let all = || {
         records
             .iter()
@@ -199,7 +224,7 @@ fn check_tension_range(records: &[Outputs]) {
     assert_close("min tension (N)", fmin, 16.37, 0.05);
     assert_close("max tension (N)", fmax, 289.30, 0.05);
     for r in records {
-        assert!(r.feasible, "tension problem infeasible at t = {}", r.time);
+        assert!(r.feasible(), "tension problem infeasible at t = {}", r.time);
         assert!(
             r.get("tensionResidual") < 1e-9 * 1000.0,
             "residual {} at t = {}",
@@ -216,7 +241,7 @@ fn check_tension_range(records: &[Outputs]) {
 
 /// Eq. 30/31/33 computed here from the tension/length outputs (independently of the FMU's
 /// running criteria) and compared with the FMU's running-criteria outputs at the end.
-fn check_criteria(records: &[Outputs], expect_step: Option<(f64, f64)>) {
+fn check_criteria(records: &[Sample], expect_step: Option<(f64, f64)>) {
     let mut step: f64 = 0.0;
     let mut second: f64 = 0.0;
     for k in 1..records.len() {
@@ -255,7 +280,7 @@ fn check_criteria(records: &[Outputs], expect_step: Option<(f64, f64)>) {
         1e-6,
     );
     assert_eq!(
-        end.continuous,
+        end.continuous(),
         step <= 2.0 && second <= 2.0,
         "tensionContinuous vs own Eq. 32 (δ1 = δ2 = 2 N)"
     );
@@ -268,13 +293,13 @@ fn check_criteria(records: &[Outputs], expect_step: Option<(f64, f64)>) {
 #[test]
 fn every_fmi2_symbol_resolves_and_version_strings() {
     let fmu = load();
-    let mut all: Vec<&str> = COMMON_FUNCTIONS.to_vec();
-    all.extend(CS_FUNCTIONS);
-    all.extend(ME_FUNCTIONS);
-    assert_eq!(fmu.missing_symbols(&all), Vec::<String>::new());
+    assert_eq!(
+        fmu.binary.missing_symbols(functions::all()),
+        Vec::<String>::new()
+    );
     // SAFETY: static NUL-terminated strings by the standard.
-    let version = unsafe { CStr::from_ptr((fmu.f.get_version)()) };
-    let platform = unsafe { CStr::from_ptr((fmu.f.get_types_platform)()) };
+    let version = unsafe { CStr::from_ptr((fmu.binary.f.get_version)()) };
+    let platform = unsafe { CStr::from_ptr((fmu.binary.f.get_types_platform)()) };
     assert_eq!(version.to_str(), Ok("2.0"));
     assert_eq!(platform.to_str(), Ok("default"));
     assert_eq!(fmu.md.root_attr("fmiVersion"), "2.0");
@@ -303,15 +328,24 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
     let coarse = day(&fmu, 360.0);
     // The model is algebraic in time: outputs at t do not depend on the step grid (the running
     // criteria do; compare the instantaneous outputs only: 18 angles + 24 cable + 6 wrench).
+    let instantaneous: Vec<&String> = coarse[0]
+        .real_names()
+        .iter()
+        .filter(|n| {
+            ["concentrator.", "pv.", "cable[", "wrench."]
+                .iter()
+                .any(|p| n.starts_with(p))
+        })
+        .collect();
+    assert_eq!(instantaneous.len(), 48, "{instantaneous:?}");
     for (k, c) in coarse.iter().enumerate() {
         let f = &fine[k * 360];
         assert_eq!(f.time, c.time);
-        for i in 0..48 {
-            let (a, b) = (f.reals[i], c.reals[i]);
+        for name in &instantaneous {
+            let (a, b) = (f.get(name), c.get(name));
             assert!(
                 (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
-                "output {} at t = {}: 1 s grid {a} vs 360 s grid {b}",
-                importer::output_names()[i],
+                "output {name} at t = {}: 1 s grid {a} vs 360 s grid {b}",
                 c.time
             );
         }
@@ -325,7 +359,7 @@ fn two_instances_alive_at_once_give_identical_results() {
     let b = ok(fmu.instantiate("B"));
     ok(a.initialize(0.0, Some(DAY)));
     ok(b.initialize(0.0, Some(DAY)));
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     for k in 0..240 {
         let t = k as f64 * 360.0;
         ok(a.do_step(t, 360.0));
@@ -347,13 +381,14 @@ fn logger_receives_component_environment_and_instance_name() {
     // Wrong communication point: an error that must be logged (FMI-rules L4).
     let status = inst.do_step_raw(361.0, 360.0);
     assert_eq!(
-        status, FMI2_ERROR,
+        status,
+        Status::Error as c_int,
         "fmi2DoStep(361) after a step to 360 must be fmi2Error"
     );
     let log = inst.log();
     let msg = log
         .iter()
-        .find(|r| r.status == FMI2_ERROR && r.message.contains("fmi2DoStep"));
+        .find(|r| r.status == Status::Error as c_int && r.message.contains("fmi2DoStep"));
     let msg = match msg {
         Some(m) => m,
         None => panic!("no fmi2Error message mentioning fmi2DoStep was logged: {log:?}"),
@@ -386,19 +421,19 @@ fn state_get_set_is_bit_identical_and_reset_reruns() {
     let fmu = load();
     let inst = ok(fmu.instantiate("state"));
     ok(inst.initialize(0.0, Some(DAY)));
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     for k in 0..50 {
         ok(inst.do_step(k as f64 * 360.0, 360.0));
     }
     let state = ok(inst.get_state());
-    let first: Vec<Outputs> = (50..80)
+    let first: Vec<Sample> = (50..80)
         .map(|k| {
             ok(inst.do_step(k as f64 * 360.0, 360.0));
             ok(reader.read(&inst, (k + 1) as f64 * 360.0))
         })
         .collect();
     ok(inst.set_state(state));
-    let again: Vec<Outputs> = (50..80)
+    let again: Vec<Sample> = (50..80)
         .map(|k| {
             ok(inst.do_step(k as f64 * 360.0, 360.0));
             ok(reader.read(&inst, (k + 1) as f64 * 360.0))
@@ -445,7 +480,7 @@ fn serialized_state_restores_in_another_process_bit_identically() {
     let fmu = load();
     let inst = ok(fmu.instantiate("serializer"));
     ok(inst.initialize(0.0, Some(DAY)));
-    let reader = OutputReader::new(&fmu);
+    let reader = OutputReader::new(&fmu.md);
     for k in 0..100 {
         ok(inst.do_step(k as f64 * 360.0, 360.0));
     }
@@ -459,13 +494,13 @@ fn serialized_state_restores_in_another_process_bit_identically() {
         for x in &o.reals {
             expected.push_str(&format!("{:016x}\n", x.to_bits()));
         }
-        expected.push_str(&format!("{} {}\n", o.feasible, o.continuous));
+        expected.push_str(&format!("{} {}\n", o.feasible(), o.continuous()));
     }
     let dir = ok(tempfile::tempdir().map_err(|e| e.to_string()));
     let state_file = dir.path().join("state.bin");
     ok(std::fs::write(&state_file, &bytes).map_err(|e| e.to_string()));
     let out = std::process::Command::new(example_binary("state_restore"))
-        .arg(importer::default_fmu_path())
+        .arg(packaged_fmu(MODEL_IDENTIFIER))
         .arg(&state_file)
         .args(["36000", "360", "40"])
         .output();

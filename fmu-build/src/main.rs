@@ -19,18 +19,14 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/release/libomega_cable.so`).
 
-mod fmi2_functions;
-#[allow(dead_code)] // shared with the importer of tests and examples
-mod model_description;
-
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use fmi2_functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
-use model_description::ModelDescription;
+use fmi_importer::ModelDescription;
+use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
 use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
 use quick_xml::escape::escape;
 use zip::CompressionMethod;
@@ -438,87 +434,19 @@ fn esc(s: &str) -> String {
     escape(s).into_owned()
 }
 
-type Logger = unsafe extern "C" fn(
-    *mut std::ffi::c_void,
-    *const std::ffi::c_char,
-    std::ffi::c_int,
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-);
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-struct CallbackFunctions {
-    logger: Option<Logger>,
-    allocate_memory: *const std::ffi::c_void,
-    free_memory: *const std::ffi::c_void,
-    step_finished: *const std::ffi::c_void,
-    component_environment: *mut std::ffi::c_void,
-}
-
-/// A logger that ignores messages (five fixed parameters; the FMU passes no varargs).
-unsafe extern "C" fn quiet_logger(
-    _env: *mut std::ffi::c_void,
-    _name: *const std::ffi::c_char,
-    _status: std::ffi::c_int,
-    _category: *const std::ffi::c_char,
-    _message: *const std::ffi::c_char,
-) {
-}
-
-type Instantiate = unsafe extern "C" fn(
-    *const std::ffi::c_char,
-    std::ffi::c_int,
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-    *const CallbackFunctions,
-    std::ffi::c_int,
-    std::ffi::c_int,
-) -> *mut std::ffi::c_void;
-type FreeInstance = unsafe extern "C" fn(*mut std::ffi::c_void);
-
 /// Load the built binary and call fmi2Instantiate (co-simulation) with the GUID of render()
 /// (must succeed) and with a different GUID (must return NULL).
 fn instantiate_smoke_test(so_path: &Path) -> Result<(), Error> {
-    // SAFETY: loading the freshly built FMU binary (runs its initialisers), as an importer does.
-    let lib = unsafe { libloading::Library::new(so_path) }
-        .map_err(|e| format!("binary: cannot load {}: {e}", so_path.display()))?;
-    // SAFETY: the symbol types are those of fmi2FunctionTypes.h.
-    let (instantiate, free_instance) = unsafe {
-        (
-            *lib.get::<Instantiate>(b"fmi2Instantiate\0")?,
-            *lib.get::<FreeInstance>(b"fmi2FreeInstance\0")?,
-        )
-    };
-    let callbacks = CallbackFunctions {
-        logger: Some(quiet_logger),
-        allocate_memory: std::ptr::null(),
-        free_memory: std::ptr::null(),
-        step_finished: std::ptr::null(),
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = std::ffi::CString::new("fmu-build")?;
-    let uri = std::ffi::CString::new("file:///tmp")?;
-    let try_guid = |g: &str| -> Result<bool, Error> {
-        let g = std::ffi::CString::new(g)?;
-        // SAFETY: NUL-terminated strings and callbacks outlive the call; the instance is freed.
-        let c =
-            unsafe { instantiate(name.as_ptr(), 1, g.as_ptr(), uri.as_ptr(), &callbacks, 0, 0) };
-        let ok = !c.is_null();
-        if ok {
-            // SAFETY: c came from fmi2Instantiate of this library.
-            unsafe { free_instance(c) };
-        }
-        Ok(ok)
-    };
-    if !try_guid(guid())? {
+    let binary = fmi_importer::Binary::load(so_path).map_err(|e| format!("binary: {e}"))?;
+    let accepts = |g: &str| binary.instantiate("fmu-build", g, "file:///tmp", false, false);
+    if let Err(e) = accepts(guid()) {
         return Err(format!(
-            "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources?",
+            "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources? ({e})",
             guid()
         )
         .into());
     }
-    if try_guid("{00000000-0000-0000-0000-000000000000}")? {
+    if accepts("{00000000-0000-0000-0000-000000000000}").is_ok() {
         return Err("binary: fmi2Instantiate accepted a wrong GUID; expected NULL".into());
     }
     Ok(())

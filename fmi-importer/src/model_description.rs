@@ -1,6 +1,6 @@
-//! A small reader of FMI 2.0 `modelDescription.xml` (quick-xml), shared by `fmu-build` (to
-//! check the generated XML and document the variables) and by the importer used in the tests and
-//! examples (to find value references by name, exactly as an importer does).
+//! A small reader of FMI 2.0 `modelDescription.xml` (quick-xml), used by `fmu-build` (to check
+//! the generated XML and document the variables) and by [`crate::Fmu`] (to find the binary by
+//! `modelIdentifier` and value references by name, exactly as an importer does).
 //!
 //! Only what packaging and importing need is read: the root attributes, the co-simulation
 //! capabilities, the default experiment, the unit definitions and the scalar variables.
@@ -269,5 +269,28 @@ impl ModelDescription {
     /// A root attribute (empty if absent).
     pub fn root_attr(&self, key: &str) -> &str {
         self.root.get(key).map_or("", String::as_str)
+    }
+
+    /// `guid` of the root element (empty if absent).
+    pub fn guid(&self) -> &str {
+        self.root_attr("guid")
+    }
+
+    /// `CoSimulation/@modelIdentifier`: the base name of the binary.
+    pub fn model_identifier(&self) -> Option<&str> {
+        self.co_simulation
+            .as_ref()
+            .and_then(|cs| cs.get("modelIdentifier"))
+            .map(String::as_str)
+    }
+
+    /// The value reference of the variable with this name.
+    pub fn value_reference(&self, name: &str) -> Option<u32> {
+        self.variable(name).map(|v| v.value_reference)
+    }
+
+    /// The variables with `causality="output"`, in document order.
+    pub fn outputs(&self) -> impl Iterator<Item = &ScalarVariable> {
+        self.variables.iter().filter(|v| v.causality == "output")
     }
 }

@@ -1,5 +1,5 @@
-//! The names of the FMI 2.0 functions an FMU exports (`fmi2Functions.h`), shared by `fmu-build`
-//! (binary check) and the libloading importer of the tests and examples (`#[path]` include).
+//! The names of the FMI 2.0 functions an FMU exports (`fmi2Functions.h`): the one list, used by
+//! `fmu-build` (binary check) and by [`crate::Binary::missing_symbols`].
 
 /// The 25 common FMI 2 functions.
 pub const COMMON_FUNCTIONS: [&str; 25] = [
@@ -56,3 +56,12 @@ pub const ME_FUNCTIONS: [&str; 10] = [
     "fmi2GetContinuousStates",
     "fmi2GetNominalsOfContinuousStates",
 ];
+
+/// Every FMI 2.0 function name: common, co-simulation and model-exchange (44).
+pub fn all() -> impl Iterator<Item = &'static str> {
+    COMMON_FUNCTIONS
+        .iter()
+        .chain(CS_FUNCTIONS.iter())
+        .chain(ME_FUNCTIONS.iter())
+        .copied()
+}
