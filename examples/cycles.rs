@@ -22,10 +22,10 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             inst.do_step(k as f64 * 360.0, 360.0)?;
         }
         let state = inst.get_state()?;
-        let bytes = inst.serialize(state)?;
+        let bytes = inst.serialize(&state)?;
         inst.free_state(state)?;
         let restored = inst.deserialize(&bytes)?;
-        inst.set_state(restored)?;
+        inst.set_state(&restored)?;
         inst.free_state(restored)?;
         checksum += reader
             .read(&inst, 1080.0)?

@@ -17,7 +17,7 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let inst = fmu.instantiate("restored")?;
     inst.initialize(0.0, Some(86_400.0))?;
     let state = inst.deserialize(&bytes)?;
-    inst.set_state(state)?;
+    inst.set_state(&state)?;
     inst.free_state(state)?;
     let reader = OutputReader::new(&fmu.md);
     for k in 0..n {

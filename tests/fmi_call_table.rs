@@ -74,16 +74,16 @@ const TABLE: &[(&str, &str)] = &[
 fn instance_in(state: State) -> Fmu {
     let f = Fmu::new("table");
     let init = |f: &Fmu| {
-        assert_eq!(f.setup(0.0, Some(86400.0)), FMI2_OK);
-        assert_eq!(f.enter_init(), FMI2_OK);
+        assert_eq!(f.setup(0.0, Some(86400.0)), Status::Ok);
+        assert_eq!(f.enter_init(), Status::Ok);
     };
     match state {
         State::Instantiated => {}
         State::InitializationMode => init(&f),
         State::StepComplete | State::StepInProgress | State::StepFailed | State::StepCanceled => {
             init(&f);
-            assert_eq!(f.exit_init(), FMI2_OK, "{:?}", f.sink.messages());
-            assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+            assert_eq!(f.exit_init(), Status::Ok, "{:?}", f.sink.messages());
+            assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
             if state != State::StepComplete {
                 // never entered by this synchronous FMU on its own
                 unsafe { testing::force_state(f.c, state) };
@@ -91,19 +91,19 @@ fn instance_in(state: State) -> Fmu {
         }
         State::Terminated => {
             init(&f);
-            assert_eq!(f.exit_init(), FMI2_OK);
-            assert_eq!(f.terminate(), FMI2_OK);
+            assert_eq!(f.exit_init(), Status::Ok);
+            assert_eq!(f.terminate(), Status::Ok);
         }
         State::Error => {
             init(&f);
-            assert_eq!(f.set_real("concentratorRadius", -1.0), FMI2_OK);
-            assert_eq!(f.exit_init(), FMI2_ERROR);
+            assert_eq!(f.set_real("concentratorRadius", -1.0), Status::Ok);
+            assert_eq!(f.exit_init(), Status::Error);
         }
         State::Fatal => {
             init(&f);
-            assert_eq!(f.exit_init(), FMI2_OK);
+            assert_eq!(f.exit_init(), Status::Ok);
             unsafe { testing::arm_panic_in_next_step(f.c) };
-            assert_eq!(f.do_step(0.0, 360.0), FMI2_FATAL);
+            assert_eq!(f.do_step(0.0, 360.0), Status::Fatal);
         }
     }
     assert_eq!(f.state(), state);
@@ -116,7 +116,7 @@ fn valid_blob() -> Vec<u8> {
 }
 
 /// Call `name` with valid arguments; returns the status.
-fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
+fn call(f: &Fmu, name: &str, blob: &[u8]) -> Status {
     let c = f.c;
     let t = f.get_time_for_step();
     let input = vr("externalForce[1]");
@@ -154,7 +154,7 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                 if !s.is_null() {
                     // free through an instance that may free (a fresh one)
                     let g = Fmu::new("free");
-                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), Status::Ok);
                 }
                 st
             }
@@ -165,14 +165,14 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                 // a state owned by a helper instance in the same (current) state class
                 let g = Fmu::new("owner");
                 let mut s: Fmi2FmuState = std::ptr::null_mut();
-                assert_eq!(fmi2GetFMUstate(g.c, &mut s), FMI2_OK);
+                assert_eq!(fmi2GetFMUstate(g.c, &mut s), Status::Ok);
                 let mut size = 0usize;
-                assert_eq!(fmi2SerializedFMUstateSize(g.c, s, &mut size), FMI2_OK);
+                assert_eq!(fmi2SerializedFMUstateSize(g.c, s, &mut size), Status::Ok);
                 let st = match name {
                     "fmi2SetFMUstate" => fmi2SetFMUstate(c, s),
                     "fmi2FreeFMUstate" => {
                         let st = fmi2FreeFMUstate(c, &mut s);
-                        if st == FMI2_OK {
+                        if st == Status::Ok {
                             assert!(s.is_null());
                         }
                         st
@@ -187,7 +187,7 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                     }
                 };
                 if !s.is_null() {
-                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), Status::Ok);
                 }
                 st
             }
@@ -196,7 +196,7 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
                 let st = fmi2DeSerializeFMUstate(c, blob.as_ptr(), blob.len(), &mut s);
                 if !s.is_null() {
                     let g = Fmu::new("free");
-                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), FMI2_OK);
+                    assert_eq!(fmi2FreeFMUstate(g.c, &mut s), Status::Ok);
                 }
                 st
             }
@@ -211,23 +211,23 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> c_int {
             "fmi2CancelStep" => fmi2CancelStep(c),
             "fmi2GetStatus" => {
                 let mut x = 0;
-                fmi2GetStatus(c, FMI2_DO_STEP_STATUS, &mut x)
+                fmi2GetStatus(c, StatusKind::DoStepStatus as c_int, &mut x)
             }
             "fmi2GetRealStatus" => {
                 let mut x = 0.0;
-                fmi2GetRealStatus(c, FMI2_LAST_SUCCESSFUL_TIME, &mut x)
+                fmi2GetRealStatus(c, StatusKind::LastSuccessfulTime as c_int, &mut x)
             }
             "fmi2GetIntegerStatus" => {
                 let mut x = 0;
-                fmi2GetIntegerStatus(c, FMI2_DO_STEP_STATUS, &mut x)
+                fmi2GetIntegerStatus(c, StatusKind::DoStepStatus as c_int, &mut x)
             }
             "fmi2GetBooleanStatus" => {
                 let mut x = 0;
-                fmi2GetBooleanStatus(c, FMI2_TERMINATED, &mut x)
+                fmi2GetBooleanStatus(c, StatusKind::Terminated as c_int, &mut x)
             }
             "fmi2GetStringStatus" => {
                 let mut x = std::ptr::null();
-                fmi2GetStringStatus(c, FMI2_PENDING_STATUS, &mut x)
+                fmi2GetStringStatus(c, StatusKind::PendingStatus as c_int, &mut x)
             }
             "fmi2EnterEventMode" => fmi2EnterEventMode(c),
             "fmi2NewDiscreteStates" => fmi2NewDiscreteStates(c, std::ptr::null_mut()),
@@ -261,19 +261,19 @@ impl TimeForStep for Fmu {
 }
 
 /// What a legal call returns for this FMU.
-fn expected_when_allowed(name: &str, state: State) -> c_int {
+fn expected_when_allowed(name: &str, state: State) -> Status {
     match name {
         // not provided / not supported: logged fmi2Error
         "fmi2GetDirectionalDerivative"
         | "fmi2SetRealInputDerivatives"
         | "fmi2GetRealOutputDerivatives"
-        | "fmi2CancelStep" => FMI2_ERROR,
+        | "fmi2CancelStep" => Status::Error,
         // synchronous FMU: no such status, fmi2Discard
-        "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => FMI2_DISCARD,
+        "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => Status::Discard,
         // SetReal of an input is fine
         _ => {
             let _ = state;
-            FMI2_OK
+            Status::Ok
         }
     }
 }
@@ -300,7 +300,7 @@ fn every_function_in_every_state_follows_the_standard_table() {
                     ));
                 }
             } else {
-                if status != FMI2_ERROR {
+                if status != Status::Error {
                     failures.push(format!(
                         "{name} in {}: illegal call must return fmi2Error but was {status}",
                         state.name()
@@ -314,7 +314,9 @@ fn every_function_in_every_state_follows_the_standard_table() {
                     ));
                 }
                 let logged = f.sink.last();
-                if !logged.is_some_and(|r| r.message.contains(name) && r.status == FMI2_ERROR) {
+                if !logged
+                    .is_some_and(|r| r.message.contains(name) && r.status == Status::Error as c_int)
+                {
                     failures.push(format!("{name} in {}: no error logged", state.name()));
                 }
             }
@@ -359,14 +361,17 @@ fn instance_less_functions_and_symbol_names() {
 fn null_instance_is_an_error_everywhere() {
     let null = std::ptr::null_mut();
     unsafe {
-        assert_eq!(fmi2DoStep(null, 0.0, 1.0, 1), FMI2_ERROR);
-        assert_eq!(fmi2Reset(null), FMI2_ERROR);
-        assert_eq!(fmi2SetupExperiment(null, 0, 0.0, 0.0, 0, 0.0), FMI2_ERROR);
+        assert_eq!(fmi2DoStep(null, 0.0, 1.0, 1), Status::Error);
+        assert_eq!(fmi2Reset(null), Status::Error);
+        assert_eq!(
+            fmi2SetupExperiment(null, 0, 0.0, 0.0, 0, 0.0),
+            Status::Error
+        );
         let mut x = 0.0;
-        assert_eq!(fmi2GetReal(null, &0, 1, &mut x), FMI2_ERROR);
-        assert_eq!(fmi2SetTime(null, 0.0), FMI2_ERROR);
+        assert_eq!(fmi2GetReal(null, &0, 1, &mut x), Status::Error);
+        assert_eq!(fmi2SetTime(null, 0.0), Status::Error);
         fmi2FreeInstance(null); // no-op
         let mut s: Fmi2FmuState = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(null, &mut s), FMI2_ERROR);
+        assert_eq!(fmi2GetFMUstate(null, &mut s), Status::Error);
     }
 }

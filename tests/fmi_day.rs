@@ -5,6 +5,7 @@
 mod fmi_support;
 
 use fmi_support::*;
+use omega_cable::fmi::abi::Status;
 
 #[test]
 fn a_day_at_360_s_reproduces_the_spec_figures() {
@@ -40,10 +41,10 @@ fn a_day_at_360_s_reproduces_the_spec_figures() {
     let mut t = 0.0;
     for k in 0..=240 {
         let (s, v) = f.get_reals(&vrs);
-        assert_eq!(s, 0);
+        assert_eq!(s, Status::Ok);
         rows.push(v);
         if k < 240 {
-            assert_eq!(f.do_step(t, 360.0), 0, "{:?}", f.sink.messages());
+            assert_eq!(f.do_step(t, 360.0), Status::Ok, "{:?}", f.sink.messages());
             t += 360.0;
         }
     }

@@ -39,36 +39,41 @@ fn instantiate_with(
 
 #[test]
 fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
-    let sink = LogSink::default();
+    let sink = LogSink::new(false);
     let cases: [(Option<&str>, c_int, Option<&str>, &str); 6] = [
         (
             None,
-            FMI2_CO_SIMULATION,
+            FmuType::CoSimulation as c_int,
             Some(guid()),
             "instanceName is NULL",
         ),
         (
             Some(""),
-            FMI2_CO_SIMULATION,
+            FmuType::CoSimulation as c_int,
             Some(guid()),
             "non-empty instanceName",
         ),
         (
             Some("  \t"),
-            FMI2_CO_SIMULATION,
+            FmuType::CoSimulation as c_int,
             Some(guid()),
             "non-empty instanceName",
         ),
         (
             Some("a"),
-            FMI2_CO_SIMULATION,
+            FmuType::CoSimulation as c_int,
             Some("{wrong}"),
             "expected fmuGUID",
         ),
-        (Some("a"), FMI2_CO_SIMULATION, None, "fmuGUID is NULL"),
         (
             Some("a"),
-            FMI2_MODEL_EXCHANGE,
+            FmuType::CoSimulation as c_int,
+            None,
+            "fmuGUID is NULL",
+        ),
+        (
+            Some("a"),
+            FmuType::ModelExchange as c_int,
             Some(guid()),
             "co-simulation only",
         ),
@@ -79,18 +84,33 @@ fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
         assert!(c.is_null(), "{needle}");
         let last = sink.last().expect("a logged reason");
         assert!(last.message.contains(needle), "{needle}: {}", last.message);
-        assert_eq!(last.status, FMI2_ERROR);
+        assert_eq!(last.status, Status::Error as c_int);
         assert_eq!(last.category, "logStatusError");
     }
     // wrong GUID: expected vs actual
     sink.clear();
-    instantiate_with(Some("a"), FMI2_CO_SIMULATION, Some("{x}"), &sink, true);
+    instantiate_with(
+        Some("a"),
+        FmuType::CoSimulation as c_int,
+        Some("{x}"),
+        &sink,
+        true,
+    );
     let m = sink.last().unwrap().message;
     assert!(m.contains(guid()) && m.contains("{x}"), "{m}");
     // unknown fmuType
     assert!(instantiate_with(Some("a"), 7, Some(guid()), &sink, true).is_null());
     // NULL logger / NULL callbacks
-    assert!(instantiate_with(Some("a"), FMI2_CO_SIMULATION, Some(guid()), &sink, false).is_null());
+    assert!(
+        instantiate_with(
+            Some("a"),
+            FmuType::CoSimulation as c_int,
+            Some(guid()),
+            &sink,
+            false
+        )
+        .is_null()
+    );
     let g = CString::new(guid()).unwrap();
     let c = unsafe {
         fmi2Instantiate(
@@ -108,7 +128,7 @@ fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
 
 #[test]
 fn logger_gets_the_environment_and_a_copy_of_the_instance_name() {
-    let sink = Box::new(LogSink::default());
+    let sink = Box::new(LogSink::new(false));
     let cb = callbacks(&sink);
     let name = CString::new("my instance").unwrap();
     let name_ptr = name.as_ptr();
@@ -118,13 +138,13 @@ fn logger_gets_the_environment_and_a_copy_of_the_instance_name() {
     drop(name); // the FMU must have copied it
     unsafe {
         // an illegal call logs
-        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), FMI2_ERROR);
+        assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), Status::Error);
     }
     let r = sink.last().unwrap();
-    assert_eq!(r.environment, &*sink as *const LogSink as *mut _);
+    assert_eq!(r.environment, sink.env_ptr() as usize);
     assert_eq!(r.instance_name, "my instance");
     assert_ne!(
-        r.instance_name_ptr, name_ptr,
+        r.instance_name_ptr, name_ptr as usize,
         "the FMU must pass its own copy"
     );
     assert!(
@@ -137,12 +157,35 @@ fn logger_gets_the_environment_and_a_copy_of_the_instance_name() {
 }
 
 #[test]
+fn the_importer_and_the_fmu_agree_on_the_callback_struct_layout() {
+    use std::mem::{align_of, offset_of, size_of};
+    type Fmu = CallbackFunctions;
+    type Imp = fmi_importer::CallbackFunctions;
+    assert_eq!(size_of::<Fmu>(), size_of::<Imp>());
+    assert_eq!(align_of::<Fmu>(), align_of::<Imp>());
+    assert_eq!(offset_of!(Fmu, logger), offset_of!(Imp, logger));
+    assert_eq!(
+        offset_of!(Fmu, allocate_memory),
+        offset_of!(Imp, allocate_memory)
+    );
+    assert_eq!(offset_of!(Fmu, free_memory), offset_of!(Imp, free_memory));
+    assert_eq!(
+        offset_of!(Fmu, step_finished),
+        offset_of!(Imp, step_finished)
+    );
+    assert_eq!(
+        offset_of!(Fmu, component_environment),
+        offset_of!(Imp, component_environment)
+    );
+}
+
+#[test]
 fn messages_escape_percent_and_hash() {
     let f = Fmu::new("esc");
     let bad = CString::new("50% #weird#").unwrap();
     let cats = [bad.as_ptr()];
     let s = unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) };
-    assert_eq!(s, FMI2_ERROR);
+    assert_eq!(s, Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(m.contains("50%% ##weird##"), "{m}");
 }
@@ -152,19 +195,12 @@ fn debug_logging_categories() {
     let f = Fmu::try_new("dbg", false).unwrap();
     // calls are not traced by default
     f.setup(0.0, None);
-    assert!(
-        f.sink
-            .records
-            .lock()
-            .unwrap()
-            .iter()
-            .all(|r| r.category != "logFmiCalls")
-    );
+    assert!(f.sink.records().iter().all(|r| r.category != "logFmiCalls"));
     let cat = CString::new("logFmiCalls").unwrap();
     let cats = [cat.as_ptr()];
     assert_eq!(
         unsafe { fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()) },
-        FMI2_OK
+        Status::Ok
     );
     f.enter_init();
     let r = f.sink.last().unwrap();
@@ -173,7 +209,7 @@ fn debug_logging_categories() {
     // nCategories = 0 switches all off; errors are still reported
     assert_eq!(
         unsafe { fmi2SetDebugLogging(f.c, 0, 0, std::ptr::null()) },
-        FMI2_OK
+        Status::Ok
     );
     f.sink.clear();
     f.enter_init(); // illegal now
@@ -182,7 +218,7 @@ fn debug_logging_categories() {
     // NULL categories with n > 0
     assert_eq!(
         unsafe { fmi2SetDebugLogging(f.c, 1, 2, std::ptr::null()) },
-        FMI2_ERROR
+        Status::Error
     );
 }
 
@@ -193,25 +229,25 @@ fn get_and_set_argument_errors_name_the_reference() {
         // nvr = 0 with NULL arrays is fine
         assert_eq!(
             fmi2GetReal(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
-            FMI2_OK
+            Status::Ok
         );
         assert_eq!(
             fmi2SetReal(f.c, std::ptr::null(), 0, std::ptr::null()),
-            FMI2_OK
+            Status::Ok
         );
         assert_eq!(
             fmi2GetBoolean(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
-            FMI2_OK
+            Status::Ok
         );
         // NULL arrays with nvr > 0
         assert_eq!(
             fmi2GetReal(f.c, std::ptr::null(), 1, std::ptr::null_mut()),
-            FMI2_ERROR
+            Status::Error
         );
         assert!(f.sink.last().unwrap().message.contains("NULL"));
         // unknown VR
         let mut x = 0.0;
-        assert_eq!(fmi2GetReal(f.c, &9999, 1, &mut x), FMI2_ERROR);
+        assert_eq!(fmi2GetReal(f.c, &9999, 1, &mut x), Status::Error);
         assert!(
             f.sink
                 .last()
@@ -221,7 +257,7 @@ fn get_and_set_argument_errors_name_the_reference() {
         );
         // wrong type
         let b = vr("tensionFeasible");
-        assert_eq!(fmi2GetReal(f.c, &b, 1, &mut x), FMI2_ERROR);
+        assert_eq!(fmi2GetReal(f.c, &b, 1, &mut x), Status::Error);
         let m = f.sink.last().unwrap().message;
         assert!(
             m.contains("tensionFeasible") && m.contains("Boolean"),
@@ -229,35 +265,38 @@ fn get_and_set_argument_errors_name_the_reference() {
         );
         let mut s = std::ptr::null();
         let r = vr("phi");
-        assert_eq!(fmi2GetString(f.c, &r, 1, &mut s), FMI2_ERROR);
+        assert_eq!(fmi2GetString(f.c, &r, 1, &mut s), Status::Error);
         assert!(f.sink.last().unwrap().message.contains("phi"));
     }
     // setting an output ever, a fixed parameter after init, the independent variable
-    assert_eq!(f.set_real("cable[3].tension", 1.0), FMI2_ERROR);
+    assert_eq!(f.set_real("cable[3].tension", 1.0), Status::Error);
     assert!(f.sink.last().unwrap().message.contains("cable[3].tension"));
-    assert_eq!(f.set_real("phi", 0.5), FMI2_ERROR);
+    assert_eq!(f.set_real("phi", 0.5), Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(m.contains("fixed parameter phi"), "{m}");
-    assert_eq!(f.set_real("time", 1.0), FMI2_ERROR);
-    assert_eq!(f.set_integer("gravityModel", 2), FMI2_ERROR);
-    assert_eq!(f.set_boolean("failOnInfeasible", true), FMI2_ERROR);
+    assert_eq!(f.set_real("time", 1.0), Status::Error);
+    assert_eq!(f.set_integer("gravityModel", 2), Status::Error);
+    assert_eq!(f.set_boolean("failOnInfeasible", true), Status::Error);
     // non-finite input
-    assert_eq!(f.set_real("externalForce[2]", f64::NAN), FMI2_ERROR);
+    assert_eq!(f.set_real("externalForce[2]", f64::NAN), Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(
         m.contains("externalForce[2]") && m.contains("finite"),
         "{m}"
     );
-    assert_eq!(f.set_real("externalTorque[1]", f64::INFINITY), FMI2_ERROR);
+    assert_eq!(
+        f.set_real("externalTorque[1]", f64::INFINITY),
+        Status::Error
+    );
     // the instance is still usable: rejected calls leave it unchanged
     assert_eq!(f.state(), State::StepComplete);
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
     // a rejected multi-value set stores nothing
     let vrs = [vr("externalForce[1]"), vr("cable[1].length")];
     let xs = [5.0, 1.0];
     assert_eq!(
         unsafe { fmi2SetReal(f.c, vrs.as_ptr(), 2, xs.as_ptr()) },
-        FMI2_ERROR
+        Status::Error
     );
     assert_eq!(f.get_real("externalForce[1]"), 0.0);
 }
@@ -265,22 +304,22 @@ fn get_and_set_argument_errors_name_the_reference() {
 #[test]
 fn invalid_integer_enumerations_are_rejected_before_init() {
     let f = Fmu::new("int");
-    assert_eq!(f.set_integer("gravityModel", 3), FMI2_ERROR);
+    assert_eq!(f.set_integer("gravityModel", 3), Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(m.contains("gravityModel") && m.contains("but was 3"), "{m}");
-    assert_eq!(f.set_integer("allocator", 0), FMI2_ERROR);
-    assert_eq!(f.set_integer("allocator", 2), FMI2_OK);
-    assert_eq!(f.set_integer("gravityModel", 2), FMI2_OK);
+    assert_eq!(f.set_integer("allocator", 0), Status::Error);
+    assert_eq!(f.set_integer("allocator", 2), Status::Ok);
+    assert_eq!(f.set_integer("gravityModel", 2), Status::Ok);
 }
 
 #[test]
 fn do_step_checks_time_step_size_and_stop_time() {
     let f = Fmu::new("step");
-    assert_eq!(f.setup(0.0, Some(1000.0)), FMI2_OK);
-    assert_eq!(f.enter_init(), FMI2_OK);
-    assert_eq!(f.exit_init(), FMI2_OK);
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
-    assert_eq!(f.do_step(361.0, 360.0), FMI2_ERROR);
+    assert_eq!(f.setup(0.0, Some(1000.0)), Status::Ok);
+    assert_eq!(f.enter_init(), Status::Ok);
+    assert_eq!(f.exit_init(), Status::Ok);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
+    assert_eq!(f.do_step(361.0, 360.0), Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(
         m.contains("fmi2DoStep: expected currentCommunicationPoint = 360 but was 361"),
@@ -292,8 +331,8 @@ fn do_step_checks_time_step_size_and_stop_time() {
         "a rejected step leaves the instance usable"
     );
     // float noise is tolerated
-    assert_eq!(f.do_step(360.0 + 1e-10, 100.0), FMI2_OK);
-    assert_eq!(f.do_step(460.0, 0.0), FMI2_ERROR);
+    assert_eq!(f.do_step(360.0 + 1e-10, 100.0), Status::Ok);
+    assert_eq!(f.do_step(460.0, 0.0), Status::Error);
     assert!(
         f.sink
             .last()
@@ -301,30 +340,30 @@ fn do_step_checks_time_step_size_and_stop_time() {
             .message
             .contains("communicationStepSize > 0")
     );
-    assert_eq!(f.do_step(460.0, -1.0), FMI2_ERROR);
-    assert_eq!(f.do_step(460.0, f64::NAN), FMI2_ERROR);
-    assert_eq!(f.do_step(f64::INFINITY, 1.0), FMI2_ERROR);
+    assert_eq!(f.do_step(460.0, -1.0), Status::Error);
+    assert_eq!(f.do_step(460.0, f64::NAN), Status::Error);
+    assert_eq!(f.do_step(f64::INFINITY, 1.0), Status::Error);
     // past stopTime
-    assert_eq!(f.do_step(460.0, 600.0), FMI2_ERROR);
+    assert_eq!(f.do_step(460.0, 600.0), Status::Error);
     assert!(f.sink.last().unwrap().message.contains("stopTime = 1000"));
     // landing exactly on stopTime (with noise) works
-    assert_eq!(f.do_step(460.0, 540.0 + 1e-10), FMI2_OK);
+    assert_eq!(f.do_step(460.0, 540.0 + 1e-10), Status::Ok);
     assert_eq!(f.get_real("time"), 1000.0);
     let mut t = 0.0;
     assert_eq!(
-        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
-        FMI2_OK
+        unsafe { fmi2GetRealStatus(f.c, StatusKind::LastSuccessfulTime as c_int, &mut t) },
+        Status::Ok
     );
     assert_eq!(t, 1000.0);
     let mut term = 7;
     assert_eq!(
-        unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut term) },
-        FMI2_OK
+        unsafe { fmi2GetBooleanStatus(f.c, StatusKind::Terminated as c_int, &mut term) },
+        Status::Ok
     );
     assert_eq!(term, 0);
-    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 99, &mut t) }, FMI2_ERROR);
-    assert_eq!(f.terminate(), FMI2_OK);
-    assert_eq!(f.terminate(), FMI2_ERROR, "terminate twice");
+    assert_eq!(unsafe { fmi2GetRealStatus(f.c, 99, &mut t) }, Status::Error);
+    assert_eq!(f.terminate(), Status::Ok);
+    assert_eq!(f.terminate(), Status::Error, "terminate twice");
 }
 
 #[test]
@@ -332,14 +371,18 @@ fn do_step_rejects_a_step_whose_end_is_not_finite() {
     // tc and h are finite, their sum overflows to +inf.
     let big = f64::MAX / 2.0 * 1.5;
     let f = Fmu::new("overflow");
-    assert_eq!(f.setup(big, None), FMI2_OK);
-    assert_eq!(f.enter_init(), FMI2_OK);
+    assert_eq!(f.setup(big, None), Status::Ok);
+    assert_eq!(f.enter_init(), Status::Ok);
     let s = f.exit_init();
-    assert!(s == FMI2_OK || s == FMI2_WARNING, "{:?}", f.sink.messages());
+    assert!(
+        s == Status::Ok || s == Status::Warning,
+        "{:?}",
+        f.sink.messages()
+    );
     let before = f.all_reals();
-    assert_eq!(f.do_step(big, big), FMI2_ERROR);
+    assert_eq!(f.do_step(big, big), Status::Error);
     let r = f.sink.last().unwrap();
-    assert_eq!(r.status, FMI2_ERROR);
+    assert_eq!(r.status, Status::Error as c_int);
     assert_eq!(
         r.message,
         "fmi2DoStep: expected a finite currentCommunicationPoint + communicationStepSize but was inf"
@@ -357,13 +400,17 @@ fn do_step_rejects_a_step_whose_end_is_not_finite() {
     assert_eq!(f.get_real("time"), big);
     let mut t = 0.0;
     assert_eq!(
-        unsafe { fmi2GetRealStatus(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
-        FMI2_OK
+        unsafe { fmi2GetRealStatus(f.c, StatusKind::LastSuccessfulTime as c_int, &mut t) },
+        Status::Ok
     );
     assert_eq!(t, big);
     // The instance still steps normally afterwards.
     let s = f.do_step(big, 1.0e292);
-    assert!(s == FMI2_OK || s == FMI2_WARNING, "{:?}", f.sink.messages());
+    assert!(
+        s == Status::Ok || s == Status::Warning,
+        "{:?}",
+        f.sink.messages()
+    );
 }
 
 #[test]
@@ -382,12 +429,12 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
         let f = Fmu::new("bad");
         f.setup(0.0, None);
         f.enter_init();
-        assert_eq!(f.set_real(name, value), FMI2_OK);
+        assert_eq!(f.set_real(name, value), Status::Ok);
         // in initialization mode the outputs cannot be computed either
         let (s, _) = f.get_reals(&[vr("cable[1].tension")]);
-        assert_eq!(s, FMI2_ERROR);
+        assert_eq!(s, Status::Error);
         assert_eq!(f.state(), State::InitializationMode);
-        assert_eq!(f.exit_init(), FMI2_ERROR);
+        assert_eq!(f.exit_init(), Status::Error);
         let m = f.sink.last().unwrap().message;
         assert!(
             m.starts_with("fmi2ExitInitializationMode") && m.contains(needle),
@@ -395,7 +442,7 @@ fn invalid_parameters_fail_exit_initialization_naming_the_variable() {
         );
         assert_eq!(f.state(), State::Error);
         // from the error state Reset leads back
-        assert_eq!(f.reset(), FMI2_OK);
+        assert_eq!(f.reset(), Status::Ok);
         assert_eq!(f.state(), State::Instantiated);
     }
 }
@@ -406,17 +453,17 @@ fn values_set_in_initialization_mode_are_visible_there() {
     f.setup(0.0, None);
     f.enter_init();
     let l0 = f.get_real("cable[1].length");
-    assert_eq!(f.set_real("concentratorRadius", 1400.0), FMI2_OK);
+    assert_eq!(f.set_real("concentratorRadius", 1400.0), Status::Ok);
     let l1 = f.get_real("cable[1].length");
     assert_ne!(l0, l1);
     let w0 = f.get_real("wrench.force[1]");
-    assert_eq!(f.set_real("externalForce[1]", 10.0), FMI2_OK);
+    assert_eq!(f.set_real("externalForce[1]", 10.0), Status::Ok);
     let w1 = f.get_real("wrench.force[1]");
     assert!(
         (w1 - (w0 - 10.0)).abs() < 1e-6,
         "W = [F;T] - W_ext: {w0} -> {w1}"
     );
-    assert_eq!(f.exit_init(), FMI2_OK);
+    assert_eq!(f.exit_init(), Status::Ok);
     assert_eq!(f.get_real("cable[1].length"), l1);
 }
 
@@ -433,45 +480,45 @@ fn tunable_parameters_take_effect_at_the_next_communication_point() {
     let high = Fmu::new("high");
     high.setup(0.0, None);
     high.enter_init();
-    assert_eq!(high.set_real("tensionTarget", 300.0), FMI2_OK);
-    assert_eq!(high.exit_init(), FMI2_OK);
+    assert_eq!(high.set_real("tensionTarget", 300.0), Status::Ok);
+    assert_eq!(high.exit_init(), Status::Ok);
     for g in [&f, &reference, &high] {
-        assert_eq!(g.do_step(0.0, 360.0), FMI2_OK);
+        assert_eq!(g.do_step(0.0, 360.0), Status::Ok);
     }
     let before = tensions(&f);
     assert_eq!(before, tensions(&reference));
     assert_ne!(before, tensions(&high));
-    assert_eq!(f.set_real("tensionTarget", 300.0), FMI2_OK);
+    assert_eq!(f.set_real("tensionTarget", 300.0), Status::Ok);
     // not yet effective
     assert_eq!(tensions(&f), before);
     for g in [&f, &reference, &high] {
-        assert_eq!(g.do_step(360.0, 360.0), FMI2_OK);
+        assert_eq!(g.do_step(360.0, 360.0), Status::Ok);
     }
     // effective at the next communication point: equal to the instance that had it all along
     assert_eq!(tensions(&f), tensions(&high));
     assert_ne!(tensions(&f), tensions(&reference));
     // inconsistent bounds: rejected at the step, naming the variables, instance unchanged
-    assert_eq!(f.set_real("tensionMax", 100.0), FMI2_OK);
+    assert_eq!(f.set_real("tensionMax", 100.0), Status::Ok);
     let t = f.get_real("time");
-    assert_eq!(f.do_step(t, 360.0), FMI2_ERROR);
+    assert_eq!(f.do_step(t, 360.0), Status::Error);
     let m = f.sink.last().unwrap().message;
     assert!(m.contains("tensionMax"), "{m}");
     assert_eq!(f.state(), State::StepComplete);
     assert_eq!(f.get_real("time"), t);
-    assert_eq!(f.set_real("tensionMax", 1000.0), FMI2_OK);
-    assert_eq!(f.do_step(t, 360.0), FMI2_OK);
+    assert_eq!(f.set_real("tensionMax", 1000.0), Status::Ok);
+    assert_eq!(f.do_step(t, 360.0), Status::Ok);
     // non-finite tunables are rejected at once
-    assert_eq!(f.set_real("delta1", f64::NAN), FMI2_ERROR);
+    assert_eq!(f.set_real("delta1", f64::NAN), Status::Error);
     assert!(f.sink.last().unwrap().message.contains("delta1"));
 }
 
 #[test]
 fn huge_external_wrench_is_infeasible_with_warning_or_error() {
     let f = Fmu::initialized("infeasible");
-    assert_eq!(f.set_real("externalForce[1]", 1e9), FMI2_OK);
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_WARNING);
+    assert_eq!(f.set_real("externalForce[1]", 1e9), Status::Ok);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Warning);
     let r = f.sink.last().unwrap();
-    assert_eq!(r.status, FMI2_WARNING);
+    assert_eq!(r.status, Status::Warning as c_int);
     assert!(r.message.contains("infeasible"), "{}", r.message);
     assert!(!f.get_boolean("tensionFeasible"));
     assert!(f.get_real("tensionResidual") > 0.0);
@@ -484,17 +531,17 @@ fn huge_external_wrench_is_infeasible_with_warning_or_error() {
             .all(|x| x.is_finite() && *x >= 1.0 - 1e-9 && *x <= 1000.0 + 1e-9)
     );
     // back to feasible
-    assert_eq!(f.set_real("externalForce[1]", 0.0), FMI2_OK);
-    assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
+    assert_eq!(f.set_real("externalForce[1]", 0.0), Status::Ok);
+    assert_eq!(f.do_step(360.0, 360.0), Status::Ok);
     assert!(f.get_boolean("tensionFeasible"));
 
     let g = Fmu::new("strict");
     g.setup(0.0, None);
     g.enter_init();
-    assert_eq!(g.set_boolean("failOnInfeasible", true), FMI2_OK);
-    assert_eq!(g.exit_init(), FMI2_OK);
-    assert_eq!(g.set_real("externalTorque[2]", 1e12), FMI2_OK);
-    assert_eq!(g.do_step(0.0, 360.0), FMI2_ERROR);
+    assert_eq!(g.set_boolean("failOnInfeasible", true), Status::Ok);
+    assert_eq!(g.exit_init(), Status::Ok);
+    assert_eq!(g.set_real("externalTorque[2]", 1e12), Status::Ok);
+    assert_eq!(g.do_step(0.0, 360.0), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("failOnInfeasible"));
     assert_eq!(g.state(), State::Error);
 }
@@ -503,11 +550,11 @@ fn huge_external_wrench_is_infeasible_with_warning_or_error() {
 fn reset_reruns_identically() {
     let f = Fmu::initialized("reset");
     let first = run(&f, 24);
-    assert_eq!(f.reset(), FMI2_OK);
+    assert_eq!(f.reset(), Status::Ok);
     assert_eq!(f.state(), State::Instantiated);
-    assert_eq!(f.setup(0.0, None), FMI2_OK);
-    assert_eq!(f.enter_init(), FMI2_OK);
-    assert_eq!(f.exit_init(), FMI2_OK);
+    assert_eq!(f.setup(0.0, None), Status::Ok);
+    assert_eq!(f.enter_init(), Status::Ok);
+    assert_eq!(f.exit_init(), Status::Ok);
     let second = run(&f, 24);
     assert_eq!(first, second);
 }
@@ -534,17 +581,17 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
             match v.var_type {
                 omega_cable::fmi::variables::VarType::Real => {
                     let mut x = 0.0;
-                    assert_eq!(fmi2GetReal(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(fmi2GetReal(f.c, &r, 1, &mut x), Status::Ok);
                     assert_eq!(x, text.parse::<f64>().unwrap(), "{}", v.name);
                 }
                 omega_cable::fmi::variables::VarType::Integer => {
                     let mut x = 0;
-                    assert_eq!(fmi2GetInteger(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(fmi2GetInteger(f.c, &r, 1, &mut x), Status::Ok);
                     assert_eq!(x, text.parse::<i32>().unwrap(), "{}", v.name);
                 }
                 omega_cable::fmi::variables::VarType::Boolean => {
                     let mut x = 0;
-                    assert_eq!(fmi2GetBoolean(f.c, &r, 1, &mut x), FMI2_OK);
+                    assert_eq!(fmi2GetBoolean(f.c, &r, 1, &mut x), Status::Ok);
                     assert_eq!(x != 0, text == "true", "{}", v.name);
                 }
             }
@@ -563,19 +610,19 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
 fn a_panic_inside_a_call_becomes_fmi2fatal_and_the_process_lives() {
     let f = Fmu::initialized("panic");
     assert!(unsafe { testing::arm_panic_in_next_step(f.c) });
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_FATAL);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Fatal);
     let r = f.sink.last().unwrap();
-    assert_eq!(r.status, FMI2_FATAL);
+    assert_eq!(r.status, Status::Fatal as c_int);
     assert!(r.message.contains("panic"), "{}", r.message);
     assert_eq!(f.state(), State::Fatal);
     assert_eq!(
         f.reset(),
-        FMI2_ERROR,
+        Status::Error,
         "nothing but FreeInstance after fatal"
     );
     // other instances are unaffected
     let g = Fmu::initialized("other");
-    assert_eq!(g.do_step(0.0, 360.0), FMI2_OK);
+    assert_eq!(g.do_step(0.0, 360.0), Status::Ok);
 }
 
 #[test]
@@ -583,20 +630,20 @@ fn status_queries() {
     let f = Fmu::initialized("status");
     let mut s = 0;
     assert_eq!(
-        unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, &mut s) },
-        FMI2_DISCARD
+        unsafe { fmi2GetStatus(f.c, StatusKind::DoStepStatus as c_int, &mut s) },
+        Status::Discard
     );
     assert!(f.sink.last().unwrap().message.contains("fmi2DoStepStatus"));
     assert_eq!(
-        unsafe { fmi2GetStatus(f.c, FMI2_DO_STEP_STATUS, std::ptr::null_mut()) },
-        FMI2_ERROR
+        unsafe { fmi2GetStatus(f.c, StatusKind::DoStepStatus as c_int, std::ptr::null_mut()) },
+        Status::Error
     );
     assert_eq!(
         f.state(),
         State::StepComplete,
         "Discard from a status query changes nothing"
     );
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
 }
 
 #[test]
@@ -618,11 +665,11 @@ fn variable_step_sizes_give_the_same_outputs_at_common_points() {
     let varied = Fmu::initialized("varied");
     let mut t = 0.0;
     for k in 0..20 {
-        assert_eq!(fixed.do_step(t, 720.0), FMI2_OK);
+        assert_eq!(fixed.do_step(t, 720.0), Status::Ok);
         // 720 s as 180 + 540 or 600 + 120 (exact in binary floating point)
         let first = if k % 2 == 0 { 180.0 } else { 600.0 };
-        assert_eq!(varied.do_step(t, first), FMI2_OK);
-        assert_eq!(varied.do_step(t + first, 720.0 - first), FMI2_OK);
+        assert_eq!(varied.do_step(t, first), Status::Ok);
+        assert_eq!(varied.do_step(t + first, 720.0 - first), Status::Ok);
         t += 720.0;
         assert_eq!(read(&fixed), read(&varied), "at t = {t}");
     }
@@ -635,10 +682,10 @@ fn variable_step_sizes_give_the_same_outputs_at_common_points() {
 fn extreme_finite_inputs_give_a_proper_status_and_finite_outputs() {
     for x in [1e300, -f64::MAX, 1e-300] {
         let f = Fmu::initialized("extreme");
-        assert_eq!(f.set_real("externalTorque[3]", x), FMI2_OK);
+        assert_eq!(f.set_real("externalTorque[3]", x), Status::Ok);
         let s = f.do_step(0.0, 360.0);
         assert!(
-            s == FMI2_OK || s == FMI2_WARNING,
+            s == Status::Ok || s == Status::Warning,
             "{x}: status {s} {:?}",
             f.sink.messages()
         );
@@ -651,21 +698,21 @@ fn extreme_finite_inputs_give_a_proper_status_and_finite_outputs() {
         }
         let r = f.get_real("tensionResidual");
         assert!(!r.is_nan(), "{x}: residual {r}");
-        assert_eq!(f.get_boolean("tensionFeasible"), s == FMI2_OK);
+        assert_eq!(f.get_boolean("tensionFeasible"), s == Status::Ok);
         // the instance stays usable
-        assert_eq!(f.set_real("externalTorque[3]", 0.0), FMI2_OK);
-        assert_eq!(f.do_step(360.0, 360.0), FMI2_OK);
+        assert_eq!(f.set_real("externalTorque[3]", 0.0), Status::Ok);
+        assert_eq!(f.do_step(360.0, 360.0), Status::Ok);
     }
 }
 
 #[test]
 fn a_non_zero_start_time_is_honoured() {
     let f = Fmu::new("late");
-    assert_eq!(f.setup(3600.0, Some(7200.0)), FMI2_OK);
+    assert_eq!(f.setup(3600.0, Some(7200.0)), Status::Ok);
     f.enter_init();
     assert_eq!(f.get_real("time"), 3600.0);
-    assert_eq!(f.exit_init(), FMI2_OK);
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_ERROR);
+    assert_eq!(f.exit_init(), Status::Ok);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Error);
     assert!(
         f.sink
             .last()
@@ -673,9 +720,9 @@ fn a_non_zero_start_time_is_honoured() {
             .message
             .contains("expected currentCommunicationPoint = 3600 but was 0")
     );
-    assert_eq!(f.do_step(3600.0, 360.0), FMI2_OK);
+    assert_eq!(f.do_step(3600.0, 360.0), Status::Ok);
     let early = Fmu::initialized("early");
-    assert_eq!(early.do_step(0.0, 3960.0), FMI2_OK);
+    assert_eq!(early.do_step(0.0, 3960.0), Status::Ok);
     assert_eq!(
         f.get_real("cable[2].length"),
         early.get_real("cable[2].length")
@@ -692,10 +739,10 @@ fn integer_parameters_select_allocator_and_gravity_model() {
         let f = Fmu::new("ints");
         f.setup(0.0, None);
         f.enter_init();
-        assert_eq!(f.set_integer("allocator", allocator), FMI2_OK);
-        assert_eq!(f.set_integer("gravityModel", gravity), FMI2_OK);
-        assert_eq!(f.exit_init(), FMI2_OK, "{:?}", f.sink.messages());
-        assert_eq!(f.do_step(0.0, 3600.0), FMI2_OK);
+        assert_eq!(f.set_integer("allocator", allocator), Status::Ok);
+        assert_eq!(f.set_integer("gravityModel", gravity), Status::Ok);
+        assert_eq!(f.exit_init(), Status::Ok, "{:?}", f.sink.messages());
+        assert_eq!(f.do_step(0.0, 3600.0), Status::Ok);
         let tensions: Vec<f64> = (1..=8)
             .map(|j| f.get_real(&format!("cable[{j}].tension")))
             .collect();

@@ -47,7 +47,7 @@ fn do_step_does_not_allocate_in_steady_state() {
     let h = 360.0;
     let mut t = 0.0;
     for _ in 0..5 {
-        assert_eq!(f.do_step(t, h), FMI2_OK);
+        assert_eq!(f.do_step(t, h), Status::Ok);
         t += h;
     }
     // the counter itself works
@@ -65,7 +65,7 @@ fn do_step_does_not_allocate_in_steady_state() {
         let s1 = unsafe { fmi2SetReal(f.c, &input, 1, &x) };
         let s2 = f.do_step(t, h);
         let s3 = unsafe { fmi2GetReal(f.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()) };
-        if s1 != FMI2_OK || s2 != FMI2_OK || s3 != FMI2_OK {
+        if s1 != Status::Ok || s2 != Status::Ok || s3 != Status::Ok {
             COUNTING.store(false, Ordering::SeqCst);
             panic!("step {k} failed: {:?}", f.sink.messages());
         }

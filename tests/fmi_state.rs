@@ -3,8 +3,6 @@
 
 mod fmi_support;
 
-use std::ffi::c_int;
-
 use fmi_support::*;
 use omega_cable::fmi::abi::*;
 use omega_cable::fmi::fmu_state::{FORMAT_VERSION, HEADER_LEN, fnv1a64};
@@ -16,7 +14,11 @@ fn step_n(f: &Fmu, t0: f64, n: usize, h: f64) -> Vec<Vec<u64>> {
     let mut out = Vec::new();
     for _ in 0..n {
         let s = f.do_step(t, h);
-        assert!(s == FMI2_OK || s == FMI2_WARNING, "{:?}", f.sink.messages());
+        assert!(
+            s == Status::Ok || s == Status::Warning,
+            "{:?}",
+            f.sink.messages()
+        );
         t += h;
         out.push(f.all_reals());
     }
@@ -29,32 +31,32 @@ fn get_step_set_step_is_bit_identical_and_pointers_are_reused() {
     step_n(&f, 0.0, 10, 360.0);
     unsafe {
         let mut s: Fmi2FmuState = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(f.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2GetFMUstate(f.c, &mut s), Status::Ok);
         let first = step_n(&f, 3600.0, 20, 360.0);
-        assert_eq!(fmi2SetFMUstate(f.c, s), FMI2_OK);
+        assert_eq!(fmi2SetFMUstate(f.c, s), Status::Ok);
         assert_eq!(f.get_real("time"), 3600.0);
         let again = step_n(&f, 3600.0, 20, 360.0);
         assert_eq!(first, again);
         // reuse the same state pointer for a later snapshot
         let keep = s;
-        assert_eq!(fmi2GetFMUstate(f.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2GetFMUstate(f.c, &mut s), Status::Ok);
         assert_eq!(s, keep);
         let later = step_n(&f, 10800.0, 3, 360.0);
-        assert_eq!(fmi2SetFMUstate(f.c, s), FMI2_OK);
+        assert_eq!(fmi2SetFMUstate(f.c, s), Status::Ok);
         assert_eq!(step_n(&f, 10800.0, 3, 360.0), later);
-        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), Status::Ok);
         assert!(s.is_null());
         assert_eq!(
             fmi2FreeFMUstate(f.c, &mut s),
-            FMI2_OK,
+            Status::Ok,
             "*FMUstate == NULL is a no-op"
         );
         assert_eq!(
             fmi2FreeFMUstate(f.c, std::ptr::null_mut()),
-            FMI2_OK,
+            Status::Ok,
             "NULL is a no-op"
         );
-        assert_eq!(fmi2SetFMUstate(f.c, std::ptr::null_mut()), FMI2_ERROR);
+        assert_eq!(fmi2SetFMUstate(f.c, std::ptr::null_mut()), Status::Error);
     }
 }
 
@@ -65,9 +67,9 @@ fn set_on_a_fresh_instance_restores_state_machine_and_time_fmpy_pattern() {
     let b = Fmu::new("b");
     unsafe {
         let mut s: Fmi2FmuState = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(a.c, &mut s), FMI2_OK);
-        assert_eq!(fmi2SetFMUstate(b.c, s), FMI2_OK);
-        assert_eq!(fmi2FreeFMUstate(b.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2GetFMUstate(a.c, &mut s), Status::Ok);
+        assert_eq!(fmi2SetFMUstate(b.c, s), Status::Ok);
+        assert_eq!(fmi2FreeFMUstate(b.c, &mut s), Status::Ok);
     }
     assert_eq!(b.state(), State::StepComplete);
     assert_eq!(b.get_real("time"), 1800.0);
@@ -77,24 +79,24 @@ fn set_on_a_fresh_instance_restores_state_machine_and_time_fmpy_pattern() {
 #[test]
 fn serialized_state_restores_in_a_fresh_instance_bit_identically() {
     let a = Fmu::initialized("a");
-    assert_eq!(a.set_real("externalForce[3]", 0.25), FMI2_OK);
+    assert_eq!(a.set_real("externalForce[3]", 0.25), Status::Ok);
     step_n(&a, 0.0, 7, 360.0);
-    assert_eq!(a.set_real("tensionTarget", 250.0), FMI2_OK); // pending tunable is state too
+    assert_eq!(a.set_real("tensionTarget", 250.0), Status::Ok); // pending tunable is state too
     let bytes = a.serialize();
     let b = Fmu::new("b");
-    assert_eq!(b.restore(&bytes), FMI2_OK, "{:?}", b.sink.messages());
+    assert_eq!(b.restore(&bytes), Status::Ok, "{:?}", b.sink.messages());
     assert_eq!(b.state(), State::StepComplete);
     assert_eq!(a.all_reals(), b.all_reals());
     assert_eq!(step_n(&a, 2520.0, 30, 360.0), step_n(&b, 2520.0, 30, 360.0));
     // serializing the restored instance gives the same bytes as the original did
     let c = Fmu::new("c");
-    assert_eq!(c.restore(&bytes), FMI2_OK);
+    assert_eq!(c.restore(&bytes), Status::Ok);
     assert_eq!(c.serialize(), bytes);
     // and states of the other lifecycle stages round-trip too
     for f in [Fmu::new("i"), Fmu::initialized("s")] {
         let bytes = f.serialize();
         let g = Fmu::new("g");
-        assert_eq!(g.restore(&bytes), FMI2_OK);
+        assert_eq!(g.restore(&bytes), Status::Ok);
         assert_eq!(g.state(), f.state());
         assert_eq!(g.serialize(), bytes);
     }
@@ -116,7 +118,7 @@ fn state_size_does_not_grow_with_simulated_time() {
 
 fn expect_rejected(f: &Fmu, bytes: &[u8], needle: &str) {
     f.sink.clear();
-    assert_eq!(f.restore(bytes), FMI2_ERROR, "{needle}");
+    assert_eq!(f.restore(bytes), Status::Error, "{needle}");
     let m = f.sink.last().unwrap().message;
     assert!(
         m.contains("fmi2DeSerializeFMUstate") && m.contains(needle),
@@ -165,13 +167,13 @@ fn malformed_buffers_are_rejected_with_a_message() {
     // serialize with a wrong size
     unsafe {
         let mut s: Fmi2FmuState = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(f.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2GetFMUstate(f.c, &mut s), Status::Ok);
         let mut size = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut size), FMI2_OK);
+        assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut size), Status::Ok);
         let mut buf = vec![0u8; size + 1];
         assert_eq!(
             fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr(), size + 1),
-            FMI2_ERROR
+            Status::Error
         );
         assert!(
             f.sink
@@ -180,12 +182,12 @@ fn malformed_buffers_are_rejected_with_a_message() {
                 .message
                 .contains(&format!("expected size = {size}"))
         );
-        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), FMI2_OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), Status::Ok);
     }
     // the target instance is unchanged and usable
     assert_eq!(f.all_reals(), before);
     assert_eq!(f.state(), State::StepComplete);
-    assert_eq!(f.do_step(0.0, 360.0), FMI2_OK);
+    assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
 }
 
 /// Seed inputs of the `deserialize_state` fuzz target (`fuzz/`): valid states of every
@@ -196,7 +198,7 @@ fn fuzz_seed_states_restore() {
     let stepped = Fmu::initialized("stepped");
     step_n(&stepped, 0.0, 3, 360.0);
     let terminated = Fmu::initialized("terminated");
-    assert_eq!(terminated.terminate(), FMI2_OK);
+    assert_eq!(terminated.terminate(), Status::Ok);
     let init = Fmu::new("init");
     init.setup(0.0, Some(86400.0));
     init.enter_init();
@@ -212,7 +214,7 @@ fn fuzz_seed_states_restore() {
     }
     for (name, bytes) in &states {
         let f = Fmu::new("check");
-        assert_eq!(f.restore(bytes), FMI2_OK, "{name}");
+        assert_eq!(f.restore(bytes), Status::Ok, "{name}");
         if let Some(d) = &dir {
             let mut raw = vec![0u8];
             raw.extend_from_slice(bytes);
@@ -235,14 +237,14 @@ proptest! {
     ) {
         let f = Fmu::new("fuzz");
         let s = f.restore(&junk);
-        prop_assert_eq!(s, FMI2_ERROR);
+        prop_assert_eq!(s, Status::Error);
         let mut good = Fmu::new("good").serialize();
         for (at, x) in flips {
             let i = at % good.len();
             good[i] ^= x.max(1);
         }
         let s = f.restore(&good);
-        prop_assert!(s == FMI2_ERROR || s == FMI2_OK);
+        prop_assert!(s == Status::Error || s == Status::Ok);
         prop_assert_eq!(f.state(), State::Instantiated);
     }
 
@@ -261,7 +263,7 @@ proptest! {
                 unsafe { fmi2GetReal(f.c, &r, 1, &mut t) };
                 t
             };
-            let s: c_int = unsafe {
+            let s: Status = unsafe {
                 match op {
                     0 => f.setup(0.0, Some(7200.0)),
                     1 => f.enter_init(),
@@ -274,15 +276,15 @@ proptest! {
                     8 => f.set_real("phi", 0.7),
                     9 => f.set_real("tensionMin", 500.0),
                     10 => fmi2GetFMUstate(f.c, &mut snapshot),
-                    11 => if snapshot.is_null() { FMI2_OK } else { fmi2SetFMUstate(f.c, snapshot) },
+                    11 => if snapshot.is_null() { Status::Ok } else { fmi2SetFMUstate(f.c, snapshot) },
                     12 => fmi2CancelStep(f.c),
                     13 => f.set_real("tensionMin", 1.0),
                     14 => { let mut x = 0.0; let r = vr("cable[2].tension"); fmi2GetReal(f.c, &r, 1, &mut x) }
                     _ => fmi2SetTime(f.c, 1.0),
                 }
             };
-            prop_assert!((0..=4).contains(&s), "status {}", s);
-            if s == FMI2_ERROR && f.state() != State::Error {
+            prop_assert!(s != Status::Pending, "status {}: this FMU is synchronous", s);
+            if s == Status::Error && f.state() != State::Error {
                 prop_assert_eq!(f.state(), before, "rejected call changed the state");
             }
         }
@@ -320,14 +322,14 @@ fn crafted_states_violating_invariants_are_rejected() {
     data.criteria = Some(monitor);
     let g = Fmu::new("target");
     g.sink.clear();
-    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("implausible"));
     let mut data = decode(&good).unwrap();
     data.time = f64::NAN;
-    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite time"));
     let mut data = decode(&good).unwrap();
     data.inputs[4] = f64::INFINITY;
-    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert_eq!(g.state(), State::Instantiated);
 }

@@ -4,6 +4,7 @@
 mod fmi_support;
 
 use fmi_support::*;
+use omega_cable::fmi::abi::Status;
 
 const STEPS: usize = 48; // 1800 s steps over a day
 
@@ -27,7 +28,11 @@ fn sixty_four_instances_on_four_threads_match_a_lone_instance() {
                     for n in 0..STEPS {
                         for (f, trace) in fmus.iter().zip(traces.iter_mut()) {
                             let s = f.do_step(n as f64 * h, h);
-                            assert!(s == 0 || s == 1, "{:?}", f.sink.messages());
+                            assert!(
+                                s == Status::Ok || s == Status::Warning,
+                                "{:?}",
+                                f.sink.messages()
+                            );
                             trace.push(f.all_reals());
                         }
                     }

@@ -432,7 +432,7 @@ fn state_get_set_is_bit_identical_and_reset_reruns() {
             ok(reader.read(&inst, (k + 1) as f64 * 360.0))
         })
         .collect();
-    ok(inst.set_state(state));
+    ok(inst.set_state(&state));
     let again: Vec<Sample> = (50..80)
         .map(|k| {
             ok(inst.do_step(k as f64 * 360.0, 360.0));
@@ -485,7 +485,7 @@ fn serialized_state_restores_in_another_process_bit_identically() {
         ok(inst.do_step(k as f64 * 360.0, 360.0));
     }
     let state = ok(inst.get_state());
-    let bytes = ok(inst.serialize(state));
+    let bytes = ok(inst.serialize(&state));
     ok(inst.free_state(state));
     let mut expected = String::new();
     for k in 100..140 {

@@ -511,6 +511,11 @@ impl Fmu {
 // ---------------------------------------------------------------------------------------------
 // An instance
 
+/// An `fmi2FMUstate` of an instance (opaque; release it with [`Instance::free_state`] of the
+/// same instance, or it leaks).
+#[derive(Debug)]
+pub struct FmuState(*mut c_void);
+
 /// An instance; `fmi2FreeInstance` on drop.
 pub struct Instance<'a> {
     /// The functions of its binary.
@@ -719,45 +724,47 @@ impl Instance<'_> {
     }
 
     /// `fmi2GetFMUstate` into a new state.
-    pub fn get_state(&self) -> Result<*mut c_void> {
+    pub fn get_state(&self) -> Result<FmuState> {
         let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: state is a valid out pointer (NULL → the FMU allocates).
         let s = unsafe { (self.f.get_fmu_state)(self.component, &mut state) };
         self.check("fmi2GetFMUstate", s)?;
-        Ok(state)
+        Ok(FmuState(state))
     }
 
     /// `fmi2SetFMUstate`.
-    pub fn set_state(&self, state: *mut c_void) -> Result<Status> {
-        // SAFETY: the FMU checks the state pointer it gets (it came from this FMU).
-        let s = unsafe { (self.f.set_fmu_state)(self.component, state) };
+    pub fn set_state(&self, state: &FmuState) -> Result<Status> {
+        // SAFETY: the state came from fmi2GetFMUstate/fmi2DeSerializeFMUstate of this binary
+        // and was not freed (FmuState is consumed by free_state).
+        let s = unsafe { (self.f.set_fmu_state)(self.component, state.0) };
         self.check("fmi2SetFMUstate", s)
     }
 
     /// `fmi2FreeFMUstate`.
-    pub fn free_state(&self, mut state: *mut c_void) -> Result<Status> {
-        // SAFETY: state came from this FMU and is freed once.
-        let s = unsafe { (self.f.free_fmu_state)(self.component, &mut state) };
+    pub fn free_state(&self, state: FmuState) -> Result<Status> {
+        let mut ptr = state.0;
+        // SAFETY: as in set_state; freed exactly once (the FmuState is consumed).
+        let s = unsafe { (self.f.free_fmu_state)(self.component, &mut ptr) };
         self.check("fmi2FreeFMUstate", s)
     }
 
     /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate`.
-    pub fn serialize(&self, state: *mut c_void) -> Result<Vec<u8>> {
+    pub fn serialize(&self, state: &FmuState) -> Result<Vec<u8>> {
         let mut size = 0usize;
-        // SAFETY: valid out pointer.
-        let s = unsafe { (self.f.serialized_fmu_state_size)(self.component, state, &mut size) };
+        // SAFETY: as in set_state; `size` is a valid out pointer.
+        let s = unsafe { (self.f.serialized_fmu_state_size)(self.component, state.0, &mut size) };
         self.check("fmi2SerializedFMUstateSize", s)?;
         let mut bytes = vec![0u8; size];
-        // SAFETY: the buffer has `size` bytes.
+        // SAFETY: as in set_state; the buffer has `size` bytes.
         let s = unsafe {
-            (self.f.serialize_fmu_state)(self.component, state, bytes.as_mut_ptr().cast(), size)
+            (self.f.serialize_fmu_state)(self.component, state.0, bytes.as_mut_ptr().cast(), size)
         };
         self.check("fmi2SerializeFMUstate", s)?;
         Ok(bytes)
     }
 
     /// `fmi2DeSerializeFMUstate` into a new state.
-    pub fn deserialize(&self, bytes: &[u8]) -> Result<*mut c_void> {
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState> {
         let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: the buffer has bytes.len() bytes; state is a valid out pointer.
         let s = unsafe {
@@ -769,7 +776,7 @@ impl Instance<'_> {
             )
         };
         self.check("fmi2DeSerializeFMUstate", s)?;
-        Ok(state)
+        Ok(FmuState(state))
     }
 }
 

@@ -10,7 +10,9 @@
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
 //!    `modelIdentifier`.
 //! 3. Binary checks: exported dynamic symbols are exactly FMI 2 functions (all 25 common + 9
-//!    co-simulation required; model-exchange stubs reported), `NEEDED` only glibc/libgcc_s,
+//!    co-simulation required; model-exchange stubs reported; nothing else, no test-only
+//!    symbol), the binary was built without the cargo feature `test-hooks` (its marker text is
+//!    absent), `NEEDED` only glibc/libgcc_s,
 //!    `fmi2Instantiate` accepts the XML's GUID and rejects another, maximum `GLIBC_x.y` symbol version reported.
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
 //!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
@@ -27,6 +29,7 @@ use std::process::{Command, ExitCode};
 
 use fmi_importer::ModelDescription;
 use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
+use omega_cable::fmi::abi::TEST_HOOKS_MARKER;
 use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
 use quick_xml::escape::escape;
 use zip::CompressionMethod;
@@ -358,32 +361,16 @@ fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
         .filter_map(|l| l.split_whitespace().next())
         .map(|s| s.split('@').next().unwrap_or(s).to_string())
         .collect();
-    let unexpected: Vec<&String> = exported.iter().filter(|s| !s.starts_with("fmi2")).collect();
-    if !unexpected.is_empty() {
-        return Err(format!(
-            "binary: exports non-FMI symbols (expected only fmi2*): {unexpected:?}"
-        )
-        .into());
-    }
+    check_exports(&exported)?;
     let set: BTreeSet<&str> = exported.iter().map(String::as_str).collect();
-    let missing: Vec<&str> = COMMON_FUNCTIONS
-        .iter()
-        .chain(CS_FUNCTIONS.iter())
-        .copied()
-        .filter(|f| !set.contains(f))
-        .collect();
-    if !missing.is_empty() {
-        return Err(format!(
-            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
-            missing.len()
-        )
-        .into());
-    }
     let me_stubs_missing = ME_FUNCTIONS
         .iter()
         .filter(|f| !set.contains(**f))
         .map(|f| f.to_string())
         .collect();
+    let bytes = std::fs::read(so_path)
+        .map_err(|e| format!("binary: cannot read {}: {e}", so_path.display()))?;
+    check_no_test_hooks(&bytes)?;
 
     // Dynamic dependencies.
     let dynamic = tool_output("readelf", &["-d", "-W"], so_path)?;
@@ -428,6 +415,68 @@ fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
         needed,
         max_glibc,
     })
+}
+
+/// Words that mark Rust-only test code; no exported symbol may contain one.
+const TEST_ONLY_WORDS: [&str; 3] = ["testing", "test_hook", "test-hook"];
+
+/// The exported dynamic symbols must be exactly FMI 2 functions: all 25 common + 9
+/// co-simulation ones, optionally the 10 model-exchange stubs, nothing else (in particular no
+/// test-only symbol).
+fn check_exports(exported: &[String]) -> Result<(), Error> {
+    let test_only: Vec<&String> = exported
+        .iter()
+        .filter(|s| {
+            let lower = s.to_ascii_lowercase();
+            TEST_ONLY_WORDS.iter().any(|w| lower.contains(w))
+        })
+        .collect();
+    if !test_only.is_empty() {
+        return Err(
+            format!("binary: exports test-only symbols {test_only:?}; expected none").into(),
+        );
+    }
+    let known: BTreeSet<&str> = fmi_importer::functions::all().collect();
+    let unexpected: Vec<&String> = exported
+        .iter()
+        .filter(|s| !known.contains(s.as_str()))
+        .collect();
+    if !unexpected.is_empty() {
+        return Err(format!(
+            "binary: exports symbols that are not FMI 2.0 functions (expected only the {} names of fmi2Functions.h): {unexpected:?}",
+            known.len()
+        )
+        .into());
+    }
+    let set: BTreeSet<&str> = exported.iter().map(String::as_str).collect();
+    let missing: Vec<&str> = COMMON_FUNCTIONS
+        .iter()
+        .chain(CS_FUNCTIONS.iter())
+        .copied()
+        .filter(|f| !set.contains(f))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
+            missing.len()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// The binary must be built without the cargo feature `test-hooks` of omega-cable: its
+/// marker text must not occur in the file.
+fn check_no_test_hooks(binary: &[u8]) -> Result<(), Error> {
+    let marker = TEST_HOOKS_MARKER.as_bytes();
+    if binary.windows(marker.len()).any(|w| w == marker) {
+        return Err(format!(
+            "binary: built with the cargo feature test-hooks (contains {TEST_HOOKS_MARKER:?}); \
+             expected a build without it: `cargo build --release --lib -p omega-cable --no-default-features`"
+        )
+        .into());
+    }
+    Ok(())
 }
 
 fn esc(s: &str) -> String {
@@ -705,4 +754,42 @@ fn lint_zip(path: &Path) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn exports_must_be_exactly_fmi2_functions() {
+        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
+        assert!(check_exports(&all).is_ok());
+        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
+        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
+        all.push("fmi2Testing_force_state".into());
+        let e = check_exports(&all).map_err(|e| e.to_string());
+        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
+        all.pop();
+        all.push("fmi2ExtraFunction".into());
+        assert!(
+            check_exports(&all).is_err(),
+            "an fmi2 name outside the standard"
+        );
+        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("9 are missing")));
+    }
+
+    #[test]
+    fn a_binary_with_the_test_hooks_marker_is_refused() {
+        let mut bytes = b"\x7fELF....".to_vec();
+        assert!(check_no_test_hooks(&bytes).is_ok());
+        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
+        bytes.extend_from_slice(b"\0tail");
+        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("test-hooks")));
+    }
 }

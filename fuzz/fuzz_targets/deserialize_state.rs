@@ -59,7 +59,7 @@ fuzz_target!(|data: &[u8]| {
     let c = unsafe {
         fmi2Instantiate(
             c"fuzz".as_ptr(),
-            FMI2_CO_SIMULATION,
+            FmuType::CoSimulation as c_int,
             g.as_ptr(),
             std::ptr::null(),
             &cb,
@@ -72,16 +72,16 @@ fuzz_target!(|data: &[u8]| {
     unsafe {
         let mut s: Fmi2FmuState = std::ptr::null_mut();
         let st = fmi2DeSerializeFMUstate(c, bytes.as_ptr(), bytes.len(), &mut s);
-        assert!(st == FMI2_OK || st == FMI2_ERROR);
-        if st == FMI2_OK {
+        assert!(st == Status::Ok || st == Status::Error);
+        if st == Status::Ok {
             assert!(!s.is_null());
             let st = fmi2SetFMUstate(c, s);
-            assert!((0..=4).contains(&st));
+            assert!(st <= Status::Fatal, "{st}");
             let r = 0u32; // time
             let mut t = 0.0;
             let _ = fmi2GetReal(c, &r, 1, &mut t);
             let st = fmi2DoStep(c, t, 360.0, 1);
-            assert!((0..=4).contains(&st));
+            assert!(st <= Status::Fatal, "{st}");
             let vrs: Vec<u32> = omega_cable::fmi::variables::VARIABLES
                 .iter()
                 .map(|v| v.vr)
@@ -89,18 +89,21 @@ fuzz_target!(|data: &[u8]| {
             let mut out = vec![0.0; vrs.len()];
             let _ = fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr());
             let mut size = 0usize;
-            if fmi2SerializedFMUstateSize(c, s, &mut size) == FMI2_OK {
+            if fmi2SerializedFMUstateSize(c, s, &mut size) == Status::Ok {
                 let mut buf = vec![0u8; size];
-                assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size), FMI2_OK);
+                assert_eq!(
+                    fmi2SerializeFMUstate(c, s, buf.as_mut_ptr(), size),
+                    Status::Ok
+                );
                 // what was accepted and re-serialized is accepted again
                 let mut again: Fmi2FmuState = std::ptr::null_mut();
                 assert_eq!(
                     fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut again),
-                    FMI2_OK
+                    Status::Ok
                 );
-                assert_eq!(fmi2FreeFMUstate(c, &mut again), FMI2_OK);
+                assert_eq!(fmi2FreeFMUstate(c, &mut again), Status::Ok);
             }
-            assert_eq!(fmi2FreeFMUstate(c, &mut s), FMI2_OK);
+            assert_eq!(fmi2FreeFMUstate(c, &mut s), Status::Ok);
         }
         fmi2FreeInstance(c);
     }

@@ -1,8 +1,9 @@
 //! Logging through the importer's `fmi2CallbackLogger` (fmi2-rules §3.10).
 //!
-//! The callback is declared with its five fixed parameters and called without varargs: the
-//! message is fully formatted here, `%` doubled (it is a printf format for the importer) and
-//! `#` doubled (`#<type><vr>#` is the variable-reference syntax), no trailing newline.
+//! Messages are fully formatted here, `%` doubled (the message is a printf format for the
+//! importer) and `#` doubled (`#<type><vr>#` is the variable-reference syntax), no trailing
+//! newline, and handed to a [`MessageSink`]. The one sink of the FMU calls the C callback; it
+//! lives in `abi` (the only module with `unsafe`), this module is safe code.
 //!
 //! Policy: messages of `fmi2Error`/`fmi2Fatal` are always delivered (every non-OK status is
 //! preceded by a log call, L4); `logStatusWarning`/`logStatusDiscard` are on by default and can
@@ -10,27 +11,14 @@
 //! `logTension` follow `loggingOn` of `fmi2Instantiate` and `fmi2SetDebugLogging`
 //! (`nCategories = 0` applies to every category, `logAll` to every category too).
 
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::{CStr, CString};
 
-/// `fmi2CallbackLogger` without the trailing varargs (see the module docs).
-pub type LoggerFn = unsafe extern "C" fn(
-    component_environment: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-);
+use super::status::Status;
 
-/// `fmi2Status` values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
-pub enum Status {
-    Ok = 0,
-    Warning = 1,
-    Discard = 2,
-    Error = 3,
-    Fatal = 4,
-    Pending = 5,
+/// Where formatted messages go (the importer's logger callback in the FMU).
+pub trait MessageSink {
+    /// Deliver one escaped message of `instance_name` with its status and category.
+    fn deliver(&self, instance_name: &CStr, status: Status, category: &CStr, message: &CStr);
 }
 
 /// Log categories, in the order of `LogCategories` in the XML.
@@ -95,11 +83,10 @@ pub fn escape_message(message: &str) -> String {
     out
 }
 
-/// The logger of one instance: callback, environment, a copy of the instance name and the
-/// enabled categories.
+/// The logger of one instance: the sink, a copy of the instance name and the enabled
+/// categories.
 pub struct Logger {
-    callback: LoggerFn,
-    environment: *mut c_void,
+    sink: Box<dyn MessageSink>,
     instance_name: CString,
     enabled: [bool; CATEGORY_COUNT],
 }
@@ -115,15 +102,9 @@ impl std::fmt::Debug for Logger {
 
 impl Logger {
     /// A logger with the default categories for `logging_on`.
-    pub fn new(
-        callback: LoggerFn,
-        environment: *mut c_void,
-        instance_name: CString,
-        logging_on: bool,
-    ) -> Self {
+    pub fn new(sink: Box<dyn MessageSink>, instance_name: CString, logging_on: bool) -> Self {
         let mut logger = Self {
-            callback,
-            environment,
+            sink,
             instance_name,
             enabled: [true; CATEGORY_COUNT],
         };
@@ -175,20 +156,8 @@ impl Logger {
         }
         let text = escape_message(message);
         let c_text = CString::new(text).unwrap_or_default();
-        // SAFETY: the callback was supplied by the importer in fmi2Instantiate (non-NULL,
-        // checked there) and must stay callable for the lifetime of the instance (FMI 2.0
-        // §2.1.5); all pointer arguments are valid NUL-terminated strings owned by us (or
-        // static) for the duration of the call, and the environment pointer is passed back
-        // unchanged.
-        unsafe {
-            (self.callback)(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status as c_int,
-                category.c_name().as_ptr(),
-                c_text.as_ptr(),
-            );
-        }
+        self.sink
+            .deliver(&self.instance_name, status, category.c_name(), &c_text);
     }
 }
 

@@ -6,9 +6,16 @@
 //! - [`model_description`]: `modelDescription.xml` and the GUID generated from the table.
 //! - [`state`]: the state machine and the one table of allowed calls.
 //! - [`instance`]: instance data (what an FMU state captures) and co-simulation semantics.
-//! - [`abi`]: the exported `fmi2*` functions and the one guard every call goes through.
+//! - [`abi`]: the exported `fmi2*` functions, split by concern, and the one guard every call
+//!   goes through; the only module with `unsafe` (every other one is `#[forbid(unsafe_code)]`).
+//! - [`status`]: `fmi2Status` ([`status::Status`], the one status type), `fmi2StatusKind`,
+//!   `fmi2Type`.
 //! - [`fmu_state`]: FMU state snapshots and their versioned, checksummed serialization.
-//! - [`logging`]: the logger callback, categories and message escaping.
+//! - [`logging`]: categories, message escaping and the per-instance logger (the C callback
+//!   itself is called in `abi`).
+//!
+//! The cargo feature `test-hooks` adds `abi::testing` (panic injection, forced states) for the
+//! tests; `fmu-build` never enables it and refuses a binary built with it.
 //!
 //! ## Choices where the standard or SPEC leave room (documented here once)
 //! - **Dependencies** (`ModelStructure`): at communication points, outputs computed from the
@@ -53,9 +60,17 @@
 )]
 
 pub mod abi;
+#[forbid(unsafe_code)]
 pub mod fmu_state;
+#[forbid(unsafe_code)]
 pub mod instance;
+#[forbid(unsafe_code)]
 pub mod logging;
+#[forbid(unsafe_code)]
 pub mod model_description;
+#[forbid(unsafe_code)]
 pub mod state;
+#[forbid(unsafe_code)]
+pub mod status;
+#[forbid(unsafe_code)]
 pub mod variables;

@@ -1,0 +1,408 @@
+//! Inquiry of version and platform, debug logging, creation and destruction, setup,
+//! initialization, termination, reset, and the co-simulation step.
+//!
+//! Time bookkeeping of `fmi2DoStep`: `currentCommunicationPoint` must equal the FMU's time
+//! within 1e-9 s + 1e-9·|t| (absolute + relative, [`TIME_TOLERANCE`]); the end `tc + h` must
+//! be finite; the step ends exactly at `tc + h` (the master's time), snapped to `stopTime` when
+//! within the same tolerance of it.
+
+use std::ffi::{CStr, c_char, c_int, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::callbacks::{CLogger, CallbackFunctions};
+use super::guard::{Failure, c_slice, fail, guard, reject};
+use super::{Fmi2Component, INSTANCE_TAG, Instance, TIME_TOLERANCE};
+use crate::fmi::instance::InstanceData;
+use crate::fmi::logging::{Category, Logger};
+use crate::fmi::model_description::guid;
+use crate::fmi::state::{Function, State};
+use crate::fmi::status::{FmuType, Status};
+use crate::model::tension::AllocationStatus;
+
+/// `fmi2GetTypesPlatform`: `"default"`.
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: `"2.0"`.
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2SetDebugLogging`: `nCategories = 0` switches every category.
+///
+/// # Safety
+/// `c` NULL or a live instance; `categories` NULL or `nCategories` valid pointers to
+/// NUL-terminated strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: Fmi2Component,
+    loggingOn: c_int,
+    nCategories: usize,
+    categories: *const *const c_char,
+) -> Status {
+    // SAFETY: forwarded caller contract (see `guard`).
+    unsafe {
+        guard(c, Function::SetDebugLogging, |inst| {
+            // SAFETY: caller contract on `categories`.
+            let names = c_slice(categories, nCategories, "categories")?;
+            let mut indices = Vec::with_capacity(names.len());
+            for &p in names {
+                if p.is_null() {
+                    return Err(reject("a category name is NULL"));
+                }
+                // SAFETY: non-NULL, NUL-terminated per the caller contract.
+                let name = CStr::from_ptr(p);
+                match Category::from_name(name.to_bytes()) {
+                    Some(i) => indices.push(i),
+                    None => {
+                        return Err(reject(format!(
+                            "unknown log category \"{}\"",
+                            name.to_string_lossy()
+                        )));
+                    }
+                }
+            }
+            if indices.is_empty() {
+                inst.logger.set_all(loggingOn != 0);
+            } else {
+                inst.logger.set_categories(&indices, loggingOn != 0);
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+fn is_blank(s: &CStr) -> bool {
+    s.to_bytes().iter().all(|b| b.is_ascii_whitespace())
+}
+
+/// `fmi2Instantiate`: returns NULL (after logging when a logger exists) for a NULL/empty
+/// name, a NULL or wrong GUID, NULL callbacks or logger, or a Model Exchange request.
+///
+/// # Safety
+/// String arguments NULL or NUL-terminated; `functions` NULL or a valid
+/// `fmi2CallbackFunctions` whose logger stays callable while the instance lives. All are
+/// copied; none is kept after the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: *const c_char,
+    fmuType: c_int,
+    fmuGUID: *const c_char,
+    fmuResourceLocation: *const c_char,
+    functions: *const CallbackFunctions,
+    visible: c_int,
+    loggingOn: c_int,
+) -> Fmi2Component {
+    let _ = visible;
+    let result = catch_unwind(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL and valid per the caller contract; copied.
+        let callbacks = unsafe { *functions };
+        let Some(callback) = callbacks.logger else {
+            return std::ptr::null_mut();
+        };
+        let sink = CLogger {
+            callback,
+            environment: callbacks.component_environment,
+        };
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        let name_copy = name.map(CStr::to_owned).unwrap_or_default();
+        let logger = Logger::new(Box::new(sink), name_copy, loggingOn != 0);
+        let refuse = |message: String| {
+            logger.log(
+                Status::Error,
+                Category::StatusError,
+                &format!("fmi2Instantiate: {message}"),
+            );
+            std::ptr::null_mut()
+        };
+        match name {
+            None => return refuse("instanceName is NULL".to_string()),
+            Some(n) if is_blank(n) => {
+                return refuse("expected a non-empty instanceName but was empty".to_string());
+            }
+            Some(_) => {}
+        }
+        match FmuType::from_raw(fmuType) {
+            Some(FmuType::CoSimulation) => {}
+            Some(FmuType::ModelExchange) => {
+                return refuse(
+                    "fmuType fmi2ModelExchange requested but this FMU implements co-simulation only"
+                        .to_string(),
+                );
+            }
+            None => {
+                return refuse(format!(
+                    "unknown fmuType {fmuType} (expected 1 = fmi2CoSimulation)"
+                ));
+            }
+        }
+        if fmuGUID.is_null() {
+            return refuse("fmuGUID is NULL".to_string());
+        }
+        // SAFETY: non-NULL, NUL-terminated per the caller contract.
+        let given = unsafe { CStr::from_ptr(fmuGUID) };
+        if given.to_bytes() != guid().as_bytes() {
+            return refuse(format!(
+                "expected fmuGUID = {} but was {}",
+                guid(),
+                given.to_string_lossy()
+            ));
+        }
+        let resource_location = (!fmuResourceLocation.is_null())
+            // SAFETY: non-NULL, NUL-terminated per the caller contract.
+            .then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_owned());
+        let instance = Box::new(Instance {
+            tag: INSTANCE_TAG,
+            data: InstanceData::instantiated(),
+            logger,
+            resource_location,
+            #[cfg(feature = "test-hooks")]
+            panic_in_next_step: false,
+        });
+        Box::into_raw(instance).cast::<c_void>()
+    });
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: releases everything; NULL is a no-op.
+///
+/// # Safety
+/// `c` NULL or a live instance; it must not be used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+    // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
+    let Some(instance) = (unsafe { super::guard::instance(c) }) else {
+        return;
+    };
+    instance.tag = 0;
+    // SAFETY: a live instance allocated by Box::into_raw in fmi2Instantiate; we own it from
+    // here (tag cleared) and nobody uses it afterwards (caller contract).
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+        drop(Box::from_raw(c.cast::<Instance>()));
+    }));
+}
+
+/// `fmi2SetupExperiment` (instantiated only).
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: Fmi2Component,
+    toleranceDefined: c_int,
+    tolerance: f64,
+    startTime: f64,
+    stopTimeDefined: c_int,
+    stopTime: f64,
+) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::SetupExperiment, |inst| {
+            if !startTime.is_finite() {
+                return Err(reject(format!(
+                    "expected a finite startTime but was {startTime}"
+                )));
+            }
+            if toleranceDefined != 0 && !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(reject(format!(
+                    "expected tolerance > 0 but was {tolerance}"
+                )));
+            }
+            let stop = if stopTimeDefined != 0 {
+                if !stopTime.is_finite() || stopTime < startTime {
+                    return Err(reject(format!(
+                        "expected stopTime >= startTime = {startTime} but was {stopTime}"
+                    )));
+                }
+                Some(stopTime)
+            } else {
+                None
+            };
+            let d = &mut inst.data;
+            d.start_time = startTime;
+            d.time = startTime;
+            d.last_successful_time = startTime;
+            d.stop_time = stop;
+            d.tolerance = (toleranceDefined != 0).then_some(tolerance);
+            d.outputs_valid = false;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::EnterInitializationMode, |inst| {
+            inst.data.state = State::InitializationMode;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// Status of a finished evaluation (start sample or step): Warning / Error when the tensions do
+/// not solve the problem (`tensionFeasible = false`, [`crate::model::tension::is_feasible`]).
+fn allocation_outcome(
+    inst: &mut Instance,
+    status: AllocationStatus,
+    t: f64,
+) -> Result<Status, Failure> {
+    if inst.data.outputs.feasible {
+        if status == AllocationStatus::Degenerate && inst.logger.enabled(Category::Tension) {
+            inst.logger.log(
+                Status::Ok,
+                Category::Tension,
+                &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
+            );
+        }
+        return Ok(Status::Ok);
+    }
+    let residual = inst.data.outputs.residual;
+    let msg = format!(
+        "tension distribution infeasible at t = {t} s: no tension within \
+         [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
+    );
+    if inst.data.fail_on_infeasible {
+        Err(fail(format!("{msg} (failOnInfeasible = true)")))
+    } else {
+        inst.log(Status::Warning, &msg);
+        Ok(Status::Warning)
+    }
+}
+
+/// `fmi2ExitInitializationMode`: validates the parameters (errors name the FMI variable),
+/// evaluates the start sample and starts the running criteria.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::ExitInitializationMode, |inst| {
+            inst.data.model = None;
+            inst.data.tunables_pending = false;
+            let status = inst
+                .data
+                .compute_initial_outputs()
+                .map_err(|e| fail(e.to_string()))?;
+            inst.data.state = State::StepComplete;
+            inst.data.last_successful_time = inst.data.time;
+            let t = inst.data.time;
+            allocation_outcome(inst, status, t)
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::Terminate, |inst| {
+            inst.data.state = State::Terminated;
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi2Reset`: back to the state right after instantiation (start values restored).
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::Reset, |inst| {
+            inst.data = InstanceData::instantiated();
+            #[cfg(feature = "test-hooks")]
+            {
+                inst.panic_in_next_step = false;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= TIME_TOLERANCE + TIME_TOLERANCE * a.abs().max(b.abs())
+}
+
+/// The end of a step `tc + h`, or why the step is rejected (instance unchanged).
+fn step_end(inst: &Instance, tc: f64, h: f64) -> Result<f64, Failure> {
+    if !tc.is_finite() {
+        return Err(reject(format!(
+            "expected a finite currentCommunicationPoint but was {tc}"
+        )));
+    }
+    if !(h.is_finite() && h > 0.0) {
+        return Err(reject(format!(
+            "expected communicationStepSize > 0 (finite) but was {h}"
+        )));
+    }
+    let now = inst.data.time;
+    if !close(tc, now) {
+        return Err(reject(format!(
+            "expected currentCommunicationPoint = {now} but was {tc}"
+        )));
+    }
+    let t_end = tc + h;
+    if !t_end.is_finite() {
+        return Err(reject(format!(
+            "expected a finite currentCommunicationPoint + communicationStepSize but was {t_end}"
+        )));
+    }
+    match inst.data.stop_time {
+        Some(stop) if close(t_end, stop) => Ok(stop),
+        Some(stop) if t_end > stop => Err(reject(format!(
+            "expected currentCommunicationPoint + communicationStepSize <= stopTime = {stop} but was {t_end}"
+        ))),
+        _ => Ok(t_end),
+    }
+}
+
+/// `fmi2DoStep`: evaluate the model at `tc + h` with the current inputs, update the running
+/// criteria. No heap allocation on the feasible path.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: Fmi2Component,
+    currentCommunicationPoint: f64,
+    communicationStepSize: f64,
+    noSetFMUStatePriorToCurrentPoint: c_int,
+) -> Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard(c, Function::DoStep, |inst| {
+            let t_end = step_end(inst, currentCommunicationPoint, communicationStepSize)?;
+            inst.data.apply_tunables().map_err(|e| {
+                reject(format!(
+                    "{e} (tunable parameters not applied, step not taken)"
+                ))
+            })?;
+            #[cfg(feature = "test-hooks")]
+            super::testing::panic_if_armed(inst);
+            let status = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+            allocation_outcome(inst, status, t_end)
+        })
+    }
+}

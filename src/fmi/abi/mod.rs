@@ -1,0 +1,88 @@
+//! The exported C ABI: every FMI 2.0 common (25) and co-simulation (9) function, plus the
+//! Model Exchange functions as stubs that log and return `fmi2Error`. The only place of the FMI
+//! layer with `unsafe` code; every other module is `#[forbid(unsafe_code)]`.
+//!
+//! Split by concern:
+//! - [`guard`]: the one entry-point guard (NULL check, tag check against foreign pointers, the
+//!   state check against [`super::state::FUNCTIONS`], `catch_unwind` → `fmi2Fatal`, status
+//!   escalation) and the checked conversions of C arrays;
+//! - [`callbacks`]: `fmi2CallbackFunctions` and the one call of the importer's logger;
+//! - [`lifecycle`]: version/platform, debug logging, instantiate/free, setup, initialization,
+//!   terminate, reset and `fmi2DoStep`;
+//! - [`values`]: `fmi2Get/Set{Real,Integer,Boolean,String}` through one generic helper;
+//! - [`fmu_state`]: `fmi2Get/Set/FreeFMUstate` and (de)serialization;
+//! - [`status`]: `fmi2Get*Status` and `fmi2CancelStep`;
+//! - [`unsupported`]: what this FMU does not provide (Model Exchange, derivatives);
+//! - `testing` (cargo feature `test-hooks`, never enabled by `fmu-build`): Rust-only hooks for
+//!   the tests (panic injection, forced states).
+//!
+//! Error handling policy (documented choice): a call that is *rejected* — wrong state, NULL
+//! or invalid arguments, unknown value references, wrong types, values that may not be set —
+//! logs, returns `fmi2Error` and leaves the instance unchanged (so an importer may correct the
+//! call). A call that *fails* while doing its work (invalid parameters at
+//! `fmi2ExitInitializationMode`, an infeasible tension problem with `failOnInfeasible`, a
+//! state that cannot be rebuilt) moves the instance to the `error` state, from which only
+//! `fmi2Reset`, `fmi2SetFMUstate`, the getters "for debugging" and `fmi2FreeInstance` lead on.
+//! A panic moves it to `fatal`.
+
+#![allow(non_snake_case)]
+
+use std::ffi::{CString, c_void};
+
+use super::instance::InstanceData;
+use super::logging::{Category, Logger};
+
+mod callbacks;
+mod fmu_state;
+mod guard;
+mod lifecycle;
+mod status;
+#[cfg(feature = "test-hooks")]
+pub mod testing;
+mod unsupported;
+mod values;
+
+pub use super::status::{FmuType, Status, StatusKind};
+pub use callbacks::{CallbackFunctions, LoggerFn};
+pub use fmu_state::*;
+pub use lifecycle::*;
+pub use status::*;
+pub use unsupported::*;
+pub use values::*;
+
+/// `fmi2Component`.
+pub type Fmi2Component = *mut c_void;
+/// `fmi2FMUstate`.
+pub type Fmi2FmuState = *mut c_void;
+/// `fmi2ValueReference`.
+pub type Fmi2ValueReference = u32;
+
+/// Tag of a live instance (best-effort detection of foreign or freed pointers).
+const INSTANCE_TAG: u64 = 0x4f4d_4547_4143_4142; // "OMEGACAB"
+
+/// Text present in a binary built with the cargo feature `test-hooks` (the message of the
+/// injected panic, see `testing`); `fmu-build` refuses to package a binary that contains it.
+pub const TEST_HOOKS_MARKER: &str = "omega-cable test-hooks: panic requested in fmi2DoStep";
+
+/// Absolute and relative tolerance of the communication-point check.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// One FMU instance (what `fmi2Component` points to).
+struct Instance {
+    tag: u64,
+    data: InstanceData,
+    logger: Logger,
+    /// The copied `fmuResourceLocation` (fmi2-rules I2); this FMU ships no resources.
+    #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]
+    resource_location: Option<CString>,
+    /// Test hook: panic in the next `fmi2DoStep` (see `testing`).
+    #[cfg(feature = "test-hooks")]
+    panic_in_next_step: bool,
+}
+
+impl Instance {
+    fn log(&self, status: Status, message: &str) {
+        self.logger
+            .log(status, Category::for_status(status), message);
+    }
+}
