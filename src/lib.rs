@@ -12,7 +12,8 @@
 //! - [`fmi`] — the FMI 2.0 co-simulation C ABI; only translates between C and [`model`].
 //! - [`cli`] — the `omega-cable` command line (uses `model` and `report`).
 //!
-//! `report` and `cli` sit behind the default feature `cli`; the FMU is built without it
+//! `report` sits behind the feature `report` (enabled by the default feature `cli`, which adds
+//! `cli`); the main job (`paper-day`) uses `report` only; the FMU is built without either
 //! (`fmu-build` passes `--no-default-features`), so the shared library links only the
 //! physics and FMI dependencies.
 #![deny(unsafe_op_in_unsafe_fn)]
@@ -20,7 +21,7 @@
 #[forbid(unsafe_code)]
 pub mod model;
 
-#[cfg(feature = "cli")]
+#[cfg(feature = "report")]
 #[forbid(unsafe_code)]
 pub mod report;
 
