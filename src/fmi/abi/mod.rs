@@ -3,16 +3,16 @@
 //! layer with `unsafe` code; every other module is `#[forbid(unsafe_code)]`.
 //!
 //! Split by concern:
-//! - [`guard`]: the one entry-point guard (NULL check, tag check against foreign pointers, the
+//! - `guard`: the one entry-point guard (NULL check, tag check against foreign pointers, the
 //!   state check against [`super::state::FUNCTIONS`], `catch_unwind` → `fmi2Fatal`, status
 //!   escalation) and the checked conversions of C arrays;
-//! - [`callbacks`]: `fmi2CallbackFunctions` and the one call of the importer's logger;
-//! - [`lifecycle`]: version/platform, debug logging, instantiate/free, setup, initialization,
+//! - `callbacks`: `fmi2CallbackFunctions` and the one call of the importer's logger;
+//! - `lifecycle`: version/platform, debug logging, instantiate/free, setup, initialization,
 //!   terminate, reset and `fmi2DoStep`;
-//! - [`values`]: `fmi2Get/Set{Real,Integer,Boolean,String}` through one generic helper;
-//! - [`fmu_state`]: `fmi2Get/Set/FreeFMUstate` and (de)serialization;
-//! - [`status`]: `fmi2Get*Status` and `fmi2CancelStep`;
-//! - [`unsupported`]: what this FMU does not provide (Model Exchange, derivatives);
+//! - `values`: `fmi2Get/Set{Real,Integer,Boolean,String}` through one generic helper;
+//! - `fmu_state`: `fmi2Get/Set/FreeFMUstate` and (de)serialization;
+//! - `status`: `fmi2Get*Status` and `fmi2CancelStep`;
+//! - `unsupported`: what this FMU does not provide (Model Exchange, derivatives);
 //! - `testing` (cargo feature `test-hooks`, never enabled by `fmu-build`): Rust-only hooks for
 //!   the tests (panic injection, forced states).
 //!
