@@ -1,0 +1,110 @@
+//! An extracted `.fmu` archive ([`Fmu`]): model description + binary by `modelIdentifier`.
+
+use std::path::{Path, PathBuf};
+
+use crate::{Binary, Error, Instance, ModelDescription, Result, platform};
+
+/// A loaded FMU: the extracted archive, its model description and the loaded binary.
+pub struct Fmu {
+    /// Where the archive was extracted (removed on drop).
+    pub dir: tempfile::TempDir,
+    /// The parsed `modelDescription.xml`.
+    pub md: ModelDescription,
+    /// The raw XML text.
+    pub xml: String,
+    /// The binary `binaries/<platform>/<modelIdentifier>.<ext>`.
+    pub binary: Binary,
+}
+
+/// `$CARGO_TARGET_DIR/fmu/<model_identifier>.fmu` if that variable is set, else
+/// `<this workspace>/target/fmu/<model_identifier>.fmu`: where `fmu-build` writes the FMUs of
+/// this workspace.
+pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../target"));
+    target.join("fmu").join(format!("{model_identifier}.fmu"))
+}
+
+impl Fmu {
+    /// Unzip `path`, read its `modelDescription.xml` and load the co-simulation binary named by
+    /// `CoSimulation/@modelIdentifier`.
+    pub fn load(path: &Path) -> Result<Fmu> {
+        if !path.exists() {
+            return Err(Error::new(format!(
+                "{} not found: run `cargo run --release -p fmu-build` first",
+                path.display()
+            )));
+        }
+        let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
+        let file = std::fs::File::open(path)
+            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+        let mut archive = zip::ZipArchive::new(file)
+            .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
+        archive
+            .extract(dir.path())
+            .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
+        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+            .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
+        let md = ModelDescription::parse(&xml).map_err(|e| Error::new(e.to_string()))?;
+        let id = md.model_identifier().ok_or_else(|| {
+            Error::new(
+                "modelDescription.xml: expected CoSimulation/@modelIdentifier but found none",
+            )
+        })?;
+        let so = dir
+            .path()
+            .join("binaries")
+            .join(platform())
+            .join(format!("{id}{}", std::env::consts::DLL_SUFFIX));
+        let binary = Binary::load(&so)?;
+        Ok(Fmu {
+            dir,
+            md,
+            xml,
+            binary,
+        })
+    }
+
+    /// The value reference of a variable by name.
+    pub fn vr(&self, name: &str) -> Result<u32> {
+        self.md.value_reference(name).ok_or_else(|| {
+            Error::new(format!(
+                "modelDescription.xml has no variable named {name:?}"
+            ))
+        })
+    }
+
+    /// The resource location URI of the extracted archive.
+    pub fn resource_uri(&self) -> String {
+        format!("file://{}/resources", self.dir.path().display())
+    }
+
+    /// Instantiate a co-simulation instance with `loggingOn = true`.
+    pub fn instantiate(&self, name: &str) -> Result<Instance<'_>> {
+        self.instantiate_with(name, true, false)
+    }
+
+    /// Instantiate with the XML's GUID, explicit `loggingOn` and stderr echo of the log.
+    pub fn instantiate_with(
+        &self,
+        name: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance<'_>> {
+        let mut inst = self.binary.instantiate(
+            name,
+            self.md.guid(),
+            &self.resource_uri(),
+            logging_on,
+            echo,
+        )?;
+        inst.md = Some(&self.md);
+        Ok(inst)
+    }
+
+    /// See [`Binary::keep_loaded`].
+    pub fn keep_loaded(self) {
+        self.binary.keep_loaded();
+    }
+}

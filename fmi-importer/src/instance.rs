@@ -1,0 +1,277 @@
+//! One instance of a co-simulation FMU ([`Instance`]) and its calls.
+
+use std::ffi::{c_int, c_void};
+
+use crate::{
+    CallbackFunctions, Component, Error, Functions, LogRecord, LogSink, ModelDescription, Result,
+    Status,
+};
+
+/// An `fmi2FMUstate` of an instance (opaque; release it with [`Instance::free_state`] of the
+/// same instance, or it leaks).
+#[derive(Debug)]
+pub struct FmuState(*mut c_void);
+
+/// An instance; `fmi2FreeInstance` on drop.
+pub struct Instance<'a> {
+    /// The functions of its binary.
+    pub f: &'a Functions,
+    pub(crate) md: Option<&'a ModelDescription>,
+    /// The `fmi2Component`.
+    pub component: Component,
+    /// Where the logger stores messages (the `componentEnvironment`).
+    pub sink: Box<LogSink>,
+    pub(crate) _callbacks: Box<CallbackFunctions>,
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        // SAFETY: component came from fmi2Instantiate of this binary and is freed exactly once.
+        unsafe { (self.f.free_instance)(self.component) };
+    }
+}
+
+impl Instance<'_> {
+    /// The `componentEnvironment` pointer given at instantiation.
+    pub fn env_ptr(&self) -> usize {
+        self.sink.env_ptr() as usize
+    }
+
+    /// Messages received so far.
+    pub fn log(&self) -> Vec<LogRecord> {
+        self.sink.records()
+    }
+
+    /// `Ok(status)` for fmi2OK/fmi2Warning, else an [`Error`] naming the call, the status and
+    /// the last log messages.
+    pub fn check(&self, what: &str, raw: c_int) -> Result<Status> {
+        match Status::from_raw(raw) {
+            Some(s @ (Status::Ok | Status::Warning)) => Ok(s),
+            status => {
+                let log = self.log();
+                let last: Vec<&str> = log
+                    .iter()
+                    .rev()
+                    .take(3)
+                    .map(|r| r.message.as_str())
+                    .collect();
+                Err(Error {
+                    status,
+                    message: format!("{what} returned status {raw}; last log messages: {last:?}"),
+                })
+            }
+        }
+    }
+
+    /// The value reference of a variable by name (from the model description).
+    pub fn vr(&self, name: &str) -> Result<u32> {
+        let md = self.md.ok_or_else(|| {
+            Error::new(format!(
+                "no modelDescription.xml for this instance: cannot look up {name:?}"
+            ))
+        })?;
+        md.value_reference(name).ok_or_else(|| {
+            Error::new(format!(
+                "modelDescription.xml has no variable named {name:?}"
+            ))
+        })
+    }
+
+    fn vrs(&self, names: &[&str]) -> Result<Vec<u32>> {
+        names.iter().map(|n| self.vr(n)).collect()
+    }
+
+    /// `fmi2SetupExperiment` (tolerance undefined; stop time defined if `Some`).
+    pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe {
+            (self.f.setup_experiment)(
+                self.component,
+                0,
+                0.0,
+                start,
+                c_int::from(stop.is_some()),
+                stop.unwrap_or(0.0),
+            )
+        };
+        self.check("fmi2SetupExperiment", s)
+    }
+
+    /// `fmi2EnterInitializationMode`.
+    pub fn enter_initialization_mode(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.enter_initialization_mode)(self.component) };
+        self.check("fmi2EnterInitializationMode", s)
+    }
+
+    /// `fmi2ExitInitializationMode`.
+    pub fn exit_initialization_mode(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.exit_initialization_mode)(self.component) };
+        self.check("fmi2ExitInitializationMode", s)
+    }
+
+    /// Setup, enter and exit initialization (the usual importer sequence).
+    pub fn initialize(&self, start: f64, stop: Option<f64>) -> Result<()> {
+        self.setup_experiment(start, stop)?;
+        self.enter_initialization_mode()?;
+        self.exit_initialization_mode()?;
+        Ok(())
+    }
+
+    /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`; the raw status.
+    pub fn do_step_raw(&self, t: f64, h: f64) -> c_int {
+        // SAFETY: a live component of this binary.
+        unsafe { (self.f.do_step)(self.component, t, h, 1) }
+    }
+
+    /// `fmi2DoStep`; fmi2OK or fmi2Warning accepted.
+    pub fn do_step(&self, t: f64, h: f64) -> Result<Status> {
+        let s = self.do_step_raw(t, h);
+        self.check("fmi2DoStep", s)
+    }
+
+    /// `fmi2Terminate`.
+    pub fn terminate(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.terminate)(self.component) };
+        self.check("fmi2Terminate", s)
+    }
+
+    /// `fmi2Reset`.
+    pub fn reset(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.reset)(self.component) };
+        self.check("fmi2Reset", s)
+    }
+
+    /// `fmi2GetReal` for the given value references.
+    pub fn get_reals(&self, vrs: &[u32]) -> Result<Vec<f64>> {
+        let mut out = vec![f64::NAN; vrs.len()];
+        // SAFETY: both arrays have vrs.len() elements.
+        let s =
+            unsafe { (self.f.get_real)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetReal", s)?;
+        Ok(out)
+    }
+
+    /// `fmi2GetBoolean` for the given value references.
+    pub fn get_booleans(&self, vrs: &[u32]) -> Result<Vec<bool>> {
+        let mut out: Vec<c_int> = vec![-1; vrs.len()];
+        // SAFETY: both arrays have vrs.len() elements.
+        let s = unsafe {
+            (self.f.get_boolean)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+        };
+        self.check("fmi2GetBoolean", s)?;
+        Ok(out.into_iter().map(|x| x != 0).collect())
+    }
+
+    /// `fmi2GetReal` of one variable by name.
+    pub fn real(&self, name: &str) -> Result<f64> {
+        Ok(self.get_reals(&[self.vr(name)?])?[0])
+    }
+
+    /// `fmi2GetBoolean` of one variable by name.
+    pub fn boolean(&self, name: &str) -> Result<bool> {
+        Ok(self.get_booleans(&[self.vr(name)?])?[0])
+    }
+
+    /// `fmi2GetInteger` of one variable by name.
+    pub fn integer(&self, name: &str) -> Result<i32> {
+        let vr = [self.vr(name)?];
+        let mut out: c_int = -1;
+        // SAFETY: one element each.
+        let s = unsafe { (self.f.get_integer)(self.component, vr.as_ptr(), 1, &mut out) };
+        self.check("fmi2GetInteger", s)?;
+        Ok(out)
+    }
+
+    /// `fmi2SetReal` of variables by name (`names` and `values` of equal length).
+    pub fn set_reals(&self, names: &[&str], values: &[f64]) -> Result<Status> {
+        if names.len() != values.len() {
+            return Err(Error::new(format!(
+                "set_reals: expected as many values as names ({}) but got {}",
+                names.len(),
+                values.len()
+            )));
+        }
+        let vrs = self.vrs(names)?;
+        // SAFETY: both arrays have vrs.len() elements.
+        let s =
+            unsafe { (self.f.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetReal", s)
+    }
+
+    /// `fmi2SetInteger` of one variable by name.
+    pub fn set_integer(&self, name: &str, value: i32) -> Result<Status> {
+        let vr = [self.vr(name)?];
+        // SAFETY: one element each.
+        let s = unsafe { (self.f.set_integer)(self.component, vr.as_ptr(), 1, &value) };
+        self.check("fmi2SetInteger", s)
+    }
+
+    /// `fmi2SetBoolean` of one variable by name.
+    pub fn set_boolean(&self, name: &str, value: bool) -> Result<Status> {
+        let vr = [self.vr(name)?];
+        let value = c_int::from(value);
+        // SAFETY: one element each.
+        let s = unsafe { (self.f.set_boolean)(self.component, vr.as_ptr(), 1, &value) };
+        self.check("fmi2SetBoolean", s)
+    }
+
+    /// `fmi2GetFMUstate` into a new state.
+    pub fn get_state(&self) -> Result<FmuState> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        // SAFETY: state is a valid out pointer (NULL → the FMU allocates).
+        let s = unsafe { (self.f.get_fmu_state)(self.component, &mut state) };
+        self.check("fmi2GetFMUstate", s)?;
+        Ok(FmuState(state))
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn set_state(&self, state: &FmuState) -> Result<Status> {
+        // SAFETY: the state came from fmi2GetFMUstate/fmi2DeSerializeFMUstate of this binary
+        // and was not freed (FmuState is consumed by free_state).
+        let s = unsafe { (self.f.set_fmu_state)(self.component, state.0) };
+        self.check("fmi2SetFMUstate", s)
+    }
+
+    /// `fmi2FreeFMUstate`.
+    pub fn free_state(&self, state: FmuState) -> Result<Status> {
+        let mut ptr = state.0;
+        // SAFETY: as in set_state; freed exactly once (the FmuState is consumed).
+        let s = unsafe { (self.f.free_fmu_state)(self.component, &mut ptr) };
+        self.check("fmi2FreeFMUstate", s)
+    }
+
+    /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate`.
+    pub fn serialize(&self, state: &FmuState) -> Result<Vec<u8>> {
+        let mut size = 0usize;
+        // SAFETY: as in set_state; `size` is a valid out pointer.
+        let s = unsafe { (self.f.serialized_fmu_state_size)(self.component, state.0, &mut size) };
+        self.check("fmi2SerializedFMUstateSize", s)?;
+        let mut bytes = vec![0u8; size];
+        // SAFETY: as in set_state; the buffer has `size` bytes.
+        let s = unsafe {
+            (self.f.serialize_fmu_state)(self.component, state.0, bytes.as_mut_ptr().cast(), size)
+        };
+        self.check("fmi2SerializeFMUstate", s)?;
+        Ok(bytes)
+    }
+
+    /// `fmi2DeSerializeFMUstate` into a new state.
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState> {
+        let mut state: *mut c_void = std::ptr::null_mut();
+        // SAFETY: the buffer has bytes.len() bytes; state is a valid out pointer.
+        let s = unsafe {
+            (self.f.deserialize_fmu_state)(
+                self.component,
+                bytes.as_ptr().cast(),
+                bytes.len(),
+                &mut state,
+            )
+        };
+        self.check("fmi2DeSerializeFMUstate", s)?;
+        Ok(FmuState(state))
+    }
+}
