@@ -165,6 +165,61 @@ impl Logger {
 mod tests {
     use super::*;
 
+    use std::cell::RefCell;
+    use std::rc::Rc;
+
+    /// Records what reaches the sink: (instance name, status, category, message).
+    struct Recorder(Rc<RefCell<Vec<(String, Status, String, String)>>>);
+
+    impl MessageSink for Recorder {
+        fn deliver(&self, name: &CStr, status: Status, category: &CStr, message: &CStr) {
+            self.0.borrow_mut().push((
+                name.to_string_lossy().into_owned(),
+                status,
+                category.to_string_lossy().into_owned(),
+                message.to_string_lossy().into_owned(),
+            ));
+        }
+    }
+
+    #[test]
+    fn the_sink_gets_escaped_messages_of_enabled_categories_and_always_errors() {
+        let seen = Rc::new(RefCell::new(Vec::new()));
+        let mut logger = Logger::new(
+            Box::new(Recorder(Rc::clone(&seen))),
+            c"inst".to_owned(),
+            false,
+        );
+        logger.log(Status::Ok, Category::FmiCalls, "traced");
+        assert!(
+            seen.borrow().is_empty(),
+            "debug categories follow loggingOn = false"
+        );
+        logger.set_all(false);
+        logger.log(Status::Error, Category::StatusError, "50% failed\n");
+        logger.log(Status::Warning, Category::StatusWarning, "switched off");
+        logger.set_categories(&[Category::FmiCalls as usize], true);
+        logger.log(Status::Ok, Category::FmiCalls, "fmi2DoStep");
+        let seen = seen.borrow();
+        assert_eq!(
+            *seen,
+            [
+                (
+                    "inst".to_string(),
+                    Status::Error,
+                    "logStatusError".to_string(),
+                    "50%% failed".to_string()
+                ),
+                (
+                    "inst".to_string(),
+                    Status::Ok,
+                    "logFmiCalls".to_string(),
+                    "fmi2DoStep".to_string()
+                ),
+            ]
+        );
+    }
+
     #[test]
     fn escaping_doubles_percent_and_hash_and_drops_trailing_newline() {
         assert_eq!(escape_message("50% of #r1# done\n"), "50%% of ##r1## done");
