@@ -10,7 +10,9 @@
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
 //!    `modelIdentifier`.
 //! 3. Binary checks: exported dynamic symbols are exactly FMI 2 functions (all 25 common + 9
-//!    co-simulation required; model-exchange stubs reported), `NEEDED` only glibc/libgcc_s,
+//!    co-simulation required; model-exchange stubs reported; nothing else, no test-only
+//!    symbol), the binary was built without the cargo feature `test-hooks` (its marker text is
+//!    absent), `NEEDED` only glibc/libgcc_s,
 //!    `fmi2Instantiate` accepts the XML's GUID and rejects another, maximum `GLIBC_x.y` symbol version reported.
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
 //!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
@@ -19,18 +21,15 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/release/libomega_cable.so`).
 
-mod fmi2_functions;
-#[allow(dead_code)] // shared with the importer of tests and examples
-mod model_description;
-
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-use fmi2_functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
-use model_description::ModelDescription;
+use fmi_importer::ModelDescription;
+use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
+use omega_cable::fmi::abi::TEST_HOOKS_MARKER;
 use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
 use quick_xml::escape::escape;
 use zip::CompressionMethod;
@@ -362,32 +361,16 @@ fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
         .filter_map(|l| l.split_whitespace().next())
         .map(|s| s.split('@').next().unwrap_or(s).to_string())
         .collect();
-    let unexpected: Vec<&String> = exported.iter().filter(|s| !s.starts_with("fmi2")).collect();
-    if !unexpected.is_empty() {
-        return Err(format!(
-            "binary: exports non-FMI symbols (expected only fmi2*): {unexpected:?}"
-        )
-        .into());
-    }
+    check_exports(&exported)?;
     let set: BTreeSet<&str> = exported.iter().map(String::as_str).collect();
-    let missing: Vec<&str> = COMMON_FUNCTIONS
-        .iter()
-        .chain(CS_FUNCTIONS.iter())
-        .copied()
-        .filter(|f| !set.contains(f))
-        .collect();
-    if !missing.is_empty() {
-        return Err(format!(
-            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
-            missing.len()
-        )
-        .into());
-    }
     let me_stubs_missing = ME_FUNCTIONS
         .iter()
         .filter(|f| !set.contains(**f))
         .map(|f| f.to_string())
         .collect();
+    let bytes = std::fs::read(so_path)
+        .map_err(|e| format!("binary: cannot read {}: {e}", so_path.display()))?;
+    check_no_test_hooks(&bytes)?;
 
     // Dynamic dependencies.
     let dynamic = tool_output("readelf", &["-d", "-W"], so_path)?;
@@ -434,91 +417,85 @@ fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
     })
 }
 
+/// Words that mark Rust-only test code; no exported symbol may contain one.
+const TEST_ONLY_WORDS: [&str; 3] = ["testing", "test_hook", "test-hook"];
+
+/// The exported dynamic symbols must be exactly FMI 2 functions: all 25 common + 9
+/// co-simulation ones, optionally the 10 model-exchange stubs, nothing else (in particular no
+/// test-only symbol).
+fn check_exports(exported: &[String]) -> Result<(), Error> {
+    let test_only: Vec<&String> = exported
+        .iter()
+        .filter(|s| {
+            let lower = s.to_ascii_lowercase();
+            TEST_ONLY_WORDS.iter().any(|w| lower.contains(w))
+        })
+        .collect();
+    if !test_only.is_empty() {
+        return Err(
+            format!("binary: exports test-only symbols {test_only:?}; expected none").into(),
+        );
+    }
+    let known: BTreeSet<&str> = fmi_importer::functions::all().collect();
+    let unexpected: Vec<&String> = exported
+        .iter()
+        .filter(|s| !known.contains(s.as_str()))
+        .collect();
+    if !unexpected.is_empty() {
+        return Err(format!(
+            "binary: exports symbols that are not FMI 2.0 functions (expected only the {} names of fmi2Functions.h): {unexpected:?}",
+            known.len()
+        )
+        .into());
+    }
+    let set: BTreeSet<&str> = exported.iter().map(String::as_str).collect();
+    let missing: Vec<&str> = COMMON_FUNCTIONS
+        .iter()
+        .chain(CS_FUNCTIONS.iter())
+        .copied()
+        .filter(|f| !set.contains(f))
+        .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
+            missing.len()
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// The binary must be built without the cargo feature `test-hooks` of omega-cable: its
+/// marker text must not occur in the file.
+fn check_no_test_hooks(binary: &[u8]) -> Result<(), Error> {
+    let marker = TEST_HOOKS_MARKER.as_bytes();
+    if binary.windows(marker.len()).any(|w| w == marker) {
+        return Err(format!(
+            "binary: built with the cargo feature test-hooks (contains {TEST_HOOKS_MARKER:?}); \
+             expected a build without it: `cargo build --release --lib -p omega-cable --no-default-features`"
+        )
+        .into());
+    }
+    Ok(())
+}
+
 fn esc(s: &str) -> String {
     escape(s).into_owned()
 }
 
-type Logger = unsafe extern "C" fn(
-    *mut std::ffi::c_void,
-    *const std::ffi::c_char,
-    std::ffi::c_int,
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-);
-
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-struct CallbackFunctions {
-    logger: Option<Logger>,
-    allocate_memory: *const std::ffi::c_void,
-    free_memory: *const std::ffi::c_void,
-    step_finished: *const std::ffi::c_void,
-    component_environment: *mut std::ffi::c_void,
-}
-
-/// A logger that ignores messages (five fixed parameters; the FMU passes no varargs).
-unsafe extern "C" fn quiet_logger(
-    _env: *mut std::ffi::c_void,
-    _name: *const std::ffi::c_char,
-    _status: std::ffi::c_int,
-    _category: *const std::ffi::c_char,
-    _message: *const std::ffi::c_char,
-) {
-}
-
-type Instantiate = unsafe extern "C" fn(
-    *const std::ffi::c_char,
-    std::ffi::c_int,
-    *const std::ffi::c_char,
-    *const std::ffi::c_char,
-    *const CallbackFunctions,
-    std::ffi::c_int,
-    std::ffi::c_int,
-) -> *mut std::ffi::c_void;
-type FreeInstance = unsafe extern "C" fn(*mut std::ffi::c_void);
-
 /// Load the built binary and call fmi2Instantiate (co-simulation) with the GUID of render()
 /// (must succeed) and with a different GUID (must return NULL).
 fn instantiate_smoke_test(so_path: &Path) -> Result<(), Error> {
-    // SAFETY: loading the freshly built FMU binary (runs its initialisers), as an importer does.
-    let lib = unsafe { libloading::Library::new(so_path) }
-        .map_err(|e| format!("binary: cannot load {}: {e}", so_path.display()))?;
-    // SAFETY: the symbol types are those of fmi2FunctionTypes.h.
-    let (instantiate, free_instance) = unsafe {
-        (
-            *lib.get::<Instantiate>(b"fmi2Instantiate\0")?,
-            *lib.get::<FreeInstance>(b"fmi2FreeInstance\0")?,
-        )
-    };
-    let callbacks = CallbackFunctions {
-        logger: Some(quiet_logger),
-        allocate_memory: std::ptr::null(),
-        free_memory: std::ptr::null(),
-        step_finished: std::ptr::null(),
-        component_environment: std::ptr::null_mut(),
-    };
-    let name = std::ffi::CString::new("fmu-build")?;
-    let uri = std::ffi::CString::new("file:///tmp")?;
-    let try_guid = |g: &str| -> Result<bool, Error> {
-        let g = std::ffi::CString::new(g)?;
-        // SAFETY: NUL-terminated strings and callbacks outlive the call; the instance is freed.
-        let c =
-            unsafe { instantiate(name.as_ptr(), 1, g.as_ptr(), uri.as_ptr(), &callbacks, 0, 0) };
-        let ok = !c.is_null();
-        if ok {
-            // SAFETY: c came from fmi2Instantiate of this library.
-            unsafe { free_instance(c) };
-        }
-        Ok(ok)
-    };
-    if !try_guid(guid())? {
+    let binary = fmi_importer::Binary::load(so_path).map_err(|e| format!("binary: {e}"))?;
+    let accepts = |g: &str| binary.instantiate("fmu-build", g, "file:///tmp", false, false);
+    if let Err(e) = accepts(guid()) {
         return Err(format!(
-            "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources?",
+            "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources? ({e})",
             guid()
         )
         .into());
     }
-    if try_guid("{00000000-0000-0000-0000-000000000000}")? {
+    if accepts("{00000000-0000-0000-0000-000000000000}").is_ok() {
         return Err("binary: fmi2Instantiate accepted a wrong GUID; expected NULL".into());
     }
     Ok(())
@@ -777,4 +754,42 @@ fn lint_zip(path: &Path) -> Result<(), Error> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn exports_must_be_exactly_fmi2_functions() {
+        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
+        assert!(check_exports(&all).is_ok());
+        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
+        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
+        all.push("fmi2Testing_force_state".into());
+        let e = check_exports(&all).map_err(|e| e.to_string());
+        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
+        all.pop();
+        all.push("fmi2ExtraFunction".into());
+        assert!(
+            check_exports(&all).is_err(),
+            "an fmi2 name outside the standard"
+        );
+        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("9 are missing")));
+    }
+
+    #[test]
+    fn a_binary_with_the_test_hooks_marker_is_refused() {
+        let mut bytes = b"\x7fELF....".to_vec();
+        assert!(check_no_test_hooks(&bytes).is_ok());
+        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
+        bytes.extend_from_slice(b"\0tail");
+        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("test-hooks")));
+    }
 }
