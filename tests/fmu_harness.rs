@@ -327,17 +327,19 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
     check_criteria(&fine, None);
     let coarse = day(&fmu, 360.0);
     // The model is algebraic in time: outputs at t do not depend on the step grid (the running
-    // criteria do; compare the instantaneous outputs only: 18 angles + 24 cable + 6 wrench).
-    let instantaneous: Vec<&String> = coarse[0]
-        .real_names()
+    // criteria do; compare the instantaneous outputs only).
+    // every continuous Real output of the output table (the FMU must declare each of them)
+    let instantaneous: Vec<String> = omega_cable::model::record::fmi_order()
         .iter()
-        .filter(|n| {
-            ["concentrator.", "pv.", "cable[", "wrench."]
-                .iter()
-                .any(|p| n.starts_with(p))
-        })
+        .filter(|c| !c.spec.discrete && c.spec.kind == omega_cable::model::record::OutputKind::Real)
+        .map(|c| c.spec.fmi_component_name(c.index))
         .collect();
-    assert_eq!(instantaneous.len(), 48, "{instantaneous:?}");
+    for name in &instantaneous {
+        assert!(
+            coarse[0].real_names().contains(name),
+            "the FMU lacks {name}"
+        );
+    }
     for (k, c) in coarse.iter().enumerate() {
         let f = &fine[k * 360];
         assert_eq!(f.time, c.time);
