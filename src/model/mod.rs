@@ -31,10 +31,12 @@
 //! | [`kinematics`] | Sec. 4.1, Eqs. 17–23, 26 | [`CableState`]: lengths, unit vectors, structure matrix `J_b`, `L̇` |
 //! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
+//! | [`capacity`] | SPEC §11 | [`capacity::WrenchZonotope`]: capacity margin and directional margins of the available wrench set |
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
 //! | [`scenario`] | — | [`Model`]: everything at time t for one [`Parameters`] set; [`Model::run`] for a day |
 
 pub mod attitude;
+pub mod capacity;
 pub mod criteria;
 pub mod dynamics;
 pub mod geometry;

@@ -1,0 +1,623 @@
+//! Wrench capacity margin at one instant (SPEC §11): how far the required wrench is from the
+//! boundary of what the cables can supply.
+//!
+//! # Available wrench set
+//!
+//! With the structure matrix `J_b` (6 × m, Eq. 26, body frame b, moments about O_b) and the
+//! tension bounds of Eq. 28, the available wrench set is the zonotope
+//!
+//! ```text
+//!   Z = { J_b F : F_min ≤ F_j ≤ F_max }  =  ĉ ⊕ Σ_j [−r, r] ĵ_j,    ĉ = J_b F_mid 1,  r = (F_max − F_min)/2,
+//! ```
+//!
+//! written in the **scaled wrench** `ŵ = (F, T/ℓ)` (N): force in N, torque divided by a length ℓ
+//! ([`WrenchNorm`]; SPEC §11 takes ℓ = R_1 = `concentratorRadius`), so that the Euclidean norm
+//! of `ŵ` is a force. `ĵ_j` are the scaled columns `(l_j, (V_j^b × l_j)/ℓ)`.
+//!
+//! # Capacity margin (hyperplane shifting)
+//!
+//! Every facet of `Z` is parallel to 5 linearly independent columns `ĵ_j`, j ∈ S (|S| = 5); with
+//! `n_S` the unit normal to them, the two facets are `±n_S · x ≤ b_S^±`,
+//! `b_S^± = ±n_S·ĉ + r Σ_j |n_S·ĵ_j|` (Bouchard, Gosselin & Moore's hyperplane shifting). The
+//! signed margin is
+//!
+//! ```text
+//!   s = min_{S, ±} ( b_S^± − (±n_S)·ŵ ) = min_S ( r Σ_j |n_S·ĵ_j| − |n_S·(ĉ − ŵ)| )     [N],
+//! ```
+//!
+//! over every 5-subset of rank 5: C(8, 5) = 56 normals for 8 cables, C(m, 5) for m cables
+//! (m ≥ 6). Inside `Z`, `s` is the Euclidean distance of `ŵ` to the boundary of `Z`; outside it is
+//! negative: the offset of the most violated facet (not the distance to `Z`). Subsets whose
+//! columns are dependent (parallel cables, zero columns) define no facet and are skipped; that is
+//! safe because `b(n) − n·ŵ` with `b` the support function is an upper bound of `s` for *every*
+//! unit `n`, and the facets of a degenerate subset are limits of the others.
+//!
+//! The normals are computed without determinants: a depth-first walk over the subsets in
+//! lexicographic order keeps an orthonormal basis of the orthogonal complement of the columns
+//! chosen so far (one Householder step per added column, shared by all subsets with that
+//! prefix), so that at depth 5 one unit vector — the normal — is left. Stack arrays only: no heap
+//! allocation for any m.
+//!
+//! # Rank-deficient `J_b` (the singular instants of SPEC §6)
+//!
+//! When the shared rank test ([`super::tension::structure_rank`], the same one the allocators
+//! use) finds rank `J_b` = r < 6, `Z` is flat. The margin is then computed within the range of
+//! `Ĵ_b` (hyperplane shifting over (r − 1)-subsets in r-dimensional coordinates), giving the
+//! in-range margin `s_in`, and `s = min(s_in, 0) − |P_⊥ ŵ|` (≤ 0; `P_⊥` the projection off the
+//! range): a flat `Z` has no interior, and a wrench off its range is not available.
+//!
+//! # Feasibility and the margin
+//!
+//! [`CapacityMargin::tolerance`] is the tolerance of the shared equality rule
+//! ([`super::tension::verify`]) expressed in this norm:
+//! `τ = ε_rel ‖ŵ‖ + ‖(ε_floor ‖J_F‖_F F_s, ε_floor ‖J_T‖_F F_s / ℓ)‖`, `F_s = max(|F_min|, |F_max|)`.
+//! Then, for the exact allocator and the feasibility rule [`super::tension::is_feasible`]:
+//! `s ≥ 0 ⇒ feasible` and `feasible ⇒ s ≥ −τ` (a feasible answer has a scaled residual ≤ τ, and
+//! for a point outside `Z` the most violated facet offset is at most its distance to `Z`).
+//! [`CapacityMargin::is_available`] is `s ≥ −τ`; only in the band `−τ ≤ s < 0` can it differ
+//! from the allocator's verdict.
+//!
+//! # Directional margin
+//!
+//! For a force direction d (body frame, zero torque) and `W` available (`s ≥ −τ`), the largest
+//! `σ ≥ 0` with `W + σ (d, 0) ∈ Z`:
+//! `σ = min_{S, ±: ±n_S·d̂ > 0} (b_S^± − (±n_S)·ŵ) / (±n_S·d̂)` (clamped at 0), `d̂ = (d/|d|, 0)`.
+//! It is the largest additional force along d that the cables carry, all of `[0, σ]` included.
+//! If `W` itself is not available the answer is `σ = 0` with
+//! [`DirectionalMargin::wrench_available`] false. For the Sun use d = −ŝ^b (SRP pushes away
+//! from the Sun); for the body axes ±X_b, ±Y_b, ±Z_b.
+
+#![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra
+
+use nalgebra::{SMatrix, Vector3};
+use thiserror::Error;
+
+use super::Wrench;
+use super::tension::verify::block_norms;
+use super::tension::{EQUALITY_FLOOR, EQUALITY_TOLERANCE, structure_rank};
+
+/// Wrench components (degrees of freedom of the platform).
+const DOF: usize = 6;
+
+/// A 5-subset (in general an (r − 1)-subset) is degenerate when an added column keeps less
+/// than this fraction of its norm off the span of the columns before it.
+const SUBSET_RANK_TOL: f64 = 1e-10;
+
+/// Invalid input of the capacity margin. Every variant names the offending value.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum CapacityError {
+    /// Fewer cables than the 6 degrees of freedom: the zonotope has no facets in the sense of
+    /// SPEC §11.
+    #[error("{cables} cables: the capacity margin needs at least 6 (one per degree of freedom)")]
+    TooFewCables { cables: usize },
+    /// `F_min > F_max`: the tension box is empty.
+    #[error("tension bounds inverted: F_min = {min} N > F_max = {max} N")]
+    InvertedBounds { min: f64, max: f64 },
+    /// NaN or ±∞ in a tension bound.
+    #[error("tension bounds not finite: F_min = {min} N, F_max = {max} N")]
+    NonFiniteBounds { min: f64, max: f64 },
+    /// NaN or ±∞ in `J_b`.
+    #[error("structure matrix entry ({row}, {column}) is not finite: {value}")]
+    NonFiniteStructure {
+        row: usize,
+        column: usize,
+        value: f64,
+    },
+    /// NaN or ±∞ in the wrench.
+    #[error("wrench component {index} is not finite: {value}")]
+    NonFiniteWrench { index: usize, value: f64 },
+    /// NaN or ±∞ in the direction.
+    #[error("direction component {index} is not finite: {value}")]
+    NonFiniteDirection { index: usize, value: f64 },
+    /// The direction is the zero vector.
+    #[error("direction is the zero vector")]
+    ZeroDirection,
+    /// The torque length of the wrench norm is not finite and positive.
+    #[error("wrench norm length must be finite and > 0 m, got {length}")]
+    InvalidLength { length: f64 },
+}
+
+/// The scaled wrench norm: `‖ŵ‖ = ‖(F, T/ℓ)‖` (N) for a wrench `(F, T)` in N, N·m (body frame,
+/// about O_b). SPEC §11: ℓ = R_1 (`concentratorRadius`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WrenchNorm {
+    length: f64,
+}
+
+impl WrenchNorm {
+    /// The norm with torque length `length` (m), finite and > 0.
+    pub fn new(length: f64) -> Result<Self, CapacityError> {
+        if length.is_finite() && length > 0.0 {
+            Ok(Self { length })
+        } else {
+            Err(CapacityError::InvalidLength { length })
+        }
+    }
+
+    /// ℓ (m).
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// `ŵ = (F, T/ℓ)`.
+    pub fn scale(&self, w: &Wrench) -> [f64; 6] {
+        let mut s = [0.0; 6];
+        for i in 0..6 {
+            s[i] = if i < 3 { w[i] } else { w[i] / self.length };
+        }
+        s
+    }
+
+    /// `‖ŵ‖` (N).
+    pub fn norm(&self, w: &Wrench) -> f64 {
+        self.scale(w).iter().map(|v| v * v).sum::<f64>().sqrt()
+    }
+}
+
+/// The facet of `Z` that limits a margin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LimitingFacet {
+    /// The cables (0-based) the facet is parallel to; the first `rank − 1` entries are used.
+    pub cables: [usize; 5],
+    /// Outward unit normal in the scaled wrench space `(F, T/ℓ)` (in the range of `Ĵ_b` when
+    /// it is rank deficient).
+    pub normal: [f64; 6],
+}
+
+/// The capacity margin of one wrench (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CapacityMargin {
+    /// `s` (N, scaled wrench norm): distance to the boundary of `Z` inside, the most violated
+    /// facet offset (negative) outside. Never NaN.
+    pub value: f64,
+    /// `τ`: the equality rule's tolerance in this norm (N); see the module documentation.
+    pub tolerance: f64,
+    /// The facet attaining the minimum (`None` when `Z` is a point).
+    pub limiting: Option<LimitingFacet>,
+    /// rank of `J_b` by the shared rank test.
+    pub rank: usize,
+    /// Facet directions used (5-subsets of rank 5, or (rank − 1)-subsets when flat).
+    pub facets: usize,
+    /// Subsets skipped as degenerate.
+    pub degenerate_subsets: usize,
+    /// `|P_⊥ ŵ|`: the part of `ŵ` off the range of `Ĵ_b` (0 when rank 6).
+    pub off_range: f64,
+}
+
+impl CapacityMargin {
+    /// `s ≥ −τ`: the wrench is available up to the equality rule's tolerance.
+    pub fn is_available(&self) -> bool {
+        self.value >= -self.tolerance
+    }
+}
+
+/// The directional margin of one wrench along one force direction (module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DirectionalMargin {
+    /// σ ≥ 0 (N): every `W + σ' (d, 0)`, `0 ≤ σ' ≤ σ`, is available. 0 when `W` is not.
+    pub sigma: f64,
+    /// `W` itself is available (`s ≥ −τ`).
+    pub wrench_available: bool,
+    /// The facet that stops the ray (`None` when `W` is not available, `Z` is a point, or the
+    /// direction leaves the range of a flat `Z`).
+    pub limiting: Option<LimitingFacet>,
+}
+
+/// The available wrench set `Z = {J_b F : F_min ≤ F ≤ F_max}` of one instant, in the scaled
+/// wrench coordinates (module documentation). Build once per instant, query any number of
+/// wrenches and directions. Fixed-size, no heap allocation.
+#[derive(Debug, Clone, Copy)]
+pub struct WrenchZonotope<const M: usize> {
+    /// Scaled columns `ĵ_j` in range coordinates (first `dim` entries).
+    cols: [[f64; 6]; M],
+    /// Orthonormal basis of the range of `Ĵ_b` (rows, first `dim`), identity when rank 6.
+    range: [[f64; 6]; 6],
+    /// Center `ĉ` in range coordinates.
+    center: [f64; 6],
+    half_width: f64,
+    dim: usize,
+    norm: WrenchNorm,
+    /// `‖(ε_floor ‖J_F‖_F F_s, ε_floor ‖J_T‖_F F_s / ℓ)‖` (N).
+    floor: f64,
+}
+
+fn dot(a: &[f64; 6], b: &[f64; 6], n: usize) -> f64 {
+    let mut s = 0.0;
+    for i in 0..n {
+        s += a[i] * b[i];
+    }
+    s
+}
+
+/// Per-query state of the facet walk.
+struct Query<'a, const K: usize> {
+    /// `ĉ − ŵ` in range coordinates.
+    offset: [f64; 6],
+    /// Directions `d̂` in range coordinates (unit in 6-D; their range part).
+    dirs: &'a [[f64; 6]; K],
+    margin: f64,
+    margin_facet: Option<LimitingFacet>,
+    sigma: [f64; K],
+    sigma_facet: [Option<LimitingFacet>; K],
+    facets: usize,
+}
+
+impl<const M: usize> WrenchZonotope<M> {
+    /// `Z` for the structure matrix `structure` (6 × M, body frame, about O_b), tension bounds
+    /// `[min, max]` (N) and the wrench norm `norm`.
+    pub fn new(
+        structure: &SMatrix<f64, 6, M>,
+        min: f64,
+        max: f64,
+        norm: WrenchNorm,
+    ) -> Result<Self, CapacityError> {
+        if M < DOF {
+            return Err(CapacityError::TooFewCables { cables: M });
+        }
+        if !min.is_finite() || !max.is_finite() {
+            return Err(CapacityError::NonFiniteBounds { min, max });
+        }
+        if min > max {
+            return Err(CapacityError::InvertedBounds { min, max });
+        }
+        for column in 0..M {
+            for row in 0..6 {
+                let value = structure[(row, column)];
+                if !value.is_finite() {
+                    return Err(CapacityError::NonFiniteStructure { row, column, value });
+                }
+            }
+        }
+        let ell = norm.length;
+        let mut scaled = [[0.0; 6]; M];
+        for (j, col) in scaled.iter_mut().enumerate() {
+            for i in 0..6 {
+                col[i] = if i < 3 {
+                    structure[(i, j)]
+                } else {
+                    structure[(i, j)] / ell
+                };
+            }
+        }
+        let rank = structure_rank(structure).rank;
+        let mut range = [[0.0; 6]; 6];
+        let mut cols = [[0.0; 6]; M];
+        if rank == DOF {
+            for (i, r) in range.iter_mut().enumerate() {
+                r[i] = 1.0;
+            }
+            cols = scaled;
+        } else {
+            // Orthonormal basis of the range: `rank` steps of column-pivoted Gram–Schmidt.
+            let mut resid = scaled;
+            for k in 0..rank {
+                let (mut best, mut best_n2) = (0, -1.0);
+                for (j, c) in resid.iter().enumerate() {
+                    let n2 = dot(c, c, 6);
+                    if n2 > best_n2 {
+                        best_n2 = n2;
+                        best = j;
+                    }
+                }
+                let nrm = best_n2.max(0.0).sqrt();
+                if nrm == 0.0 {
+                    break;
+                }
+                let mut q = resid[best];
+                for v in q.iter_mut() {
+                    *v /= nrm;
+                }
+                // Re-orthogonalise against the earlier vectors (twice is enough).
+                for _ in 0..2 {
+                    for prev in range.iter().take(k) {
+                        let p = dot(prev, &q, 6);
+                        for i in 0..6 {
+                            q[i] -= p * prev[i];
+                        }
+                    }
+                    let n = dot(&q, &q, 6).sqrt();
+                    for v in q.iter_mut() {
+                        *v /= n;
+                    }
+                }
+                range[k] = q;
+                for c in resid.iter_mut() {
+                    let p = dot(&q, c, 6);
+                    for i in 0..6 {
+                        c[i] -= p * q[i];
+                    }
+                }
+            }
+            for (c, s) in cols.iter_mut().zip(&scaled) {
+                for k in 0..rank {
+                    c[k] = dot(&range[k], s, 6);
+                }
+            }
+        }
+        let mid = 0.5 * (min + max);
+        let mut center = [0.0; 6];
+        for c in &cols {
+            for k in 0..rank {
+                center[k] += c[k] * mid;
+            }
+        }
+        let [jf, jt] = block_norms(structure);
+        let fs = min.abs().max(max.abs());
+        let floor = (EQUALITY_FLOOR * jf * fs).hypot(EQUALITY_FLOOR * jt * fs / ell);
+        Ok(Self {
+            cols,
+            range,
+            center,
+            half_width: 0.5 * (max - min),
+            dim: rank,
+            norm,
+            floor,
+        })
+    }
+
+    /// rank of `J_b` by the shared rank test (6 for a full-dimensional `Z`).
+    pub fn rank(&self) -> usize {
+        self.dim
+    }
+
+    /// The wrench norm.
+    pub fn norm(&self) -> WrenchNorm {
+        self.norm
+    }
+
+    /// The capacity margin `s` of the wrench `w` (N, N·m; body frame, about O_b).
+    pub fn margin(&self, w: &Wrench) -> Result<CapacityMargin, CapacityError> {
+        Ok(self.margins(w, &[])?.0)
+    }
+
+    /// The directional margin of `w` along the force direction `d` (body frame; normalised).
+    pub fn directional_margin(
+        &self,
+        w: &Wrench,
+        d: &Vector3<f64>,
+    ) -> Result<DirectionalMargin, CapacityError> {
+        Ok(self.margins(w, &[*d])?.1[0])
+    }
+
+    /// The capacity margin and the directional margins along `K` force directions, in one walk
+    /// over the facets.
+    pub fn margins<const K: usize>(
+        &self,
+        w: &Wrench,
+        directions: &[Vector3<f64>; K],
+    ) -> Result<(CapacityMargin, [DirectionalMargin; K]), CapacityError> {
+        for (index, &value) in w.iter().enumerate() {
+            if !value.is_finite() {
+                return Err(CapacityError::NonFiniteWrench { index, value });
+            }
+        }
+        let mut dirs = [[0.0; 6]; K];
+        let mut dir_off_range = [0.0; K];
+        for (k, d) in directions.iter().enumerate() {
+            for (index, &value) in d.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(CapacityError::NonFiniteDirection { index, value });
+                }
+            }
+            let n = d.norm();
+            if n == 0.0 {
+                return Err(CapacityError::ZeroDirection);
+            }
+            let full = [d[0] / n, d[1] / n, d[2] / n, 0.0, 0.0, 0.0];
+            let (coords, off) = self.range_coordinates(&full);
+            dirs[k] = coords;
+            dir_off_range[k] = off;
+        }
+        let what = self.norm.scale(w);
+        let w_norm = dot(&what, &what, 6).sqrt();
+        let (wc, off_range) = self.range_coordinates(&what);
+        let mut offset = [0.0; 6];
+        for i in 0..self.dim {
+            offset[i] = self.center[i] - wc[i];
+        }
+        let mut q = Query {
+            offset,
+            dirs: &dirs,
+            margin: f64::INFINITY,
+            margin_facet: None,
+            sigma: [f64::INFINITY; K],
+            sigma_facet: [None; K],
+            facets: 0,
+        };
+        if self.dim > 0 {
+            let mut basis = [[0.0; 6]; 6];
+            for (i, b) in basis.iter_mut().enumerate().take(self.dim) {
+                b[i] = 1.0;
+            }
+            let mut subset = [usize::MAX; 5];
+            self.descend(0, 0, &basis, &mut subset, &mut q);
+        }
+        let total = if self.dim == 0 {
+            0
+        } else {
+            binomial(M, self.dim - 1)
+        };
+        let tolerance = EQUALITY_TOLERANCE * w_norm + self.floor;
+        // s_in: no facet at all only when Z is a point (rank 0) — then s_in = 0 (the point).
+        let s_in = if q.margin.is_finite() { q.margin } else { 0.0 };
+        let value = if self.dim == DOF {
+            s_in
+        } else {
+            s_in.min(0.0) - off_range
+        };
+        let margin = CapacityMargin {
+            value,
+            tolerance,
+            limiting: q.margin_facet.map(|f| self.lift(f)),
+            rank: self.dim,
+            facets: q.facets,
+            degenerate_subsets: total - q.facets,
+            off_range,
+        };
+        let available = margin.is_available();
+        let mut out = [DirectionalMargin {
+            sigma: 0.0,
+            wrench_available: available,
+            limiting: None,
+        }; K];
+        for k in 0..K {
+            let leaves_range = dir_off_range[k] > EQUALITY_TOLERANCE;
+            if available && !leaves_range && q.sigma[k].is_finite() {
+                out[k].sigma = q.sigma[k].max(0.0);
+                out[k].limiting = q.sigma_facet[k].map(|f| self.lift(f));
+            }
+        }
+        Ok((margin, out))
+    }
+
+    /// Coordinates of a scaled 6-vector in the range basis and the norm of its part off the
+    /// range.
+    fn range_coordinates(&self, v: &[f64; 6]) -> ([f64; 6], f64) {
+        if self.dim == DOF {
+            return (*v, 0.0);
+        }
+        let mut c = [0.0; 6];
+        let mut rest = *v;
+        for k in 0..self.dim {
+            c[k] = dot(&self.range[k], v, 6);
+            for i in 0..6 {
+                rest[i] -= c[k] * self.range[k][i];
+            }
+        }
+        (c, dot(&rest, &rest, 6).sqrt())
+    }
+
+    /// A facet normal from range coordinates to the scaled 6-D space.
+    fn lift(&self, f: LimitingFacet) -> LimitingFacet {
+        if self.dim == DOF {
+            return f;
+        }
+        let mut n = [0.0; 6];
+        for k in 0..self.dim {
+            for i in 0..6 {
+                n[i] += f.normal[k] * self.range[k][i];
+            }
+        }
+        LimitingFacet { normal: n, ..f }
+    }
+
+    /// Depth-first walk over the (dim − 1)-subsets: `basis` holds `dim − depth` orthonormal
+    /// vectors spanning the complement of the columns in `subset[..depth]`.
+    fn descend<const K: usize>(
+        &self,
+        depth: usize,
+        start: usize,
+        basis: &[[f64; 6]; 6],
+        subset: &mut [usize; 5],
+        q: &mut Query<'_, K>,
+    ) {
+        let dim = self.dim;
+        if depth + 1 == dim {
+            self.visit(&basis[0], subset, q);
+            return;
+        }
+        let remaining = dim - 1 - depth; // columns still to choose, this one included
+        let width = dim - depth; // vectors in `basis`
+        for idx in start..=(M - remaining) {
+            let y = &self.cols[idx];
+            let mut c = [0.0; 6];
+            let mut c2 = 0.0;
+            for i in 0..width {
+                c[i] = dot(&basis[i], y, dim);
+                c2 += c[i] * c[i];
+            }
+            let y2 = dot(y, y, dim);
+            if c2.is_nan() || c2 <= SUBSET_RANK_TOL * SUBSET_RANK_TOL * y2 {
+                continue; // dependent on the prefix: every subset with this prefix is degenerate
+            }
+            // Householder v = c + sign(c_0)|c| e_0; the complement of c within `basis` is
+            // b'_k = b_k − (2 v_k / vᵀv) Σ_i v_i b_i, k = 1…width−1.
+            let cn = c2.sqrt();
+            let mut v = c;
+            v[0] += if c[0] >= 0.0 { cn } else { -cn };
+            let vv = 2.0 * (c2 + cn * c[0].abs()); // vᵀv
+            let mut s = [0.0; 6];
+            for i in 0..width {
+                for r in 0..dim {
+                    s[r] += v[i] * basis[i][r];
+                }
+            }
+            let mut next = [[0.0; 6]; 6];
+            for k in 1..width {
+                let f = 2.0 * v[k] / vv;
+                for r in 0..dim {
+                    next[k - 1][r] = basis[k][r] - f * s[r];
+                }
+            }
+            subset[depth] = idx;
+            self.descend(depth + 1, idx + 1, &next, subset, q);
+        }
+    }
+
+    /// One facet pair with unit normal `n` (range coordinates).
+    fn visit<const K: usize>(&self, n: &[f64; 6], subset: &[usize; 5], q: &mut Query<'_, K>) {
+        let dim = self.dim;
+        let mut spread = 0.0;
+        for c in &self.cols {
+            spread += dot(n, c, dim).abs();
+        }
+        let reach = self.half_width * spread; // r Σ |n·ĵ_j|
+        let a = dot(n, &q.offset, dim); // n·(ĉ − ŵ)
+        q.facets += 1;
+        let gap = reach - a.abs();
+        // Outward normal of the nearer facet: +n when a < 0 (ŵ beyond ĉ along n).
+        let facet = |sign: f64| {
+            let mut normal = [0.0; 6];
+            for i in 0..dim {
+                normal[i] = sign * n[i];
+            }
+            LimitingFacet {
+                cables: *subset,
+                normal,
+            }
+        };
+        if gap < q.margin {
+            q.margin = gap;
+            q.margin_facet = Some(facet(if a <= 0.0 { 1.0 } else { -1.0 }));
+        }
+        for k in 0..K {
+            let delta = dot(n, &q.dirs[k], dim);
+            let (room, sign) = if delta > 0.0 {
+                ((reach + a) / delta, 1.0)
+            } else if delta < 0.0 {
+                ((reach - a) / -delta, -1.0)
+            } else {
+                continue;
+            };
+            if room < q.sigma[k] {
+                q.sigma[k] = room;
+                q.sigma_facet[k] = Some(facet(sign));
+            }
+        }
+    }
+}
+
+/// `C(n, k)` (small arguments; saturating).
+fn binomial(n: usize, k: usize) -> usize {
+    if k > n {
+        return 0;
+    }
+    let k = k.min(n - k);
+    let mut c: usize = 1;
+    for i in 0..k {
+        c = c.saturating_mul(n - i) / (i + 1);
+    }
+    c
+}
+
+/// Convenience: the capacity margin of `w` for `structure`, bounds `[min, max]` and the norm of
+/// length `length` (SPEC §11: ℓ = R_1).
+pub fn capacity_margin<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    w: &Wrench,
+    min: f64,
+    max: f64,
+    length: f64,
+) -> Result<CapacityMargin, CapacityError> {
+    WrenchZonotope::new(structure, min, max, WrenchNorm::new(length)?)?.margin(w)
+}
