@@ -24,7 +24,7 @@ mod active_set;
 mod bvls;
 pub mod clarabel;
 pub mod exact;
-mod qr;
+pub(crate) mod qr;
 pub mod verify;
 
 pub use self::clarabel::solve_clarabel;
