@@ -331,6 +331,9 @@ fn dot(a: &[f64; 6], b: &[f64; 6], n: usize) -> f64 {
     s
 }
 
+/// A facet of the 8-cable path: complement triple T, `v_T`, `|n_S|`, outward sign.
+type DualFacet = ([usize; 3], [f64; 3], f64, f64);
+
 /// Per-query state of the facet walk.
 struct Query<'a, const K: usize> {
     /// `ĉ − ŵ` in range coordinates.
@@ -669,8 +672,8 @@ impl<const M: usize> WrenchZonotope<M> {
             u[k] = dual.coefficients(&q.dirs[k]);
         }
         let nl = &dual.null;
-        let mut best: Option<([usize; 3], [f64; 3], f64, f64)> = None;
-        let mut best_sigma: [Option<([usize; 3], [f64; 3], f64, f64)>; K] = [None; K];
+        let mut best: Option<DualFacet> = None;
+        let mut best_sigma: [Option<DualFacet>; K] = [None; K];
         for a in 0..M {
             for b in a + 1..M {
                 for c in b + 1..M {
@@ -699,7 +702,7 @@ impl<const M: usize> WrenchZonotope<M> {
                                 + v[0] * v[2] * gm[a][c]
                                 + v[1] * v[2] * gm[b][c]);
                     let norm = n2.max(0.0).sqrt();
-                    if !(norm > 0.0) {
+                    if norm.is_nan() || norm <= 0.0 {
                         continue;
                     }
                     q.facets += 1;
