@@ -74,7 +74,9 @@ use nalgebra::SMatrix;
 use super::active_set::{NullSpaceQp, QpExit};
 use super::bvls::bvls;
 use super::qr::ColPivQr;
-use super::verify::{EQUALITY_FLOOR, equality_check_scaled, factor_transpose, kkt_with_basis};
+use super::verify::{
+    EQUALITY_FLOOR, block_norms_from_qr, equality_check_scaled, factor_transpose, kkt_with_basis,
+};
 use super::{
     ActiveBound, AllocationDiagnostics, AllocationStatus, SolvePath, TensionBounds,
     TensionSolution, Wrench,
@@ -159,22 +161,39 @@ pub fn solve_exact<const M: usize>(
         for v in fp.iter_mut() {
             *v += target;
         }
-        equality_check_scaled(structure, wrench, &fp, fmin.abs().max(fmax.abs())).holds()
+        let block = block_norms_from_qr(&qr);
+        equality_check_scaled(structure, wrench, &fp, fmin.abs().max(fmax.abs()), block).holds()
     };
 
     if consistent && let Some((g, iters, mult, certified)) = null_space_qp(&basis, n, &gp, l, u) {
         diag.iterations = iters;
         diag.bound_multipliers = mult;
         let tensions = assemble(&g, target, fmin, fmax, &mult);
-        let kkt = kkt_with_basis(structure, wrench, bounds, &tensions, &mult, &basis, n);
+        let block = block_norms_from_qr(&qr);
+        let kkt = kkt_with_basis(
+            structure, wrench, bounds, &tensions, &mult, &basis, n, block,
+        );
         diag.kkt = Some(kkt);
         let status = if rank == 6 && certified && kkt.verified() {
             AllocationStatus::Optimal
         } else {
             AllocationStatus::Degenerate
         };
+        // The check already has |r_F| and |r_T|: |J_b F − W| = hypot of the two.
+        let residual = kkt
+            .equality
+            .force_residual
+            .hypot(kkt.equality.torque_residual);
         return (
-            finish(structure, wrench, tensions, fmin, fmax, status),
+            finish_with(
+                structure,
+                wrench,
+                tensions,
+                fmin,
+                fmax,
+                status,
+                Some(residual),
+            ),
             diag,
         );
     }
@@ -358,14 +377,31 @@ fn finish<const M: usize>(
     fmax: f64,
     status: AllocationStatus,
 ) -> TensionSolution<M> {
+    finish_with(structure, wrench, tensions, fmin, fmax, status, None)
+}
+
+/// [`finish`] with the residual `|J_b F − W|` already known for these (finite) tensions.
+fn finish_with<const M: usize>(
+    structure: &SMatrix<f64, 6, M>,
+    wrench: &Wrench,
+    tensions: [f64; M],
+    fmin: f64,
+    fmax: f64,
+    status: AllocationStatus,
+    known_residual: Option<f64>,
+) -> TensionSolution<M> {
     let mut tensions = tensions;
     let mut status = status;
+    let mut known_residual = known_residual;
     if !all_finite(&tensions) {
         tensions = [fmin.max(0.0).min(fmax); M];
         status = AllocationStatus::Degenerate;
+        known_residual = None;
     }
-    let f = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
-    let residual = (structure * f - wrench).norm();
+    let residual = known_residual.unwrap_or_else(|| {
+        let f = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
+        (structure * f - wrench).norm()
+    });
     let residual = if residual.is_finite() {
         residual
     } else {

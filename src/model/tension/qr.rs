@@ -32,6 +32,8 @@ pub(crate) struct ColPivQr<const R: usize, const C: usize> {
     pub rank: usize,
     /// `|R_{rank-1,rank-1}| / |R_00|` (0 when the matrix is zero): a condition indicator.
     pub pivot_ratio: f64,
+    /// Squared norms of the original columns (original order).
+    pub column_norm2: [f64; C],
 }
 
 impl<const R: usize, const C: usize> ColPivQr<R, C> {
@@ -56,6 +58,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
             norm2[c] = a[c].iter().map(|v| v * v).sum();
             norm2_ref[c] = norm2[c];
         }
+        let column_norm2 = norm2;
         for k in 0..steps {
             // Pivot: largest remaining column norm (ties → lowest index).
             let mut best = k;
@@ -118,6 +121,7 @@ impl<const R: usize, const C: usize> ColPivQr<R, C> {
             perm,
             rank,
             pivot_ratio,
+            column_norm2,
         }
     }
 

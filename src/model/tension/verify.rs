@@ -123,13 +123,21 @@ pub(crate) fn block_norms<const M: usize>(structure: &SMatrix<f64, 6, M>) -> [f6
     [n[0].sqrt(), n[1].sqrt()]
 }
 
+/// `(‖J_F‖_F, ‖J_T‖_F)` from the squared row norms of `J_b` (the column norms of `J_bᵀ` that
+/// its QR already has).
+pub(crate) fn block_norms_from_qr<const M: usize>(qr: &ColPivQr<M, 6>) -> [f64; 2] {
+    let n = &qr.column_norm2;
+    [(n[0] + n[1] + n[2]).sqrt(), (n[3] + n[4] + n[5]).sqrt()]
+}
+
 /// Apply the equality rule to `J_b F − W` with tension scale `tension_scale` (`max_j |F_j|` for
-/// a solution).
+/// a solution) and the block norms `block = (‖J_F‖_F, ‖J_T‖_F)`.
 pub(crate) fn equality_check_scaled<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
     wrench: &Wrench,
     tensions: &[f64; M],
     tension_scale: f64,
+    block: [f64; 2],
 ) -> EqualityCheck {
     let mut r = [0.0f64; 6];
     for (i, ri) in r.iter_mut().enumerate() {
@@ -140,7 +148,7 @@ pub(crate) fn equality_check_scaled<const M: usize>(
         *ri = s;
     }
     let norm3 = |v: &[f64]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-    let [jf, jt] = block_norms(structure);
+    let [jf, jt] = block;
     let floor = [
         EQUALITY_FLOOR * jf * tension_scale,
         EQUALITY_FLOOR * jt * tension_scale,
@@ -163,7 +171,7 @@ pub fn equality_check<const M: usize>(
     tensions: &[f64; M],
 ) -> EqualityCheck {
     let scale = tensions.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
-    equality_check_scaled(structure, wrench, tensions, scale)
+    equality_check_scaled(structure, wrench, tensions, scale, block_norms(structure))
 }
 
 /// The one feasibility rule: the allocator did not report the problem infeasible, the residual
@@ -209,7 +217,9 @@ impl KktReport {
     }
 }
 
-/// KKT check with a given orthonormal null basis (`basis[k]`, k < n).
+/// KKT check with a given orthonormal null basis (`basis[k]`, k < n) and the block norms of
+/// `J_b`.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn kkt_with_basis<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
     wrench: &Wrench,
@@ -218,6 +228,7 @@ pub(crate) fn kkt_with_basis<const M: usize>(
     multipliers: &[f64; M],
     basis: &[[f64; M]; M],
     n: usize,
+    block: [f64; 2],
 ) -> KktReport {
     let (fmin, fmax, target) = (bounds.min, bounds.max, bounds.target);
     let mut bounds_hold = true;
@@ -243,8 +254,9 @@ pub(crate) fn kkt_with_basis<const M: usize>(
         f64::INFINITY
     };
     let scale = fmin.abs().max(fmax.abs()).max(target.abs()).max(mu_max);
+    let f_scale = tensions.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
     KktReport {
-        equality: equality_check(structure, wrench, tensions),
+        equality: equality_check_scaled(structure, wrench, tensions, f_scale, block),
         bounds_hold,
         multipliers_consistent: consistent,
         stationarity,
@@ -270,5 +282,15 @@ pub fn verify_kkt<const M: usize>(
         b[qr.rank + k] = 1.0;
     }
     qr.apply_q_many(&mut basis, n);
-    kkt_with_basis(structure, wrench, bounds, tensions, multipliers, &basis, n)
+    let block = block_norms_from_qr(&qr);
+    kkt_with_basis(
+        structure,
+        wrench,
+        bounds,
+        tensions,
+        multipliers,
+        &basis,
+        n,
+        block,
+    )
 }
