@@ -74,8 +74,11 @@
 use nalgebra::{SMatrix, Vector3};
 use thiserror::Error;
 
+mod dual;
+mod walk;
+
+use self::dual::Dual;
 use super::Wrench;
-use super::tension::qr::ColPivQr;
 use super::tension::verify::{block_norms, factor_transpose};
 use super::tension::{EQUALITY_FLOOR, EQUALITY_TOLERANCE};
 
@@ -231,98 +234,6 @@ pub struct WrenchZonotope<const M: usize> {
     dual: Option<Dual<M>>,
 }
 
-/// The 8-cable facet normals through the kernel of `Ĵ_b` (Gale duality). With `N` (8 × 2) an
-/// orthonormal basis of `ker Ĵ_b = ker J_b` and `T` the 3 cables *not* in a 5-subset S, the
-/// normal `n_S` is fixed by `v = Ĵ_bᵀ n_S`, which vanishes on S and is orthogonal to `N`:
-/// `v_T = N_T,0 × N_T,1` (a 3-D cross product). Then `n_S·ĵ_j = v_j`, so
-/// `r Σ_j |n_S·ĵ_j| = r Σ_{t∈T} |v_t|`, `n_S = Σ_{t∈T} v_t p_t` with `p_t` the columns of
-/// `(Ĵ_bᵀ)⁺`, `|n_S|² = v_Tᵀ K_TT v_T` with `K = Gram(p_t)`, and `n_S·x = v_T·(Pᵀ x)_T`:
-/// about 40 flops per facet.
-#[derive(Debug, Clone, Copy)]
-struct Dual<const M: usize> {
-    /// Rows of `N`: `null[j] = (N_j0, N_j1)`.
-    null: [[f64; 2]; M],
-    /// `p̂_t`, the columns of `(Ĵ_bᵀ)⁺` in scaled wrench coordinates.
-    p: [[f64; 6]; M],
-    /// `K_tt' = p̂_t·p̂_t'`.
-    gram: [[f64; M]; M],
-}
-
-impl<const M: usize> Dual<M> {
-    /// From the pivoted QR of the *unscaled* `J_bᵀ` (the shared rank test's factorisation):
-    /// `ker Ĵ_b = ker J_b`, and with `Ĵ_b = S J_b` (S = diag(1, 1, 1, 1/ℓ, 1/ℓ, 1/ℓ)),
-    /// `(Ĵ_bᵀ)⁺ = S⁻¹ (J_bᵀ)⁺ = S⁻¹ Π R⁻¹ Q_1ᵀ`.
-    fn new(qr: &ColPivQr<M, 6>, ell: f64) -> Option<Self> {
-        if M != 8 || qr.rank < 6 || qr.pivot_ratio < DUAL_MIN_PIVOT_RATIO {
-            return None;
-        }
-        // Q explicitly: column k = Q e_k.
-        let mut q = [[0.0; M]; M];
-        for (k, col) in q.iter_mut().enumerate() {
-            col[k] = 1.0;
-        }
-        qr.apply_q_many(&mut q, M);
-        let mut null = [[0.0; 2]; M];
-        let mut p = [[0.0; 6]; M];
-        for t in 0..M {
-            null[t] = [q[6][t], q[7][t]];
-            // y = R⁻¹ q_t (back substitution), p̂_t = S⁻¹ Π y.
-            let mut y = [0.0; 6];
-            for k in (0..6).rev() {
-                let mut acc = q[k][t];
-                for c in k + 1..6 {
-                    acc -= qr.r(k, c) * y[c];
-                }
-                y[k] = acc * qr.inv_diag[k];
-            }
-            for k in 0..6 {
-                let i = qr.perm[k];
-                p[t][i] = if i < 3 { y[k] } else { y[k] * ell };
-            }
-        }
-        let mut gram = [[0.0; M]; M];
-        for a in 0..M {
-            for b in a..M {
-                let v = dot(&p[a], &p[b], 6);
-                gram[a][b] = v;
-                gram[b][a] = v;
-            }
-        }
-        Some(Self { null, p, gram })
-    }
-
-    /// `(P̂ᵀ x)_t = p̂_t · x` for all t.
-    fn coefficients(&self, x: &[f64; 6]) -> [f64; M] {
-        let mut out = [0.0; M];
-        for (o, p) in out.iter_mut().zip(&self.p) {
-            *o = dot(p, x, 6);
-        }
-        out
-    }
-
-    /// The unit normal `n_S` (scaled space) of the facet whose complement is `t`, and `S`.
-    fn facet(&self, t: [usize; 3], v: [f64; 3], norm: f64, sign: f64) -> LimitingFacet {
-        let mut normal = [0.0; 6];
-        for (vt, &ti) in v.iter().zip(&t) {
-            for (n, pk) in normal.iter_mut().zip(&self.p[ti]) {
-                *n += vt * pk;
-            }
-        }
-        for x in normal.iter_mut() {
-            *x *= sign / norm;
-        }
-        let mut cables = [0usize; 5];
-        let mut n = 0;
-        for j in 0..M {
-            if !t.contains(&j) && n < 5 {
-                cables[n] = j;
-                n += 1;
-            }
-        }
-        LimitingFacet { cables, normal }
-    }
-}
-
 fn dot(a: &[f64; 6], b: &[f64; 6], n: usize) -> f64 {
     let mut s = 0.0;
     for i in 0..n {
@@ -330,9 +241,6 @@ fn dot(a: &[f64; 6], b: &[f64; 6], n: usize) -> f64 {
     }
     s
 }
-
-/// A facet of the 8-cable path: complement triple T, `v_T`, `|n_S|`, outward sign.
-type DualFacet = ([usize; 3], [f64; 3], f64, f64);
 
 /// Per-query state of the facet walk.
 struct Query<'a, const K: usize> {
@@ -609,173 +517,6 @@ impl<const M: usize> WrenchZonotope<M> {
             }
         }
         LimitingFacet { normal: n, ..f }
-    }
-
-    /// Depth-first walk over the (dim − 1)-subsets: `basis` holds `dim − depth` orthonormal
-    /// vectors spanning the complement of the columns in `subset[..depth]`.
-    fn descend<const K: usize>(
-        &self,
-        depth: usize,
-        start: usize,
-        basis: &[[f64; 6]; 6],
-        subset: &mut [usize; 5],
-        q: &mut Query<'_, K>,
-    ) {
-        let dim = self.dim;
-        if depth + 1 == dim {
-            self.visit(&basis[0], subset, q);
-            return;
-        }
-        let remaining = dim - 1 - depth; // columns still to choose, this one included
-        let width = dim - depth; // vectors in `basis`
-        for idx in start..=(M - remaining) {
-            let y = &self.cols[idx];
-            let mut c = [0.0; 6];
-            let mut c2 = 0.0;
-            for i in 0..width {
-                c[i] = dot(&basis[i], y, dim);
-                c2 += c[i] * c[i];
-            }
-            let y2 = dot(y, y, dim);
-            if c2.is_nan() || c2 <= SUBSET_RANK_TOL * SUBSET_RANK_TOL * y2 {
-                continue; // dependent on the prefix: every subset with this prefix is degenerate
-            }
-            // Householder v = c + sign(c_0)|c| e_0; the complement of c within `basis` is
-            // b'_k = b_k − (2 v_k / vᵀv) Σ_i v_i b_i, k = 1…width−1.
-            let cn = c2.sqrt();
-            let mut v = c;
-            v[0] += if c[0] >= 0.0 { cn } else { -cn };
-            let vv = 2.0 * (c2 + cn * c[0].abs()); // vᵀv
-            let mut s = [0.0; 6];
-            for i in 0..width {
-                for r in 0..dim {
-                    s[r] += v[i] * basis[i][r];
-                }
-            }
-            let mut next = [[0.0; 6]; 6];
-            for k in 1..width {
-                let f = 2.0 * v[k] / vv;
-                for r in 0..dim {
-                    next[k - 1][r] = basis[k][r] - f * s[r];
-                }
-            }
-            subset[depth] = idx;
-            self.descend(depth + 1, idx + 1, &next, subset, q);
-        }
-    }
-
-    /// All facets of the 8-cable path ([`Dual`]): one triple `T` (the complement of S) each.
-    fn dual_walk<const K: usize>(&self, dual: &Dual<M>, q: &mut Query<'_, K>) {
-        let z = dual.coefficients(&q.offset);
-        let mut u = [[0.0; M]; K];
-        for k in 0..K {
-            u[k] = dual.coefficients(&q.dirs[k]);
-        }
-        let nl = &dual.null;
-        let mut best: Option<DualFacet> = None;
-        let mut best_sigma: [Option<DualFacet>; K] = [None; K];
-        for a in 0..M {
-            for b in a + 1..M {
-                for c in b + 1..M {
-                    let (x, y) = (
-                        [nl[a][0], nl[b][0], nl[c][0]],
-                        [nl[a][1], nl[b][1], nl[c][1]],
-                    );
-                    let v = [
-                        x[1] * y[2] - x[2] * y[1],
-                        x[2] * y[0] - x[0] * y[2],
-                        x[0] * y[1] - x[1] * y[0],
-                    ];
-                    let vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-                    let xx = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-                    let yy = y[0] * y[0] + y[1] * y[1] + y[2] * y[2];
-                    if vv.is_nan() || vv <= SUBSET_RANK_TOL * SUBSET_RANK_TOL * xx * yy {
-                        continue;
-                    }
-                    let t = [a, b, c];
-                    let gm = &dual.gram;
-                    let n2 = v[0] * v[0] * gm[a][a]
-                        + v[1] * v[1] * gm[b][b]
-                        + v[2] * v[2] * gm[c][c]
-                        + 2.0
-                            * (v[0] * v[1] * gm[a][b]
-                                + v[0] * v[2] * gm[a][c]
-                                + v[1] * v[2] * gm[b][c]);
-                    let norm = n2.max(0.0).sqrt();
-                    if norm.is_nan() || norm <= 0.0 {
-                        continue;
-                    }
-                    q.facets += 1;
-                    let reach = self.half_width * (v[0].abs() + v[1].abs() + v[2].abs());
-                    let ad = v[0] * z[a] + v[1] * z[b] + v[2] * z[c];
-                    let gap = (reach - ad.abs()) / norm;
-                    if gap < q.margin {
-                        q.margin = gap;
-                        best = Some((t, v, norm, if ad <= 0.0 { 1.0 } else { -1.0 }));
-                    }
-                    for k in 0..K {
-                        let delta = v[0] * u[k][a] + v[1] * u[k][b] + v[2] * u[k][c];
-                        let (room, sign) = if delta > 0.0 {
-                            ((reach + ad) / delta, 1.0)
-                        } else if delta < 0.0 {
-                            ((reach - ad) / -delta, -1.0)
-                        } else {
-                            continue;
-                        };
-                        if room < q.sigma[k] {
-                            q.sigma[k] = room;
-                            best_sigma[k] = Some((t, v, norm, sign));
-                        }
-                    }
-                }
-            }
-        }
-        q.margin_facet = best.map(|(t, v, n, s)| dual.facet(t, v, n, s));
-        for k in 0..K {
-            q.sigma_facet[k] = best_sigma[k].map(|(t, v, n, s)| dual.facet(t, v, n, s));
-        }
-    }
-
-    /// One facet pair with unit normal `n` (range coordinates).
-    fn visit<const K: usize>(&self, n: &[f64; 6], subset: &[usize; 5], q: &mut Query<'_, K>) {
-        let dim = self.dim;
-        let mut spread = 0.0;
-        for c in &self.cols {
-            spread += dot(n, c, dim).abs();
-        }
-        let reach = self.half_width * spread; // r Σ |n·ĵ_j|
-        let a = dot(n, &q.offset, dim); // n·(ĉ − ŵ)
-        q.facets += 1;
-        let gap = reach - a.abs();
-        // Outward normal of the nearer facet: +n when a < 0 (ŵ beyond ĉ along n).
-        let facet = |sign: f64| {
-            let mut normal = [0.0; 6];
-            for i in 0..dim {
-                normal[i] = sign * n[i];
-            }
-            LimitingFacet {
-                cables: *subset,
-                normal,
-            }
-        };
-        if gap < q.margin {
-            q.margin = gap;
-            q.margin_facet = Some(facet(if a <= 0.0 { 1.0 } else { -1.0 }));
-        }
-        for k in 0..K {
-            let delta = dot(n, &q.dirs[k], dim);
-            let (room, sign) = if delta > 0.0 {
-                ((reach + a) / delta, 1.0)
-            } else if delta < 0.0 {
-                ((reach - a) / -delta, -1.0)
-            } else {
-                continue;
-            };
-            if room < q.sigma[k] {
-                q.sigma[k] = room;
-                q.sigma_facet[k] = Some(facet(sign));
-            }
-        }
     }
 }
 
