@@ -34,6 +34,7 @@
 //! | [`kinematics`] | Sec. 4.1, Eqs. 17–23, 26 | [`CableState`]: lengths, unit vectors, structure matrix `J_b`, `L̇` |
 //! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
+//! | [`capacity`] | SPEC §11 | [`capacity::WrenchZonotope`]: capacity margin and directional margins of the available wrench set |
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
 //! | [`pipeline`] | Secs. 3–4 | the one evaluation pipeline: [`Mechanism`] (steps 1–5 at time t: attitude → kinematics → wrench → allocation → criteria), [`Model`] (a parameter set + its mechanism), [`time_grid`] |
 //! | [`parameters`] | Table 1, SPEC §9 | [`Parameters`] and the one parameter table [`PARAMETERS`] |
@@ -41,6 +42,7 @@
 //! | [`units`] | — | SI units and the display units of the edges |
 
 pub mod attitude;
+pub mod capacity;
 pub mod criteria;
 pub mod dynamics;
 pub mod geometry;
