@@ -14,7 +14,12 @@
 //!    [`Sample`]; [`run_fixed`] steps with a fixed communication step size.
 //!
 //! [`functions`] holds the one list of FMI 2.0 function names (also used by `fmu-build` to check
-//! the exported symbols of a binary).
+//! the exported symbols of a binary). Every failing call gives an [`Error`] that names the call,
+//! the returned [`Status`] and the last log messages.
+//!
+//! Files: `log.rs` (sink and callback), `binary.rs` (`dlopen`, symbols), `fmu.rs` (archive),
+//! `instance.rs` (the calls), `outputs.rs` (samples), `model_description.rs`, `functions.rs`;
+//! everything public is re-exported at the crate root.
 //!
 //! The importer's side of the C ABI ([`CallbackFunctions`], [`LoggerFn`]) is declared here with
 //! the layout of `fmi2FunctionTypes.h`. The logger is declared with the five fixed parameters of
