@@ -38,7 +38,11 @@ fn per_call(n: u32, mut f: impl FnMut()) -> f64 {
 
 fn benches(c: &mut Criterion) {
     let fmu = load();
-    let inst = fmu.instantiate("bench").expect("fmi2Instantiate");
+    // loggingOn = false, as an importer runs in production (with it, logFmiCalls traces
+    // every call through the logger callback)
+    let inst = fmu
+        .instantiate_with("bench", false, false)
+        .expect("fmi2Instantiate");
     inst.initialize(0.0, None).expect("initialization");
     let vrs: Vec<u32> = fmu
         .md
@@ -47,15 +51,16 @@ fn benches(c: &mut Criterion) {
         .map(|v| v.value_reference)
         .collect();
     let mut buffer = vec![0.0; vrs.len()];
+    let mut buffer_get = vec![0.0; vrs.len()];
     let (do_step, get_real, component) = (inst.f.do_step, inst.f.get_real, inst.component);
-    let mut t = 0.0;
+    let t = std::cell::Cell::new(0.0);
     let mut fmu_step = || {
         // SAFETY: a live, initialized component of this binary; `vrs` and `buffer` have the
         // same length.
-        let s = unsafe { do_step(component, t, STEP, 1) };
+        let s = unsafe { do_step(component, t.get(), STEP, 1) };
         let g = unsafe { get_real(component, vrs.as_ptr(), vrs.len(), buffer.as_mut_ptr()) };
         assert!(s <= 1 && g == 0, "fmi2DoStep/fmi2GetReal failed: {s} {g}");
-        t += STEP;
+        t.set(t.get() + STEP);
         black_box(&buffer);
     };
     c.bench_function("fmu/fmi2DoStep + fmi2GetReal(all Real outputs)", |b| {
@@ -81,13 +86,40 @@ fn benches(c: &mut Criterion) {
         b.iter(&mut pipeline)
     });
 
+    // The two halves of the FMU call on their own.
+    let mut step_only = || {
+        // SAFETY: as above.
+        let s = unsafe { do_step(component, t.get(), STEP, 1) };
+        assert!(s <= 1, "fmi2DoStep failed: {s}");
+        t.set(t.get() + STEP);
+    };
+    let mut get_only = || {
+        // SAFETY: as above.
+        let g = unsafe { get_real(component, vrs.as_ptr(), vrs.len(), buffer_get.as_mut_ptr()) };
+        assert!(g == 0, "fmi2GetReal failed: {g}");
+        black_box(&buffer_get);
+    };
+
+    // The FMI layer's instance data in process (no C boundary): what fmi2DoStep does inside.
+    let mut data = omega_cable::fmi::instance::InstanceData::instantiated();
+    data.compute_initial_outputs().expect("initial outputs");
+    let mut t3 = 0.0;
+    let mut advance = || {
+        t3 += STEP;
+        black_box(data.advance(t3).expect("advance"));
+    };
+
     // Summary measured in the same run, interleaved to share the machine's load.
     let n = 200_000;
     let (mut f, mut e, mut p) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let (mut so, mut go, mut ad) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for _ in 0..5 {
         f = f.min(per_call(n, &mut fmu_step));
         e = e.min(per_call(n, &mut evaluate));
         p = p.min(per_call(n, &mut pipeline));
+        so = so.min(per_call(n, &mut step_only));
+        go = go.min(per_call(n, &mut get_only));
+        ad = ad.min(per_call(n, &mut advance));
     }
     println!(
         "\nfmu_step summary ({} Real outputs per get, best of 5 × {n} calls):",
@@ -99,6 +131,12 @@ fn benches(c: &mut Criterion) {
         TARGET * 1e6,
         f / TARGET
     );
+    println!(
+        "    of which fmi2DoStep          {:8.3} µs, fmi2GetReal(all) {:.3} µs",
+        so * 1e6,
+        go * 1e6
+    );
+    println!("  InstanceData::advance          {:8.3} µs (in process)", ad * 1e6);
     println!("  Model::evaluate alone          {:8.3} µs", e * 1e6);
     println!(
         "  Model::step (pipeline)         {:8.3} µs   ({:.2}× evaluate)",
