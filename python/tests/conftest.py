@@ -52,3 +52,72 @@ def predict(**kwargs) -> np.ndarray:
 
 def max_abs(result, name: str) -> float:
     return float(np.max(np.abs(result[name])))
+
+
+# --- omega_cable Python package (tests/test_package*.py) ------------------------------------
+
+TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+
+
+@pytest.fixture(scope="session")
+def omega_cable_cli() -> str:
+    """The `omega-cable` command line (debug build, as `cargo test` leaves it): the
+    independent reference of the package's tables (its day.csv and sweep.csv)."""
+    cargo = shutil.which("cargo")
+    if cargo is None:
+        pytest.fail("cargo not found: install Rust (https://rustup.rs) to build the omega-cable CLI")
+    out = subprocess.run([cargo, "build", "--quiet", "--bin", "omega-cable"], cwd=ROOT,
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        pytest.fail(f"cargo build --bin omega-cable failed: {out.stderr}")
+    exe = TARGET / "debug" / "omega-cable"
+    if not exe.exists():
+        pytest.fail(f"{exe} not found after cargo build --bin omega-cable")
+    return str(exe)
+
+
+def import_omega_cable():
+    """The installed wheel (scripts/test.sh builds it with maturin); fail with how to get it."""
+    try:
+        import omega_cable  # noqa: F401
+    except ImportError as e:
+        pytest.fail(f"omega_cable not importable ({e}): build and install the wheel with "
+                    "`.venv/bin/maturin build --release --manifest-path crates/omega-cable-py/Cargo.toml "
+                    "--out target/wheels && .venv/bin/pip install --force-reinstall --no-deps "
+                    "target/wheels/omega_cable-*.whl` (scripts/test.sh does)")
+    return omega_cable
+
+
+def run_cli(exe: str, *args: str, env=None) -> None:
+    out = subprocess.run([exe, "--quiet", *args], capture_output=True, text=True, env=env)
+    if out.returncode != 0:
+        pytest.fail(f"omega-cable {' '.join(args)} failed: {out.stderr}")
+
+
+def read_csv(path) -> tuple:
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def assert_table_equals_csv(table, header, rows) -> None:
+    """Every cell of `table` equals the CSV cell bit for bit (numbers parsed from Rust's
+    shortest round-trip text; booleans true/false; empty cells = null)."""
+    assert table.column_names == header
+    assert table.num_rows == len(rows)
+    columns = {name: table.column(name).to_pylist() for name in header}
+    for c, name in enumerate(header):
+        values = columns[name]
+        for r, row in enumerate(rows):
+            cell, value = row[c], values[r]
+            where = f"{name} row {r}: csv {cell!r} vs table {value!r}"
+            if cell == "":
+                assert value is None, where
+            elif isinstance(value, bool):
+                assert cell == ("true" if value else "false"), where
+            elif isinstance(value, int):
+                assert int(cell) == value, where
+            elif isinstance(value, float):
+                assert float(cell) == value, where  # exact: bit-identical
+            else:
+                assert cell == value, where
