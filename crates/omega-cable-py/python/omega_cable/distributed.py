@@ -208,17 +208,32 @@ def sweep(
     futures = {}
     for start, stop in bounds:
         futures[submit(start, stop)] = (start, stop)
-    bar_thread = None
+    bar, bar_thread = None, None
     if progress and futures:
-        from distributed import progress as dask_progress
+        # Dask's own progress bar. It registers its keys on the scheduler when it starts, so
+        # finished chunks are held (not released) until it has answered once.
+        from distributed.diagnostics.progressbar import ProgressWidget, TextProgressBar
 
+        keys = list(futures)
+        address = client.scheduler.address
         if _is_notebook():
-            dask_progress(list(futures))
+            bar = ProgressWidget(keys, scheduler=address, complete=True)
+            from IPython.display import display  # type: ignore
+
+            display(bar.widget)
         else:
-            bar_thread = threading.Thread(
-                target=dask_progress, args=(list(futures),), kwargs={"notebook": False}, daemon=True
-            )
+            bar = TextProgressBar(keys, scheduler=address, complete=True, start=False)
+            bar_thread = threading.Thread(target=bar._loop_runner.run_sync, args=(bar.listen,), daemon=True)
             bar_thread.start()
+    held: List[Any] = []
+
+    def release(fut: Any) -> None:
+        if bar is not None and getattr(bar, "status", None) is None and (bar_thread is None or bar_thread.is_alive()):
+            held.append(fut)
+            return
+        while held:
+            held.pop().release()
+        fut.release()
 
     parts: List[Tuple[int, Dict[str, Any]]] = []
     keys: List[Tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
@@ -258,10 +273,12 @@ def sweep(
             pending.add(again)
             continue
         finally:
-            fut.release()
+            release(fut)
         accept(start, cols)
     if bar_thread is not None:
-        bar_thread.join(timeout=5)
+        bar_thread.join(timeout=10)
+    for fut in held:
+        fut.release()
 
     stats = SweepStats(
         layouts=n,
