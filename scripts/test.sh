@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # THE one test command: builds the FMU, runs every Rust test (incl. the libloading harness and
-# the valgrind cycle test), the fmpy tests and the examples, and the FMI fuzz script if present.
+# the valgrind cycle test), builds the omega_cable wheel with maturin, the Python tests (fmpy,
+# the package, Dask LocalCluster of 2 workers) and the examples, and the FMI fuzz script if present.
 # Prints "N passed, N failed" and exits non-zero on any failure. Missing tools fail with
 # instructions (nothing is skipped).
 set -uo pipefail
@@ -44,11 +45,24 @@ python_env() {
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements.txt
 }
 
+# The omega_cable wheel (crates/omega-cable-py, PyO3 abi3) built by maturin from the pinned
+# requirements and installed into .venv/ (release profile: the tests compare it with the CLI
+# bit for bit and time nothing). Only crates.io is needed (cargo), no other download.
+python_wheel() {
+    local wheels="${CARGO_TARGET_DIR:-target}/wheels"
+    rm -f "$wheels"/omega_cable-*.whl
+    .venv/bin/maturin build --release --quiet --manifest-path crates/omega-cable-py/Cargo.toml \
+        --interpreter .venv/bin/python --out "$wheels" || return 1
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps \
+        "$wheels"/omega_cable-*.whl
+}
+
 rm -f "${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
 step tools need valgrind "apt-get install valgrind"
 step fmu-build cargo run --release -p fmu-build
 step cargo-test cargo test --workspace
 step python-env python_env
+step python-wheel python_wheel
 step pytest .venv/bin/python -m pytest python/tests -q
 step cosim_master cargo run --quiet --example cosim_master
 # The main job (scripts/paper-day.sh runs the same example with --release; the dev build made by
