@@ -30,8 +30,8 @@ use omega_cable::analysis::{
     layout_parameters,
 };
 use omega_cable::model::parameters::{
-    Bound as RangeBound, Exposure, ParameterKind, ParameterSpec, Value, by_config_key,
-    by_fmi_name, tidy,
+    Bound as RangeBound, Exposure, ParameterKind, ParameterSpec, Value, by_config_key, by_fmi_name,
+    tidy,
 };
 use omega_cable::model::record::{OutputKind, csv_order};
 use omega_cable::model::units::{EdgeUnit, Unit};
@@ -106,11 +106,20 @@ fn parameter_table(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
         }
         match spec.kind {
             ParameterKind::Real { unit, range, .. } => {
-                let e = key_unit(spec).unwrap_or(EdgeUnit { unit, display: None });
+                let e = key_unit(spec).unwrap_or(EdgeUnit {
+                    unit,
+                    display: None,
+                });
                 d.set_item("kind", "real")?;
                 d.set_item("unit", edge_unit_name(e))?;
                 d.set_item("si_unit", unit.fmi_name().unwrap_or(""))?;
-                let shown = |x: f64| if e.display.is_some() { tidy(e.to_edge(x)) } else { x };
+                let shown = |x: f64| {
+                    if e.display.is_some() {
+                        tidy(e.to_edge(x))
+                    } else {
+                        x
+                    }
+                };
                 let (min, min_inclusive) = match range.min {
                     RangeBound::Unbounded => (None, true),
                     RangeBound::Closed(a) => (Some(shown(a)), true),
@@ -141,7 +150,11 @@ fn parameter_table(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
                     "range",
                     format!(
                         "one of {}",
-                        labels.iter().map(|l| format!("{l:?}")).collect::<Vec<_>>().join(", ")
+                        labels
+                            .iter()
+                            .map(|l| format!("{l:?}"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     ),
                 )?;
                 d.set_item("choices", labels)?;
@@ -269,7 +282,11 @@ fn values_of(spec: &'static ParameterSpec, v: &Bound<'_, PyAny>) -> PyResult<Vec
 fn suggestion(name: &str) -> Option<&'static str> {
     let lower = name.to_ascii_lowercase();
     by_fmi_name(name)
-        .or_else(|| PARAMETERS.iter().find(|s| s.fields.iter().any(|f| *f == name)))
+        .or_else(|| {
+            PARAMETERS
+                .iter()
+                .find(|s| s.fields.iter().any(|f| *f == name))
+        })
         .or_else(|| {
             PARAMETERS
                 .iter()
@@ -396,7 +413,10 @@ fn day<'py>(
         for c in &components {
             cols.push(match c.spec.kind {
                 OutputKind::Boolean => Column::Boolean(
-                    records.iter().map(|r| c.spec.read(r, c.index) != 0.0).collect(),
+                    records
+                        .iter()
+                        .map(|r| c.spec.read(r, c.index) != 0.0)
+                        .collect(),
                 ),
                 OutputKind::Real => {
                     let e = c.spec.edge_unit();
@@ -420,7 +440,13 @@ fn day<'py>(
         }
     }
     let metas = PyList::empty(py);
-    metas.append(meta(py, "s", "s", "time", "Time of the communication point")?)?;
+    metas.append(meta(
+        py,
+        "s",
+        "s",
+        "time",
+        "Time of the communication point",
+    )?)?;
     for c in csv_order() {
         let (unit, si) = match c.spec.kind {
             OutputKind::Boolean => ("", ""),
@@ -482,7 +508,10 @@ fn sweep_columns() -> Vec<&'static str> {
 fn column_unit(name: &str) -> Option<(String, String)> {
     let mut best: Option<(usize, EdgeUnit)> = None;
     for unit in Unit::ALL {
-        let mut candidates = vec![EdgeUnit { unit, display: None }];
+        let mut candidates = vec![EdgeUnit {
+            unit,
+            display: None,
+        }];
         candidates.extend(unit.display_units().iter().map(|d| EdgeUnit {
             unit,
             display: Some(*d),
@@ -579,7 +608,10 @@ fn parse_grid(
     }
     let mut axes: Vec<Vec<f64>> = Vec::new();
     for (name, si) in AXES.iter().zip([base.phi, base.theta, base.latitude]) {
-        let given = kwargs.map(|k| k.contains(name)).transpose()?.unwrap_or(false);
+        let given = kwargs
+            .map(|k| k.contains(name))
+            .transpose()?
+            .unwrap_or(false);
         if mapping.contains(name)? {
             if given {
                 return Err(PyTypeError::new_err(format!(
@@ -625,9 +657,18 @@ fn sweep_arrays<'py>(
             .collect()
     };
     let d = PyDict::new(py);
-    d.set_item("index", PyArray1::from_vec(py, layouts.iter().map(|s| s.index as u64).collect()))?;
-    d.set_item("phi_deg", PyArray1::from_vec(py, layouts.iter().map(|s| s.phi_deg).collect()))?;
-    d.set_item("theta_deg", PyArray1::from_vec(py, layouts.iter().map(|s| s.theta_deg).collect()))?;
+    d.set_item(
+        "index",
+        PyArray1::from_vec(py, layouts.iter().map(|s| s.index as u64).collect()),
+    )?;
+    d.set_item(
+        "phi_deg",
+        PyArray1::from_vec(py, layouts.iter().map(|s| s.phi_deg).collect()),
+    )?;
+    d.set_item(
+        "theta_deg",
+        PyArray1::from_vec(py, layouts.iter().map(|s| s.theta_deg).collect()),
+    )?;
     d.set_item(
         "latitude_deg",
         PyArray1::from_vec(py, layouts.iter().map(|s| s.latitude_deg).collect()),
@@ -635,7 +676,10 @@ fn sweep_arrays<'py>(
     if let Some(rank) = rank {
         d.set_item("rank", PyArray1::from_vec(py, rank))?;
     }
-    d.set_item("class", PyArray1::from_vec(py, layouts.iter().map(|s| class_code(s.class)).collect()))?;
+    d.set_item(
+        "class",
+        PyArray1::from_vec(py, layouts.iter().map(|s| class_code(s.class)).collect()),
+    )?;
     d.set_item(
         "valid",
         PyArray1::from_vec(py, layouts.iter().map(|s| s.figures.is_some()).collect()),
@@ -653,10 +697,19 @@ fn sweep_arrays<'py>(
             .collect()
     };
     d.set_item("steps", PyArray1::from_vec(py, u(|f| f.steps)))?;
-    d.set_item("infeasible_steps", PyArray1::from_vec(py, u(|f| f.infeasible_steps)))?;
+    d.set_item(
+        "infeasible_steps",
+        PyArray1::from_vec(py, u(|f| f.infeasible_steps)),
+    )?;
     d.set_item("feasible", PyArray1::from_vec(py, b(|f| f.feasible)))?;
-    d.set_item("max_residual_N", PyArray1::from_vec(py, f64_col(|f| f.max_residual_n)))?;
-    d.set_item("max_tension_step_N", PyArray1::from_vec(py, f64_col(|f| f.max_tension_step_n)))?;
+    d.set_item(
+        "max_residual_N",
+        PyArray1::from_vec(py, f64_col(|f| f.max_residual_n)),
+    )?;
+    d.set_item(
+        "max_tension_step_N",
+        PyArray1::from_vec(py, f64_col(|f| f.max_tension_step_n)),
+    )?;
     d.set_item(
         "max_tension_second_difference_N",
         PyArray1::from_vec(py, f64_col(|f| f.max_tension_second_difference_n)),
@@ -666,8 +719,14 @@ fn sweep_arrays<'py>(
         "reserved_cable_length_m",
         PyArray1::from_vec(py, f64_col(|f| f.reserved_cable_length_m)),
     )?;
-    d.set_item("min_tension_N", PyArray1::from_vec(py, f64_col(|f| f.min_tension_n)))?;
-    d.set_item("max_tension_N", PyArray1::from_vec(py, f64_col(|f| f.max_tension_n)))?;
+    d.set_item(
+        "min_tension_N",
+        PyArray1::from_vec(py, f64_col(|f| f.min_tension_n)),
+    )?;
+    d.set_item(
+        "max_tension_N",
+        PyArray1::from_vec(py, f64_col(|f| f.max_tension_n)),
+    )?;
     // Rejected layouts are rare: (position in this batch, reason).
     let rejected: Vec<(usize, String)> = layouts
         .iter()
@@ -805,7 +864,9 @@ fn rank<'py>(
         return Err(PyValueError::new_err("rank: columns of different lengths"));
     }
     if let Some(c) = class.iter().find(|&&c| c as usize >= CLASSES.len()) {
-        return Err(PyValueError::new_err(format!("rank: unknown class code {c}")));
+        return Err(PyValueError::new_err(format!(
+            "rank: unknown class code {c}"
+        )));
     }
     let rank = py.detach(move || {
         let layouts: Vec<LayoutSummary> = (0..class.len())
