@@ -103,12 +103,18 @@ def test_bad_input_is_rejected_before_anything_is_scheduled(client, kwargs, erro
     assert _scheduler_tasks(client) == before
 
 
-def test_a_worker_killed_mid_sweep_loses_no_chunk():
+@pytest.mark.parametrize("allowed_failures", [None, 0])
+def test_a_worker_killed_mid_sweep_loses_no_chunk(allowed_failures):
+    """Default: Dask reschedules the chunks of the dead worker. allowed-failures 0: Dask gives
+    up on them at once (KilledWorker) and omega_cable resubmits them."""
+    import dask
+
     # 60 s steps make each layout ~6x dearer than at 360 s: the sweep lasts long enough to kill.
     grid = {"phi_deg": "5:85:4", "theta_deg": "5:85:4", "latitude_deg": [60, 65]}  # 21 x 21 x 2
     expected = oc.sweep(grid, step_s=60)
     killed = {}
-    with _cluster(2) as cluster, Client(cluster) as c:
+    config = {} if allowed_failures is None else {"distributed.scheduler.allowed-failures": allowed_failures}
+    with dask.config.set(config), _cluster(2) as cluster, Client(cluster) as c:
         c.wait_for_workers(2, timeout=60)
         pids = c.run(os.getpid)
 
@@ -134,5 +140,7 @@ def test_a_worker_killed_mid_sweep_loses_no_chunk():
     assert stats["chunks"] == -(-882 // 12)
     assert table.equals(expected), "a chunk was lost or changed"
     assert table.column("index").to_pylist() == list(range(882))
+    if allowed_failures == 0:
+        assert stats["resubmitted"] >= 1, "Dask gave up on the lost chunks: omega_cable must resubmit them"
     print(f"killed pid {killed['pid']} with {killed['in_flight']} chunk(s) in flight; "
           f"{stats['resubmitted']} resubmitted by omega_cable, the rest rescheduled by Dask; {seconds:.1f} s")
