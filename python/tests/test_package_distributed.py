@@ -96,7 +96,11 @@ def _scheduler_tasks(client):
     ],
 )
 def test_bad_input_is_rejected_before_anything_is_scheduled(client, kwargs, error):
+    deadline = time.time() + 30  # the tasks of earlier tests are forgotten asynchronously
+    while _scheduler_tasks(client) and time.time() < deadline:
+        time.sleep(0.1)
     before = _scheduler_tasks(client)
+    assert before == 0, "tasks of earlier tests still on the scheduler"
     grid = kwargs.pop("grid")
     with pytest.raises(error):
         od.sweep(client, grid, **kwargs)

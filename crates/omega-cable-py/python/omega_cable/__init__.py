@@ -204,7 +204,7 @@ def sweep(grid: Mapping[str, Axis], *, step_s: float = 360.0, days: float = 1.0,
 
     Returns one row per layout with the columns of ``omega-cable sweep``'s ``sweep.csv`` (same
     values, same rank; rejected layouts have null figures and the reason in ``rejected``).
-    Runs :func:`omega_cable` 's Rust sweep on rayon's pool (``RAYON_NUM_THREADS`` limits it)
+    Runs the core's sweep (the CLI's) on rayon's pool (``RAYON_NUM_THREADS`` limits it)
     with the GIL released; bit-identical whatever the thread count.
     """
     step_s = _number("step_s", step_s)
