@@ -47,12 +47,17 @@ python_env() {
 
 # The omega_cable wheel (crates/omega-cable-py, PyO3 abi3) built by maturin from the pinned
 # requirements and installed into .venv/ (release profile: the tests compare it with the CLI
-# bit for bit and time nothing). Only crates.io is needed (cargo), no other download.
+# bit for bit and time nothing). Only crates.io is needed (cargo), no other download. Its own
+# cargo target directory: omega-cable with the `cli` feature and the FMU's omega-cable without
+# it write the same unhashed cdylib file, so in one target directory each build would
+# invalidate the other and fmu-build would recompile the crate on every run.
 python_wheel() {
-    local wheels="${CARGO_TARGET_DIR:-target}/wheels"
+    local target="${CARGO_TARGET_DIR:-target}"
+    local wheels="$target/wheels"
     rm -f "$wheels"/omega_cable-*.whl
-    .venv/bin/maturin build --release --quiet --manifest-path crates/omega-cable-py/Cargo.toml \
-        --interpreter .venv/bin/python --out "$wheels" || return 1
+    CARGO_TARGET_DIR="$target/python-wheel" .venv/bin/maturin build --release --quiet \
+        --manifest-path crates/omega-cable-py/Cargo.toml --interpreter .venv/bin/python \
+        --out "$wheels" || return 1
     .venv/bin/python -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps \
         "$wheels"/omega_cable-*.whl
 }
