@@ -82,8 +82,8 @@ def import_omega_cable():
         import omega_cable  # noqa: F401
     except ImportError as e:
         pytest.fail(f"omega_cable not importable ({e}): build and install the wheel with "
-                    "`.venv/bin/maturin build --release --manifest-path crates/omega-cable-py/Cargo.toml "
-                    "--out target/wheels && .venv/bin/pip install --force-reinstall --no-deps "
+                    "`CARGO_TARGET_DIR=target/python-wheel .venv/bin/maturin build --release "
+                    "--manifest-path crates/omega-cable-py/Cargo.toml --out target/wheels && .venv/bin/pip install --force-reinstall --no-deps "
                     "target/wheels/omega_cable-*.whl` (scripts/test.sh does)")
     return omega_cable
 
