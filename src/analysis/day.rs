@@ -58,7 +58,8 @@ mod tests {
         assert_eq!(records.len(), samples.len());
         for (r, s) in records.iter().zip(&samples) {
             monitor.push_sample(s);
-            assert_eq!(*r, DayRecord::from_sample(s, &monitor, &p));
+            let t_ref = [p.reference_temperature; crate::model::CABLE_COUNT];
+            assert_eq!(*r, DayRecord::from_sample(s, &t_ref, &monitor, &p));
         }
     }
 }

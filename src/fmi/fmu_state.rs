@@ -26,7 +26,9 @@ pub const MAGIC: [u8; 8] = *b"OMGCABLE";
 /// Version of the serialized layout and payload schema.
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
-pub const FORMAT_VERSION: u32 = 2;
+/// 3: cable-temperature inputs (14 inputs), thermal parameters, winch outputs in the record,
+/// backward differences and winch energies in the criteria monitor (SPEC §12).
+pub const FORMAT_VERSION: u32 = 3;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
@@ -132,6 +134,9 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
     }
     if data.inputs.iter().any(|x| !x.is_finite()) {
         return Err("corrupted state: non-finite input".to_string());
+    }
+    if (0..data.inputs.len()).any(|i| !crate::model::inputs::input_admissible(i, data.inputs[i])) {
+        return Err("corrupted state: input outside its declared range".to_string());
     }
     if data.criteria.sample_count() > MAX_SAMPLES {
         return Err("corrupted state: implausible number of criteria samples".to_string());

@@ -19,7 +19,8 @@ use super::variables::{Accessor, Causality, VarType, Variability, Variable};
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::parameters::Value;
 use crate::model::tension::AllocationStatus;
-use crate::model::{DayRecord, Mechanism, ParameterError, Parameters, Vocabulary, Wrench};
+use crate::model::inputs::{INPUT_COUNT, Inputs, input_admissible, start_vector};
+use crate::model::{DayRecord, Mechanism, ParameterError, Parameters, Vocabulary};
 
 /// Why a parameter set is not usable, with the FMI variable name(s).
 #[derive(Debug, Clone, PartialEq)]
@@ -61,8 +62,9 @@ pub struct InstanceData {
     pub state: State,
     /// The parameters (the one place they live; tunables included).
     pub parameters: Parameters,
-    /// W_ext = [externalForce; externalTorque] (body frame, about O_b).
-    pub inputs: [f64; 6],
+    /// The inputs in the layout of the input table `INPUTS`: W_ext = [externalForce;
+    /// externalTorque] (body frame, about O_b), then cableTemperature[1..8].
+    pub inputs: [f64; INPUT_COUNT],
     /// Current time = last communication point (start time before the first step).
     pub time: f64,
     pub start_time: f64,
@@ -86,7 +88,7 @@ impl InstanceData {
         Self {
             state: State::Instantiated,
             parameters: Parameters::default(),
-            inputs: [0.0; 6],
+            inputs: start_vector(),
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
@@ -99,8 +101,8 @@ impl InstanceData {
         }
     }
 
-    fn external_wrench(&self) -> Wrench {
-        Wrench::from_column_slice(&self.inputs)
+    fn model_inputs(&self) -> Inputs {
+        Inputs::from_vector(&self.inputs)
     }
 
     /// Check the current parameters; errors name the FMI variable.
@@ -166,7 +168,7 @@ impl InstanceData {
     }
 
     fn evaluate_at(&mut self, t: f64) -> Result<AllocationStatus, InvalidParameter> {
-        let external = self.external_wrench();
+        let inputs = self.model_inputs();
         self.ensure_model()?;
         let Self {
             model,
@@ -181,7 +183,7 @@ impl InstanceData {
                 message: "internal: model missing".to_string(),
             });
         };
-        let (record, sample) = mechanism.step(parameters, t, &external, criteria);
+        let (record, sample) = mechanism.step(parameters, t, &inputs, criteria);
         *outputs = record;
         Ok(sample.status)
     }
@@ -289,6 +291,10 @@ impl InstanceData {
                 "variable {} (vr = {}) must be finite but was {x}",
                 v.name, v.vr
             )),
+            (Value::Real(x), Accessor::Input(i)) if !input_admissible(i, x) => Err(format!(
+                "input {} (vr = {}) must be within its declared min/max but was {x}",
+                v.name, v.vr
+            )),
             (Value::Integer(_), Accessor::Parameter(spec, k)) => spec
                 .check(k, value)
                 .map_err(|e| format!("{} (vr = {})", e.describe(Vocabulary::Fmi), v.vr)),
@@ -315,7 +321,7 @@ impl InstanceData {
     pub fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
         self.check(v, value)?;
         match (v.accessor, value) {
-            (Accessor::Input(i), Value::Real(x)) if i < 6 => self.inputs[i] = x,
+            (Accessor::Input(i), Value::Real(x)) if i < INPUT_COUNT => self.inputs[i] = x,
             (Accessor::Parameter(spec, k), _) => spec.set(&mut self.parameters, k, value),
             _ => return Err(wrong_type(v, v.var_type)),
         }

@@ -205,7 +205,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
                         .with_attribute(("name", name))
                         .write_inner_content(|w| {
                             let mut b = w.create_element("BaseUnit");
-                            let exponents: Vec<(&str, String)> = ["kg", "m", "s", "rad"]
+                            let exponents: Vec<(&str, String)> = crate::model::units::BASE_UNITS
                                 .into_iter()
                                 .zip(u.base_exponents())
                                 .filter(|(_, e)| *e != 0)

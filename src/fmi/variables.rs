@@ -5,15 +5,18 @@
 //! follow from [`variables`].
 //!
 //! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7),
-//! taken from the tables: `0` time, `1..` parameters, `100..105` inputs, `200..` outputs.
+//! taken from the tables: `0` time, `1..` parameters, `100..` inputs (`100..105` external
+//! wrench, `106..113` cable temperatures), `200..` outputs.
 //! Start values are not written here: they are read from a freshly instantiated instance, so
 //! the XML start values are by construction the values the binary has after `fmi2Instantiate`
 //! (fmi2-rules M18).
 //!
 //! Dependencies (ModelStructure), documented choice:
 //! - `Outputs` (communication points): outputs whose table entry depends on the wrench
-//!   ([`Influence::Wrench`]) list the six external-wrench inputs; attitude, length and
-//!   length-rate outputs and `reservedCableLength` depend on time only and list none.
+//!   ([`Influence::Wrench`]) list every input: the six external-wrench inputs and the eight
+//!   cable temperatures (an over-approximation: only the unstretched lengths and their rates
+//!   depend on the temperatures, the tensions do not); attitude, length and length-rate
+//!   outputs and `reservedCableLength` depend on time only and list none.
 //! - `InitialUnknowns` (initialization mode, parameters are knowns too): the same inputs plus
 //!   every parameter whose [`Influence`] reaches the output (attitude ⊂ geometry ⊂ wrench) —
 //!   an honest over-approximation at that granularity.
@@ -106,7 +109,7 @@ pub enum Accessor {
     Time,
     /// Component `k` of a parameter.
     Parameter(&'static ParameterSpec, usize),
-    /// Component `i` of W_ext = [externalForce; externalTorque].
+    /// Component `i` of the flat input vector (`crate::model::inputs::INPUTS` layout).
     Input(usize),
     /// Component `k` of an output.
     Output(&'static OutputSpec, usize),
@@ -194,8 +197,8 @@ fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
         initial: None,
         unit: spec.unit.fmi_name(),
         display_unit: None,
-        min: None,
-        max: None,
+        min: spec.range.inclusive_min(),
+        max: spec.range.inclusive_max(),
         description: crate::model::record::component_text(spec.description, k),
         accessor: Accessor::Input(spec.offset + k),
         depends_on: None,

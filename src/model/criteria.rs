@@ -10,6 +10,12 @@
 //!   max_t |F_j(t+Δt) − 2F_j(t) + F_j(t−Δt)|;
 //! - Eq. 32: both maxima ≤ δ1, δ2 (checked against the thresholds in force when asked);
 //! - Eq. 33: reserved cable length Σ_j max_t L_j.
+//!
+//! It also keeps what the winch outputs need from earlier communication points (SPEC §12,
+//! [`super::winch`]): the backward differences Ḟ_j, Ṫ_j of tensions and cable temperatures,
+//! and the running winch energies ∫ Σ_j P_j dt (signed) and ∫ Σ_j max(P_j, 0) dt (drawn) by
+//! the trapezoid rule over the actual times of the samples (variable spacing allowed). The
+//! Eq. 30/31 figures are differences between consecutive samples whatever their spacing.
 
 use serde::{Deserialize, Serialize};
 
@@ -28,6 +34,20 @@ pub struct CriteriaMonitor {
     max_step: f64,
     max_second_difference: f64,
     max_lengths: [f64; CABLE_COUNT],
+    /// Time of the last sample (s).
+    last_time: f64,
+    /// T_j of the last sample (K).
+    last_temperatures: [f64; CABLE_COUNT],
+    /// Backward difference of F_j at the last sample (N/s); 0 at the first.
+    tension_rates: [f64; CABLE_COUNT],
+    /// Backward difference of T_j at the last sample (K/s); 0 at the first.
+    temperature_rates: [f64; CABLE_COUNT],
+    /// Σ_j P_j and Σ_j max(P_j, 0) at the last sample (W).
+    last_power: (f64, f64),
+    /// ∫ Σ_j P_j dt (J).
+    energy: f64,
+    /// ∫ Σ_j max(P_j, 0) dt (J).
+    energy_drawn: f64,
 }
 
 impl Default for CriteriaMonitor {
@@ -47,6 +67,13 @@ impl CriteriaMonitor {
             max_step: 0.0,
             max_second_difference: 0.0,
             max_lengths: [0.0; CABLE_COUNT],
+            last_time: 0.0,
+            last_temperatures: [0.0; CABLE_COUNT],
+            tension_rates: [0.0; CABLE_COUNT],
+            temperature_rates: [0.0; CABLE_COUNT],
+            last_power: (0.0, 0.0),
+            energy: 0.0,
+            energy_drawn: 0.0,
         }
     }
     /// Push the sample of one time step.
@@ -70,9 +97,54 @@ impl CriteriaMonitor {
         self.last = *tensions;
         self.samples = self.samples.saturating_add(1);
     }
-    /// Push a model [`Sample`] (its tensions and lengths).
+    /// Push a model [`Sample`] with the cable temperatures unchanged since the last sample
+    /// (Ṫ = 0).
     pub fn push_sample(&mut self, sample: &Sample) {
+        let temperatures = self.last_temperatures;
+        self.push_point(sample, &temperatures);
+    }
+    /// Push a model [`Sample`] and the cable temperatures T_j (K) at its time: the design
+    /// criteria, the backward differences Ḟ_j, Ṫ_j and the trapezoid step of the winch
+    /// energies (SPEC §12). Samples must come in time order; a sample at the time of the last
+    /// one (or earlier) adds no energy and keeps the previous rates.
+    pub fn push_point(&mut self, sample: &Sample, temperatures: &[f64; CABLE_COUNT]) {
+        let powers = super::winch::winch_powers(&sample.tensions, &sample.length_rates);
+        let power = super::winch::power_totals(&powers);
+        if self.samples >= 1 {
+            let dt = sample.time - self.last_time;
+            if dt > 0.0 {
+                for j in 0..CABLE_COUNT {
+                    self.tension_rates[j] = (sample.tensions[j] - self.last[j]) / dt;
+                    self.temperature_rates[j] =
+                        (temperatures[j] - self.last_temperatures[j]) / dt;
+                }
+                self.energy += 0.5 * dt * (self.last_power.0 + power.0);
+                self.energy_drawn += 0.5 * dt * (self.last_power.1 + power.1);
+            }
+        }
+        self.last_time = sample.time;
+        self.last_temperatures = *temperatures;
+        self.last_power = power;
         self.push(&sample.tensions, &sample.lengths);
+    }
+    /// Ḟ_j at the last sample: (F_j(t_k) − F_j(t_{k−1}))/(t_k − t_{k−1}) (N/s); 0 after one
+    /// sample.
+    pub fn tension_rates(&self) -> &[f64; CABLE_COUNT] {
+        &self.tension_rates
+    }
+    /// Ṫ_j at the last sample, backward difference like [`Self::tension_rates`] (K/s).
+    pub fn temperature_rates(&self) -> &[f64; CABLE_COUNT] {
+        &self.temperature_rates
+    }
+    /// ∫ Σ_j P_j dt since the first sample, trapezoid rule (J); positive = net work done by
+    /// the winches on the cables.
+    pub fn winch_energy(&self) -> f64 {
+        self.energy
+    }
+    /// ∫ Σ_j max(P_j, 0) dt since the first sample, trapezoid rule (J): what motors without
+    /// regeneration draw.
+    pub fn winch_energy_drawn(&self) -> f64 {
+        self.energy_drawn
     }
     /// Number of samples pushed so far.
     pub fn sample_count(&self) -> u64 {

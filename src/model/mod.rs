@@ -37,13 +37,16 @@
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
 //! | [`pipeline`] | Secs. 3–4 | the one evaluation pipeline: [`Mechanism`] (steps 1–5 at time t: attitude → kinematics → wrench → allocation → criteria), [`Model`] (a parameter set + its mechanism), [`time_grid`] |
 //! | [`parameters`] | Table 1, SPEC §9 | [`Parameters`] and the one parameter table [`PARAMETERS`] |
-//! | [`record`] | SPEC §9 | [`DayRecord`] and the one output table [`OUTPUTS`] (+ [`INPUTS`]) |
+//! | [`record`] | SPEC §9 | [`DayRecord`] and the one output table [`OUTPUTS`] |
+//! | [`inputs`] | SPEC §9, §12 | the one input table [`INPUTS`] (external wrench, cable temperatures) and [`Inputs`] |
+//! | [`winch`] | SPEC §12 | winch commands and power: unstretched length L0_j and its rate, winch power P_j = −F_j L̇_j |
 //! | [`units`] | — | SI units and the display units of the edges |
 
 pub mod attitude;
 pub mod criteria;
 pub mod dynamics;
 pub mod geometry;
+pub mod inputs;
 pub mod kinematics;
 pub mod parameters;
 pub mod pipeline;
@@ -51,11 +54,13 @@ pub mod record;
 pub mod table;
 pub mod tension;
 pub mod units;
+pub mod winch;
 
 pub use attitude::{Attitude, AttitudeModel, EulerMotion};
 pub use criteria::CriteriaMonitor;
 pub use dynamics::WrenchModel;
 pub use geometry::CableGeometry;
+pub use inputs::{INPUT_COUNT, Inputs};
 pub use kinematics::{CableState, StructureMatrix};
 pub use parameters::{
     AllocatorKind, GravityModel, PARAMETERS, ParameterError, ParameterSpec, Parameters, RigidBody,

@@ -11,7 +11,7 @@
 //! - the parameter tables of the README and the FMU documentation ([`markdown_table`]).
 //!
 //! Longer than 600 lines only because the table is: about 350 lines are the declarations of
-//! the 23 parameters themselves.
+//! the 25 parameters themselves.
 //!
 //! Adding a parameter: one [`ParameterSpec`] entry (plus its field in [`Parameters`] and its
 //! use in the physics).
@@ -110,6 +110,11 @@ pub struct Parameters {
     /// L0_j = L_j / (1 + F_j/EA). The default, the largest finite double, is a rigid cable
     /// (L0 = L exactly).
     pub cable_stiffness: f64,
+    /// α_T: thermal expansion coefficient of every cable (SPEC §12), for the thermal factor
+    /// 1 + α_T (T_j − T_ref) of the unstretched length. Default 0: temperature has no effect.
+    pub thermal_expansion: f64,
+    /// T_ref: temperature at which the unstretched lengths are measured (SPEC §12).
+    pub reference_temperature: f64,
 }
 
 /// One entry of [`PARAMETERS`].
@@ -156,6 +161,8 @@ impl Default for Parameters {
             delta1: 0.0,
             delta2: 0.0,
             cable_stiffness: 0.0,
+            thermal_expansion: 0.0,
+            reference_temperature: 0.0,
         };
         for spec in PARAMETERS.iter() {
             for (k, v) in spec.defaults.iter().enumerate() {
@@ -366,7 +373,7 @@ pub const ALLOCATOR_CHOICES: &[Choice] = &[
 ];
 
 /// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
-pub static PARAMETERS: [ParameterSpec; 23] = [
+pub static PARAMETERS: [ParameterSpec; 25] = [
     real_parameter!(fmi: "phi", field: phi, config: "phi_deg", symbol: "φ",
         unit: Unit::Radian, display: Some(DisplayUnit::Degree), range: Range::OPEN_QUARTER_TURN,
         default: 50.0 * DEG, tunable: false, influence: Influence::Geometry, vr: 1,
@@ -517,8 +524,32 @@ pub static PARAMETERS: [ParameterSpec; 23] = [
         symbol: "EA",
         unit: Unit::Newton, display: None, range: Range::POSITIVE,
         default: f64::MAX, tunable: false, influence: Influence::Wrench, vr: 27,
-        "Axial stiffness EA of each cable for the unstretched length L0 = L/(1 + F/EA); the default (largest double) is a rigid cable (SPEC 12)"),
+        "Axial stiffness EA of each cable for the unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T - T_ref))); the default (largest double) is a rigid cable (SPEC 12)"),
+    real_parameter!(fmi: "thermalExpansion", field: thermal_expansion,
+        config: "thermal_expansion_per_k", symbol: "α_T",
+        unit: Unit::PerKelvin, display: None, range: THERMAL_EXPANSION_RANGE,
+        default: 0.0, tunable: false, influence: Influence::Wrench, vr: 28,
+        "Thermal expansion coefficient alpha_T of each cable (negative for aramid, UHMWPE, carbon fibre); |alpha_T| < 1e-3 1/K and T, T_ref <= 1000 K keep 1 + alpha_T (T - T_ref) > 0; 0 = no thermal strain (SPEC 12)"),
+    real_parameter!(fmi: "referenceTemperature", field: reference_temperature,
+        config: "reference_temperature_k", symbol: "T_ref",
+        unit: Unit::Kelvin, display: None, range: TEMPERATURE_RANGE,
+        default: 293.15, tunable: false, influence: Influence::Wrench, vr: 29,
+        "Reference temperature T_ref at which the unstretched lengths are measured (20 degC, the usual metrology reference; SPEC 12)"),
 ];
+
+/// Admissible α_T (1/K): |α_T| < 1e-3 — every structural cable material is well inside
+/// (steel 1.2e-5, aramid −2e-6, UHMWPE −1.2e-5 1/K) — so that with temperatures in
+/// [`TEMPERATURE_RANGE`] the thermal factor 1 + α_T (T − T_ref) stays above 0.
+pub const THERMAL_EXPANSION_RANGE: Range = Range {
+    min: Bound::Open(-1e-3),
+    max: Bound::Open(1e-3),
+};
+
+/// Admissible absolute temperatures, T_ref and the `cableTemperature` inputs (K): (0, 1000].
+pub const TEMPERATURE_RANGE: Range = Range {
+    min: Bound::Open(0.0),
+    max: Bound::Closed(1000.0),
+};
 
 /// `tensionMin` (used by the cross-parameter rule).
 pub static TENSION_MIN: &ParameterSpec = &PARAMETERS[17];

@@ -8,7 +8,8 @@
 //! 3. the required wrench W = [F; T] − W_ext ([`WrenchModel`]);
 //! 4. the tensions of Eq. 29 from the allocator selected by [`Parameters::allocator`].
 //!
-//! 5. the running design criteria (Eqs. 30–33) and the output record ([`Mechanism::step`]).
+//! 5. the running design criteria (Eqs. 30–33), the winch energies, and the output record
+//!    with the winch commands and power of SPEC §12 ([`Mechanism::step`], [`super::winch`]).
 //!
 //! Steps 1 and 3 do not depend on the cable layout: [`Mechanism::shared_mechanics`] computes
 //! them, [`Mechanism::evaluate_with`] runs steps 2 and 4 on them, and [`Mechanism::evaluate`]
@@ -37,7 +38,7 @@ use super::tension::{
     AllocationStatus, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
     TensionSolution,
 };
-use super::{AllocatorKind, CABLE_COUNT, ParameterError, Parameters, Wrench};
+use super::{AllocatorKind, CABLE_COUNT, Inputs, ParameterError, Parameters, Wrench};
 
 /// The model evaluated at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -249,18 +250,22 @@ impl Mechanism {
         let shared = self.shared_mechanics(t, external);
         self.evaluate_with(parameters, &shared)
     }
-    /// Steps 1–5: evaluate at `t`, push the sample into the running criteria `monitor` and
-    /// return the output record (with δ1, δ2 from `parameters`), plus the sample.
+    /// Steps 1–5: evaluate at `t` with `inputs.external`, push the sample and the cable
+    /// temperatures into the running criteria `monitor` (design criteria, winch energies,
+    /// backward differences) and return the output record (with δ1, δ2 from `parameters`;
+    /// unstretched lengths and winch power of SPEC §12, [`super::winch`]), plus the sample.
     pub fn step(
         &mut self,
         parameters: &Parameters,
         t: f64,
-        external: &Wrench,
+        inputs: &Inputs,
         monitor: &mut CriteriaMonitor,
     ) -> (DayRecord, Sample) {
-        let sample = self.evaluate(parameters, t, external);
-        monitor.push_sample(&sample);
-        (DayRecord::from_sample(&sample, monitor, parameters), sample)
+        let sample = self.evaluate(parameters, t, &inputs.external);
+        monitor.push_point(&sample, &inputs.cable_temperatures);
+        let record =
+            DayRecord::from_sample(&sample, &inputs.cable_temperatures, monitor, parameters);
+        (record, sample)
     }
 }
 
@@ -359,14 +364,26 @@ impl Model {
     pub fn evaluate(&mut self, t: f64, external: &Wrench) -> Sample {
         self.mechanism.evaluate(&self.parameters, t, external)
     }
-    /// Steps 1–5 at `t` (see [`Mechanism::step`]).
+    /// Steps 1–5 at `t` with the external wrench `external` and every cable at the reference
+    /// temperature (see [`Mechanism::step`]).
     pub fn step(
         &mut self,
         t: f64,
         external: &Wrench,
         monitor: &mut CriteriaMonitor,
     ) -> (DayRecord, Sample) {
-        self.mechanism.step(&self.parameters, t, external, monitor)
+        let inputs = Inputs::at_reference(&self.parameters, *external);
+        self.step_with(t, &inputs, monitor)
+    }
+    /// Steps 1–5 at `t` with all inputs, the cable temperatures included (see
+    /// [`Mechanism::step`]).
+    pub fn step_with(
+        &mut self,
+        t: f64,
+        inputs: &Inputs,
+        monitor: &mut CriteriaMonitor,
+    ) -> (DayRecord, Sample) {
+        self.mechanism.step(&self.parameters, t, inputs, monitor)
     }
     /// Evaluate at the instants of [`time_grid`]`(start, stop, step)`, no external wrench. The default
     /// day is `run(0.0, 86400.0, 360.0)` (241 samples).

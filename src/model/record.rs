@@ -34,8 +34,13 @@ pub struct DayRecord {
     pub length_rates: [f64; CABLE_COUNT],
     /// Cable tensions (N).
     pub tensions: [f64; CABLE_COUNT],
-    /// Unstretched lengths L0_j = L_j / (1 + F_j/EA) each winch must pay out (m, SPEC §12).
+    /// Unstretched lengths L0_j = L_j / ((1 + F_j/EA)(1 + α_T (T_j − T_ref))) each winch must
+    /// pay out (m, SPEC §12, [`super::winch`]).
     pub unstretched_lengths: [f64; CABLE_COUNT],
+    /// dL0_j/dt (m/s): analytic L̇_j, backward differences of F_j and T_j ([`super::winch`]).
+    pub unstretched_length_rates: [f64; CABLE_COUNT],
+    /// Winch power P_j = −F_j L̇_j (W), positive when winch j reels in against the tension.
+    pub winch_powers: [f64; CABLE_COUNT],
     /// Required wrench [F; T] (N, N·m).
     pub wrench: [f64; 6],
     /// Tension problem feasible.
@@ -50,6 +55,14 @@ pub struct DayRecord {
     pub tension_continuous: bool,
     /// Running Eq. 33 figure (m).
     pub reserved_cable_length: f64,
+    /// Σ_j P_j (W).
+    pub winch_power: f64,
+    /// Σ_j max(P_j, 0) (W).
+    pub winch_power_drawn: f64,
+    /// Running ∫ Σ_j P_j dt since the start, trapezoid rule over communication points (J).
+    pub winch_energy: f64,
+    /// Running ∫ Σ_j max(P_j, 0) dt (J).
+    pub winch_energy_drawn: f64,
 }
 
 impl DayRecord {
@@ -67,19 +80,37 @@ impl DayRecord {
         r
     }
 
-    /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
-    /// pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
-    /// `feasible` is [`Sample::is_feasible`].
+    /// The record of `sample` with the cable temperatures `temperatures` (K), with the running
+    /// criteria of `monitor` *after* `sample` was pushed into it
+    /// ([`CriteriaMonitor::push_point`]), judged against the δ1, δ2 of `parameters` (the one
+    /// place tunables live). `feasible` is [`Sample::is_feasible`].
     pub fn from_sample(
         sample: &Sample,
+        temperatures: &[f64; CABLE_COUNT],
         monitor: &CriteriaMonitor,
         parameters: &Parameters,
     ) -> Self {
+        use super::winch;
         let mut wrench = [0.0; 6];
         wrench.copy_from_slice(sample.wrench.as_slice());
-        let ea = parameters.cable_stiffness;
-        let unstretched_lengths =
-            std::array::from_fn(|j| sample.lengths[j] / (1.0 + sample.tensions[j] / ea));
+        let unstretched_lengths = std::array::from_fn(|j| {
+            winch::unstretched_length(
+                parameters,
+                sample.lengths[j],
+                sample.tensions[j],
+                temperatures[j],
+            )
+        });
+        let unstretched_length_rates = std::array::from_fn(|j| {
+            winch::unstretched_length_rate(
+                parameters,
+                (sample.lengths[j], sample.length_rates[j]),
+                (sample.tensions[j], monitor.tension_rates()[j]),
+                (temperatures[j], monitor.temperature_rates()[j]),
+            )
+        });
+        let winch_powers = winch::winch_powers(&sample.tensions, &sample.length_rates);
+        let (winch_power, winch_power_drawn) = winch::power_totals(&winch_powers);
         Self {
             time: sample.time,
             concentrator: sample.concentrator,
@@ -88,6 +119,8 @@ impl DayRecord {
             length_rates: sample.length_rates,
             tensions: sample.tensions,
             unstretched_lengths,
+            unstretched_length_rates,
+            winch_powers,
             wrench,
             feasible: sample.is_feasible(),
             residual: sample.residual,
@@ -95,6 +128,10 @@ impl DayRecord {
             max_tension_second_difference: monitor.max_tension_second_difference(),
             tension_continuous: monitor.is_continuous(parameters.delta1, parameters.delta2),
             reserved_cable_length: monitor.reserved_cable_length(),
+            winch_power,
+            winch_power_drawn,
+            winch_energy: monitor.winch_energy(),
+            winch_energy_drawn: monitor.winch_energy_drawn(),
         }
     }
 }
@@ -246,7 +283,7 @@ use Influence::{Geometry, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 30] = [
+pub static OUTPUTS: [OutputSpec; 36] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -259,7 +296,11 @@ pub static OUTPUTS: [OutputSpec; 30] = [
     real("cable[#].tension", "cable#_tension", Layout::PerCable, Unit::Newton, None, Some(0.0), false, Wrench, 302, 10,
         "Tension F_# of cable # (Eq. 29)", (|r, j| at(&r.tensions, j), |r, j, x| put(&mut r.tensions, j, x))),
     real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Wrench, 303, 10,
-        "Unstretched length L0 = L/(1 + F/EA) winch # must pay out (SPEC 12)", (|r, j| at(&r.unstretched_lengths, j), |r, j, x| put(&mut r.unstretched_lengths, j, x))),
+        "Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_# - T_ref))) winch # must pay out (SPEC 12)", (|r, j| at(&r.unstretched_lengths, j), |r, j, x| put(&mut r.unstretched_lengths, j, x))),
+    real("cable[#].unstretchedLengthRate", "cable#_unstretched_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Wrench, 304, 10,
+        "Rate of L0 of cable #: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)", (|r, j| at(&r.unstretched_length_rates, j), |r, j, x| put(&mut r.unstretched_length_rates, j, x))),
+    real("cable[#].winchPower", "cable#_winch_power", Layout::PerCable, Unit::Watt, None, None, false, Wrench, 305, 10,
+        "Mechanical power P = -F dL/dt of winch #: positive when it reels in against the tension (SPEC 12)", (|r, j| at(&r.winch_powers, j), |r, j, x| put(&mut r.winch_powers, j, x))),
     real("wrench.force[#]", "wrench_f%", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
         "Force the cables must supply, @ (external input subtracted)", (|r, k| at(&r.wrench[..3], k), |r, k, x| put(&mut r.wrench[..3], k, x))),
     real("wrench.torque[#]", "wrench_t%", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
@@ -276,41 +317,17 @@ pub static OUTPUTS: [OutputSpec; 30] = [
         "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", (|r, _| bool_value(r.tension_continuous), |r, _, x| r.tension_continuous = x != 0.0)),
     real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
         "Running sum over cables of max_t L_j (Eq. 33)", (|r, _| r.reserved_cable_length, |r, _, x| r.reserved_cable_length = x)),
+    real("winchPower", "winch_power", Layout::Scalar, Unit::Watt, None, None, false, Wrench, 416, 1,
+        "Total winch power sum_j P_j, P_j = -F_j dL_j/dt (positive: the winches do work on the cables; 0 to round-off when W = 0)", (|r, _| r.winch_power, |r, _, x| r.winch_power = x)),
+    real("winchPowerDrawn", "winch_power_drawn", Layout::Scalar, Unit::Watt, None, Some(0.0), false, Wrench, 417, 1,
+        "Power drawn by winch motors without regeneration, sum_j max(P_j, 0)", (|r, _| r.winch_power_drawn, |r, _, x| r.winch_power_drawn = x)),
+    real("winchEnergy", "winch_energy", Layout::Scalar, Unit::Joule, None, None, true, Wrench, 418, 1,
+        "Running signed winch energy, integral of sum_j P_j dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy, |r, _, x| r.winch_energy = x)),
+    real("winchEnergyDrawn", "winch_energy_drawn", Layout::Scalar, Unit::Joule, None, Some(0.0), true, Wrench, 419, 1,
+        "Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy_drawn, |r, _, x| r.winch_energy_drawn = x)),
 ];
 
-/// One entry of the input table (external wrench on concentrator + PV, SPEC §5, §9).
-#[derive(Debug, Clone, Copy)]
-pub struct InputSpec {
-    /// FMI name; `#` = 1-based component.
-    pub fmi_name: &'static str,
-    pub unit: Unit,
-    /// Offset of the first component in the input vector `[F_ext; T_ext]`.
-    pub offset: usize,
-    pub len: usize,
-    pub value_reference: u32,
-    /// Description; `@` = body axis.
-    pub description: &'static str,
-}
-
-/// The inputs: W_ext = [externalForce; externalTorque], body frame, about O_b (SPEC §5, §9).
-pub static INPUTS: [InputSpec; 2] = [
-    InputSpec {
-        fmi_name: "externalForce[#]",
-        unit: Unit::Newton,
-        offset: 0,
-        len: 3,
-        value_reference: 100,
-        description: "External force on concentrator + PV, @ component",
-    },
-    InputSpec {
-        fmi_name: "externalTorque[#]",
-        unit: Unit::NewtonMetre,
-        offset: 3,
-        len: 3,
-        value_reference: 103,
-        description: "External torque about O_b, @ component",
-    },
-];
+pub use super::inputs::{INPUTS, InputSpec};
 
 /// The output table as Markdown (README and documentation): FMI name, CSV column, unit
 /// (display), depends on, description. Generated; a test compares the README's copy.

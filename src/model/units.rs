@@ -8,6 +8,9 @@
 /// Degrees per radian.
 pub const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 
+/// The FMI `BaseUnit` attribute of each exponent of [`Unit::base_exponents`].
+pub const BASE_UNITS: [&str; 5] = ["kg", "m", "s", "K", "rad"];
+
 /// An SI unit used by a model variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Unit {
@@ -24,6 +27,14 @@ pub enum Unit {
     Radian,
     RadianPerSecond,
     RadianPerSecond2,
+    /// Kelvin (cable temperature, SPEC §12).
+    Kelvin,
+    /// 1/K (thermal expansion coefficient).
+    PerKelvin,
+    /// Watt (winch power).
+    Watt,
+    /// Joule (winch energy).
+    Joule,
 }
 
 /// A display unit: `display value = factor · SI value`.
@@ -43,7 +54,7 @@ pub enum DisplayUnit {
 
 impl Unit {
     /// Every unit, in `UnitDefinitions` order.
-    pub const ALL: [Unit; 11] = [
+    pub const ALL: [Unit; 15] = [
         Unit::Second,
         Unit::Metre,
         Unit::MetrePerSecond,
@@ -55,6 +66,10 @@ impl Unit {
         Unit::Radian,
         Unit::RadianPerSecond,
         Unit::RadianPerSecond2,
+        Unit::Kelvin,
+        Unit::PerKelvin,
+        Unit::Watt,
+        Unit::Joule,
     ];
 
     /// The FMI unit name (`None` for dimensionless quantities).
@@ -72,24 +87,32 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad/s",
             Unit::RadianPerSecond2 => "rad/s2",
+            Unit::Kelvin => "K",
+            Unit::PerKelvin => "1/K",
+            Unit::Watt => "W",
+            Unit::Joule => "J",
         })
     }
 
-    /// Exponents of the SI base units (kg, m, s, rad).
-    pub const fn base_exponents(self) -> [i32; 4] {
+    /// Exponents of the SI base units, in the order of [`BASE_UNITS`] (kg, m, s, K, rad).
+    pub const fn base_exponents(self) -> [i32; 5] {
         match self {
-            Unit::One => [0, 0, 0, 0],
-            Unit::Second => [0, 0, 1, 0],
-            Unit::Metre => [0, 1, 0, 0],
-            Unit::MetrePerSecond => [0, 1, -1, 0],
-            Unit::Kilogram => [1, 0, 0, 0],
-            Unit::KilogramMetre2 => [1, 2, 0, 0],
-            Unit::Newton => [1, 1, -2, 0],
-            Unit::NewtonMetre => [1, 2, -2, 0],
-            Unit::Metre3PerSecond2 => [0, 3, -2, 0],
-            Unit::Radian => [0, 0, 0, 1],
-            Unit::RadianPerSecond => [0, 0, -1, 1],
-            Unit::RadianPerSecond2 => [0, 0, -2, 1],
+            Unit::One => [0, 0, 0, 0, 0],
+            Unit::Second => [0, 0, 1, 0, 0],
+            Unit::Metre => [0, 1, 0, 0, 0],
+            Unit::MetrePerSecond => [0, 1, -1, 0, 0],
+            Unit::Kilogram => [1, 0, 0, 0, 0],
+            Unit::KilogramMetre2 => [1, 2, 0, 0, 0],
+            Unit::Newton => [1, 1, -2, 0, 0],
+            Unit::NewtonMetre => [1, 2, -2, 0, 0],
+            Unit::Metre3PerSecond2 => [0, 3, -2, 0, 0],
+            Unit::Radian => [0, 0, 0, 0, 1],
+            Unit::RadianPerSecond => [0, 0, -1, 0, 1],
+            Unit::RadianPerSecond2 => [0, 0, -2, 0, 1],
+            Unit::Kelvin => [0, 0, 0, 1, 0],
+            Unit::PerKelvin => [0, 0, 0, -1, 0],
+            Unit::Watt => [1, 2, -3, 0, 0],
+            Unit::Joule => [1, 2, -2, 0, 0],
         }
     }
 
@@ -121,6 +144,10 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad_per_s",
             Unit::RadianPerSecond2 => "rad_per_s2",
+            Unit::Kelvin => "K",
+            Unit::PerKelvin => "per_K",
+            Unit::Watt => "W",
+            Unit::Joule => "J",
         }
     }
 
@@ -139,6 +166,10 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad/s",
             Unit::RadianPerSecond2 => "rad/s²",
+            Unit::Kelvin => "K",
+            Unit::PerKelvin => "1/K",
+            Unit::Watt => "W",
+            Unit::Joule => "J",
         }
     }
 }
