@@ -359,6 +359,22 @@ fn model_description_satisfies_static_rules() {
     assert_eq!(deps_of(&out, "tensionFeasible"), inputs);
     assert!(deps_of(&out, "concentrator.alpha").is_empty());
     assert!(deps_of(&out, "cable[3].length").is_empty());
+    // the winch commands also depend on the cable temperatures (SPEC 12); the tensions do not
+    let with_temperatures: Vec<usize> = inputs
+        .iter()
+        .copied()
+        .chain((1..=8).map(|j| index_of(&format!("cableTemperature[{j}]"))))
+        .collect();
+    assert_eq!(
+        deps_of(&out, "cable[3].unstretchedLength"),
+        with_temperatures
+    );
+    assert_eq!(
+        deps_of(&out, "cable[8].unstretchedLengthRate"),
+        with_temperatures
+    );
+    assert_eq!(deps_of(&out, "cable[2].winchPower"), inputs);
+    assert_eq!(deps_of(&out, "winchEnergyDrawn"), inputs);
     let init_tension = deps_of(&init, "cable[3].tension");
     assert!(inputs.iter().all(|i| init_tension.contains(i)));
     assert!(init_tension.contains(&index_of("tensionTarget")));

@@ -88,6 +88,7 @@ fn readme_tables_are_generated_from_the_tables() {
     for (name, text) in [
         ("parameters", markdown_table()),
         ("outputs", record::markdown_table()),
+        ("inputs", omega_cable::model::inputs::markdown_table()),
     ] {
         let (a, b) = readme_section(&readme, name)
             .unwrap_or_else(|| panic!("README.md lacks the <!-- {name}:begin/end --> markers"));

@@ -17,9 +17,9 @@ use serde::{Deserialize, Serialize};
 use super::state::State;
 use super::variables::{Accessor, Causality, VarType, Variability, Variable};
 use crate::model::criteria::CriteriaMonitor;
+use crate::model::inputs::{INPUT_COUNT, Inputs, input_admissible, start_vector};
 use crate::model::parameters::Value;
 use crate::model::tension::AllocationStatus;
-use crate::model::inputs::{INPUT_COUNT, Inputs, input_admissible, start_vector};
 use crate::model::{DayRecord, Mechanism, ParameterError, Parameters, Vocabulary};
 
 /// Why a parameter set is not usable, with the FMI variable name(s).

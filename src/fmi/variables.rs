@@ -13,16 +13,17 @@
 //!
 //! Dependencies (ModelStructure), documented choice:
 //! - `Outputs` (communication points): outputs whose table entry depends on the wrench
-//!   ([`Influence::Wrench`]) list every input: the six external-wrench inputs and the eight
-//!   cable temperatures (an over-approximation: only the unstretched lengths and their rates
-//!   depend on the temperatures, the tensions do not); attitude, length and length-rate
-//!   outputs and `reservedCableLength` depend on time only and list none.
+//!   ([`Influence::Wrench`]) list the six external-wrench inputs; the unstretched lengths and
+//!   their rates ([`Influence::Temperature`]) list those and the eight cable temperatures
+//!   (`crate::model::inputs::input_reaches`); attitude, length and length-rate outputs and
+//!   `reservedCableLength` depend on time only and list none.
 //! - `InitialUnknowns` (initialization mode, parameters are knowns too): the same inputs plus
 //!   every parameter whose [`Influence`] reaches the output (attitude ⊂ geometry ⊂ wrench) —
 //!   an honest over-approximation at that granularity.
 
 use std::sync::OnceLock;
 
+use crate::model::inputs::input_reaches;
 use crate::model::parameters::{Influence, ParameterKind, ParameterSpec, Value};
 use crate::model::record::{InputSpec, OutputKind, OutputSpec, fmi_order};
 use crate::model::{INPUTS, PARAMETERS};
@@ -298,10 +299,10 @@ pub fn index_of(v: &Variable) -> usize {
 
 /// 1-based indices of the knowns an output depends on, at communication points (`Outputs`).
 pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    match v.depends_on {
-        Some(Influence::Wrench) => indices(|w| w.causality == Causality::Input),
-        _ => Vec::new(),
-    }
+    let Some(level) = v.depends_on else {
+        return Vec::new();
+    };
+    indices(|w| matches!(w.accessor, Accessor::Input(i) if input_reaches(i, level)))
 }
 
 /// 1-based indices of the knowns an output depends on in initialization mode
@@ -312,7 +313,7 @@ pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
         return Vec::new();
     };
     indices(|w| match w.accessor {
-        Accessor::Input(_) => level == Influence::Wrench,
+        Accessor::Input(i) => input_reaches(i, level),
         Accessor::Parameter(spec, _) => {
             spec.influence != Influence::Nothing && spec.influence <= level
         }

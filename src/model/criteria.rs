@@ -115,8 +115,7 @@ impl CriteriaMonitor {
             if dt > 0.0 {
                 for j in 0..CABLE_COUNT {
                     self.tension_rates[j] = (sample.tensions[j] - self.last[j]) / dt;
-                    self.temperature_rates[j] =
-                        (temperatures[j] - self.last_temperatures[j]) / dt;
+                    self.temperature_rates[j] = (temperatures[j] - self.last_temperatures[j]) / dt;
                 }
                 self.energy += 0.5 * dt * (self.last_power.0 + power.0);
                 self.energy_drawn += 0.5 * dt * (self.last_power.1 + power.1);

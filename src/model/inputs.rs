@@ -15,7 +15,7 @@
 //! Adding an input: one [`InputSpec`] entry (offset = the previous entry's offset + length), a
 //! field of [`Inputs`] filled in [`Inputs::from_vector`], and its use in the pipeline.
 
-use super::parameters::{Parameters, Range, TEMPERATURE_RANGE};
+use super::parameters::{Influence, Parameters, Range, TEMPERATURE_RANGE};
 use super::units::Unit;
 use super::{CABLE_COUNT, Wrench};
 
@@ -33,6 +33,9 @@ pub struct InputSpec {
     pub start: f64,
     /// Admissible values (FMI `min`/`max`; `fmi2SetReal` rejects others).
     pub range: Range,
+    /// The lowest output level it reaches: `Wrench` (the tensions and everything after them)
+    /// or `Temperature` (only the unstretched lengths and their rates). See [`input_reaches`].
+    pub influence: Influence,
     /// Description; `@` = body axis, `#` = 1-based component.
     pub description: &'static str,
 }
@@ -50,6 +53,7 @@ pub static INPUTS: [InputSpec; 3] = [
         value_reference: 100,
         start: 0.0,
         range: Range::ANY,
+        influence: Influence::Wrench,
         description: "External force on concentrator + PV, @ component",
     },
     InputSpec {
@@ -60,6 +64,7 @@ pub static INPUTS: [InputSpec; 3] = [
         value_reference: 103,
         start: 0.0,
         range: Range::ANY,
+        influence: Influence::Wrench,
         description: "External torque about O_b, @ component",
     },
     InputSpec {
@@ -70,6 +75,7 @@ pub static INPUTS: [InputSpec; 3] = [
         value_reference: 106,
         start: 293.15,
         range: TEMPERATURE_RANGE,
+        influence: Influence::Temperature,
         description: "Temperature T_# of cable # for its thermal strain alpha_T (T_# - T_ref) (SPEC 12)",
     },
 ];
@@ -80,6 +86,15 @@ pub fn input_component(i: usize) -> Option<(&'static InputSpec, usize)> {
         .iter()
         .find(|s| (s.offset..s.offset + s.len).contains(&i))
         .map(|s| (s, i - s.offset))
+}
+
+/// Does flat input `i` reach an output whose table entry `depends_on` `level`? The external
+/// wrench reaches the `Wrench` and `Temperature` outputs, the cable temperatures only the
+/// `Temperature` ones (the unstretched lengths and rates); `Attitude`/`Geometry` outputs
+/// depend on no input.
+pub fn input_reaches(i: usize, level: Influence) -> bool {
+    matches!(level, Influence::Wrench | Influence::Temperature)
+        && input_component(i).is_some_and(|(s, _)| s.influence <= level)
 }
 
 /// Is `x` admissible for flat input `i`? (finite and in the entry's range).
@@ -129,9 +144,8 @@ impl Inputs {
 /// The input table as Markdown (README): FMI name, unit, start, range, description.
 /// Generated; a test compares the README's copy.
 pub fn markdown_table() -> String {
-    let mut out = String::from(
-        "| FMI name | unit | start | range | description |\n|---|---|---|---|---|\n",
-    );
+    let mut out =
+        String::from("| FMI name | unit | start | range | description |\n|---|---|---|---|---|\n");
     for spec in INPUTS.iter() {
         let edge = super::units::EdgeUnit {
             unit: spec.unit,

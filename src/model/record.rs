@@ -279,7 +279,7 @@ const fn boolean(
     }
 }
 
-use Influence::{Geometry, Wrench};
+use Influence::{Geometry, Temperature, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
@@ -295,9 +295,9 @@ pub static OUTPUTS: [OutputSpec; 36] = [
         "Length rate of cable # (Eq. 23 corrected)", (|r, j| at(&r.length_rates, j), |r, j, x| put(&mut r.length_rates, j, x))),
     real("cable[#].tension", "cable#_tension", Layout::PerCable, Unit::Newton, None, Some(0.0), false, Wrench, 302, 10,
         "Tension F_# of cable # (Eq. 29)", (|r, j| at(&r.tensions, j), |r, j, x| put(&mut r.tensions, j, x))),
-    real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Wrench, 303, 10,
+    real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Temperature, 303, 10,
         "Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_# - T_ref))) winch # must pay out (SPEC 12)", (|r, j| at(&r.unstretched_lengths, j), |r, j, x| put(&mut r.unstretched_lengths, j, x))),
-    real("cable[#].unstretchedLengthRate", "cable#_unstretched_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Wrench, 304, 10,
+    real("cable[#].unstretchedLengthRate", "cable#_unstretched_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Temperature, 304, 10,
         "Rate of L0 of cable #: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)", (|r, j| at(&r.unstretched_length_rates, j), |r, j, x| put(&mut r.unstretched_length_rates, j, x))),
     real("cable[#].winchPower", "cable#_winch_power", Layout::PerCable, Unit::Watt, None, None, false, Wrench, 305, 10,
         "Mechanical power P = -F dL/dt of winch #: positive when it reels in against the tension (SPEC 12)", (|r, j| at(&r.winch_powers, j), |r, j, x| put(&mut r.winch_powers, j, x))),
@@ -359,10 +359,10 @@ pub fn markdown_table() -> String {
         };
         out.push_str(&format!(
             "| `{name}` | `{column}` | {unit} | {} | {} |\n",
-            if spec.depends_on == Influence::Wrench {
-                "yes"
-            } else {
-                "no"
+            match spec.depends_on {
+                Influence::Wrench => "external wrench",
+                Influence::Temperature => "external wrench, cable temperatures",
+                _ => "no",
             },
             spec.description
                 .replace('#', "j")

@@ -148,6 +148,9 @@ pub enum Influence {
     Geometry,
     /// Changes only the wrench, the tensions and what is computed from them.
     Wrench,
+    /// Changes only the winch commands: the unstretched lengths and their rates (SPEC §12).
+    /// An output at this level depends on the tensions and on the cable temperatures.
+    Temperature,
     /// Changes no output (FMU behaviour only).
     Nothing,
 }

@@ -64,7 +64,12 @@ pub fn thermal_factor(parameters: &Parameters, temperature: f64) -> f64 {
 }
 
 /// L0 = L / ((1 + F/EA)(1 + α_T (T − T_ref))) (m).
-pub fn unstretched_length(parameters: &Parameters, length: f64, tension: f64, temperature: f64) -> f64 {
+pub fn unstretched_length(
+    parameters: &Parameters,
+    length: f64,
+    tension: f64,
+    temperature: f64,
+) -> f64 {
     length / (elastic_factor(parameters, tension) * thermal_factor(parameters, temperature))
 }
 
