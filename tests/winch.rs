@@ -369,3 +369,27 @@ fn fmu_inputs_come_from_the_table_and_temperatures_are_range_checked() {
     let l0_8 = f.get_real("cable[8].unstretchedLength");
     assert!((l0_4 / l0_8 - 1.01).abs() < 1e-9, "{l0_4} {l0_8}");
 }
+
+#[test]
+fn paper_day_winch_figures_quoted_in_the_readme() {
+    // φ = 50°, θ = λ = 60°, 360 s steps, uniform gravity, rigid cables at T_ref: the figures
+    // of the README's "Winch commands and power" section (also printed by the main job).
+    let records = run(Parameters::default(), &day(360.0), reference);
+    let f = omega_cable::analysis::DayFigures::from_records(&records);
+    println!(
+        "paper day: peak |sum P_j| {:e} W, peak drawn {:.4} W, peak |P_j| {:.4} W, signed energy {:e} J, drawn energy {:.4} kJ",
+        f.peak_winch_power_w,
+        f.peak_winch_power_drawn_w,
+        f.peak_cable_winch_power_w,
+        f.winch_energy_j,
+        f.winch_energy_drawn_j / 1e3
+    );
+    assert!(
+        f.peak_winch_power_w < 1e-9,
+        "W = 0: the winches only exchange energy"
+    );
+    assert!(f.winch_energy_j.abs() < 1e-6);
+    assert!((f.peak_winch_power_drawn_w - 4.957).abs() < 1e-3);
+    assert!((f.peak_cable_winch_power_w - 2.355).abs() < 1e-3);
+    assert!((f.winch_energy_drawn_j / 1e3 - 319.41).abs() < 1e-2);
+}

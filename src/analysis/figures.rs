@@ -80,6 +80,16 @@ pub struct DayFigures {
     pub max_residual_n: f64,
     /// Eq. 32 as carried by the last record's running criteria (false for no records).
     pub tension_continuous: bool,
+    /// max_t |Σ_j P_j|, total winch power P_j = −F_j L̇_j (W, SPEC §12).
+    pub peak_winch_power_w: f64,
+    /// max_t Σ_j max(P_j, 0): peak power drawn by motors without regeneration (W).
+    pub peak_winch_power_drawn_w: f64,
+    /// max over cables and times of |P_j| (W).
+    pub peak_cable_winch_power_w: f64,
+    /// Signed winch energy ∫ Σ_j P_j dt over the run, as carried by the last record (J).
+    pub winch_energy_j: f64,
+    /// Drawn winch energy ∫ Σ_j max(P_j, 0) dt over the run, as carried by the last record (J).
+    pub winch_energy_drawn_j: f64,
 }
 
 fn max_abs(values: impl Iterator<Item = f64>) -> f64 {
@@ -222,6 +232,11 @@ impl DayFigures {
             infeasible_samples: records.iter().filter(|r| !r.feasible).count(),
             max_residual_n: max_abs(records.iter().map(|r| r.residual)),
             tension_continuous: records.last().is_some_and(|r| r.tension_continuous),
+            peak_winch_power_w: max_abs(records.iter().map(|r| r.winch_power)),
+            peak_winch_power_drawn_w: max_abs(records.iter().map(|r| r.winch_power_drawn)),
+            peak_cable_winch_power_w: max_abs(records.iter().flat_map(|r| r.winch_powers)),
+            winch_energy_j: records.last().map_or(0.0, |r| r.winch_energy),
+            winch_energy_drawn_j: records.last().map_or(0.0, |r| r.winch_energy_drawn),
         }
     }
 

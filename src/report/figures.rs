@@ -73,7 +73,8 @@ fn unreferenced_row(quantity: &str, this_run: String) -> FigureRow {
 
 impl DayFigures {
     /// The rows of [`DayFigures::table`]: one per figure of `reference/spec8.toml`, then the
-    /// reserved cable length (Eq. 33), the infeasible steps and the largest residual.
+    /// reserved cable length (Eq. 33), the infeasible steps, the largest residual and the
+    /// winch power and energy figures (SPEC §12).
     pub fn rows(&self) -> Vec<FigureRow> {
         let mut rows: Vec<FigureRow> = spec8()
             .figures
@@ -92,6 +93,27 @@ impl DayFigures {
             "max residual |J_b F − W| (N)",
             format_figure(self.max_residual_n),
         ));
+        for (quantity, value) in [
+            (
+                "peak total winch power |Σ P_j| (W)",
+                self.peak_winch_power_w,
+            ),
+            (
+                "peak drawn winch power Σ max(P_j, 0) (W)",
+                self.peak_winch_power_drawn_w,
+            ),
+            (
+                "peak winch power of one cable |P_j| (W)",
+                self.peak_cable_winch_power_w,
+            ),
+            ("winch energy ∫ Σ P_j dt (kJ)", self.winch_energy_j / 1e3),
+            (
+                "drawn winch energy ∫ Σ max(P_j, 0) dt (kJ)",
+                self.winch_energy_drawn_j / 1e3,
+            ),
+        ] {
+            rows.push(unreferenced_row(quantity, format_figure(value)));
+        }
         rows
     }
 
