@@ -76,10 +76,10 @@ fn hooke_and_thermal_strain_against_an_independent_computation() {
     };
     for r in run(p, &day(3600.0), ramp) {
         let temps = ramp(&p, r.time).cable_temperatures;
-        for j in 0..CABLE_COUNT {
+        for (j, temp) in temps.iter().enumerate() {
             let (l, f, l0) = (r.lengths[j], r.tensions[j], r.unstretched_lengths[j]);
             // stretched length = L0 (1 + ε_mech + ε_th + ε_mech ε_th) with the two strains
-            let (e_mech, e_th) = (f / ea, alpha * (temps[j] - t_ref));
+            let (e_mech, e_th) = (f / ea, alpha * (temp - t_ref));
             let stretched = l0 + l0 * e_mech + l0 * e_th + l0 * e_mech * e_th;
             assert!((stretched - l).abs() < 1e-12 * l, "{stretched} vs {l}");
             assert!(

@@ -113,10 +113,10 @@ impl CriteriaMonitor {
         if self.samples >= 1 {
             let dt = sample.time - self.last_time;
             if dt > 0.0 {
-                for j in 0..CABLE_COUNT {
-                    self.tension_rates[j] = (sample.tensions[j] - self.last[j]) / dt;
-                    self.temperature_rates[j] = (temperatures[j] - self.last_temperatures[j]) / dt;
-                }
+                self.tension_rates =
+                    std::array::from_fn(|j| (sample.tensions[j] - self.last[j]) / dt);
+                self.temperature_rates =
+                    std::array::from_fn(|j| (temperatures[j] - self.last_temperatures[j]) / dt);
                 self.energy += 0.5 * dt * (self.last_power.0 + power.0);
                 self.energy_drawn += 0.5 * dt * (self.last_power.1 + power.1);
             }
