@@ -20,9 +20,12 @@
 //! ## Choices where the standard or SPEC leave room (documented here once)
 //! - **Dependencies** (`ModelStructure`): at communication points, outputs computed from the
 //!   required wrench (`wrench.*`, `cable[j].tension`, `tensionFeasible`, `tensionResidual`,
-//!   `maxTensionStep`, `maxTensionSecondDifference`, `tensionContinuous`) list the six
-//!   external-wrench inputs; attitude, length, length-rate outputs and `reservedCableLength`
-//!   list none (`dependencies=""`). `InitialUnknowns` list the same inputs plus the exact
+//!   `maxTensionStep`, `maxTensionSecondDifference`, `tensionContinuous`, the winch power and
+//!   energies) list the six external-wrench inputs; `cable[j].unstretchedLength` and
+//!   `…Rate` also list the eight `cableTemperature` inputs; attitude, length, length-rate
+//!   outputs and `reservedCableLength` list none (`dependencies=""`).
+//! - **Input ranges**: `fmi2SetReal` rejects a `cableTemperature` outside its declared
+//!   (0, 1000] K (`min`/`max` in the XML) like a non-finite value: `fmi2Error`, nothing changes. `InitialUnknowns` list the same inputs plus the exact
 //!   parameters each output is computed from (attitude / geometry / all), see [`variables`].
 //! - **Rejected vs failed calls**: a call in the wrong state, with NULL/invalid arguments,
 //!   unknown value references, wrong types, non-settable variables or non-finite values logs,

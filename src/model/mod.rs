@@ -21,6 +21,9 @@
 //!   `J_b F` is the cable wrench on the concentrator; `L̇ = −J_bᵀ q̇`.
 //! - **Wrench**: W = [F; T] − W_ext is what the cables must supply (SPEC §5); under the default
 //!   uniform gravity W ≡ 0 and the tensions are pure internal-force redistribution.
+//! - **Winches** (SPEC §12, [`winch`]): cable j's winch pays out the unstretched length
+//!   L0_j = L_j / ((1 + F_j/EA)(1 + α_T (T_j − T_ref))); its power P_j = −F_j L̇_j is positive
+//!   when it reels in against the tension. Temperatures T_j are inputs in K, one per cable.
 //! - **Parameters and outputs are declared once**: [`parameters::PARAMETERS`] (name, unit,
 //!   range, default, …) and [`record::OUTPUTS`] (name, CSV column, unit, …); validation, the
 //!   FMU's variables, the config keys, the CSV and the documentation tables follow from them.

@@ -563,7 +563,7 @@ pub struct OutputSpec<R: 'static> {
     /// Running criterion: changes only at communication points (FMI `discrete`).
     pub discrete: bool,
     /// What the output depends on: `Attitude`/`Geometry` = time and parameters only,
-    /// `Wrench` = also the external-wrench inputs.
+    /// `Wrench` = also the external-wrench inputs, `Temperature` = also the cable temperatures.
     pub depends_on: Influence,
     /// First value reference; component k has `value_reference + k · vr_stride`.
     pub value_reference: u32,
