@@ -600,12 +600,14 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
     }
     // every parameter component and every input has a start value
     let parameters: usize = omega_cable::model::PARAMETERS.iter().map(|s| s.len()).sum();
-    assert_eq!(checked, parameters + 6);
+    assert_eq!(checked, parameters + omega_cable::model::INPUT_COUNT);
     // SPEC §9 defaults, independently
     assert!((f.get_real("phi").to_degrees() - 50.0).abs() < 1e-12);
     assert!((f.get_real("obliquity").to_degrees() - (23.0 + 26.0 / 60.0)).abs() < 1e-12);
     assert_eq!(f.get_real("concentratorMass"), 3.53e6);
     assert_eq!(f.get_real("tensionTarget"), 200.0);
+    assert_eq!(f.get_real("cableTemperature[5]"), 293.15);
+    assert_eq!(f.get_real("referenceTemperature"), 293.15);
 }
 
 #[test]
