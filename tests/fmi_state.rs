@@ -314,6 +314,14 @@ fn crafted_states_violating_invariants_are_rejected() {
         0.0f64,
         0.0f64,
         [0.0f64; 8],
+        // winch part (SPEC 12): last time, temperatures, Ḟ, Ṫ, last powers, energies
+        0.0f64,
+        [0.0f64; 8],
+        [0.0f64; 8],
+        [0.0f64; 8],
+        (0.0f64, 0.0f64),
+        0.0f64,
+        0.0f64,
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();

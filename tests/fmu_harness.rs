@@ -327,7 +327,9 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
     check_criteria(&fine, None);
     let coarse = day(&fmu, 360.0);
     // The model is algebraic in time: outputs at t do not depend on the step grid (the running
-    // criteria do; compare the instantaneous outputs only: 18 angles + 24 cable + 6 wrench).
+    // criteria do; compare the instantaneous outputs only: 18 angles + 5 × 8 cable + 6 wrench;
+    // not `unstretchedLengthRate`, whose tension term is a backward difference between
+    // communication points, SPEC 12).
     let instantaneous: Vec<&String> = coarse[0]
         .real_names()
         .iter()
@@ -335,9 +337,10 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
             ["concentrator.", "pv.", "cable[", "wrench."]
                 .iter()
                 .any(|p| n.starts_with(p))
+                && !n.ends_with("unstretchedLengthRate")
         })
         .collect();
-    assert_eq!(instantaneous.len(), 48, "{instantaneous:?}");
+    assert_eq!(instantaneous.len(), 64, "{instantaneous:?}");
     for (k, c) in coarse.iter().enumerate() {
         let f = &fine[k * 360];
         assert_eq!(f.time, c.time);
