@@ -136,7 +136,10 @@ fn benches(c: &mut Criterion) {
         so * 1e6,
         go * 1e6
     );
-    println!("  InstanceData::advance          {:8.3} µs (in process)", ad * 1e6);
+    println!(
+        "  InstanceData::advance          {:8.3} µs (in process)",
+        ad * 1e6
+    );
     println!("  Model::evaluate alone          {:8.3} µs", e * 1e6);
     println!(
         "  Model::step (pipeline)         {:8.3} µs   ({:.2}× evaluate)",

@@ -327,12 +327,14 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
     check_criteria(&fine, None);
     let coarse = day(&fmu, 360.0);
     // The model is algebraic in time: outputs at t do not depend on the step grid (the running
-    // criteria do; compare the instantaneous outputs only).
-    // every continuous Real output of the output table (the FMU must declare each of them)
+    // criteria do; compare the instantaneous outputs only): every continuous Real output of
+    // the output table (the FMU must declare each of them) except `unstretchedLengthRate`,
+    // whose tension term is a backward difference between communication points (SPEC 12).
     let instantaneous: Vec<String> = omega_cable::model::record::fmi_order()
         .iter()
         .filter(|c| !c.spec.discrete && c.spec.kind == omega_cable::model::record::OutputKind::Real)
         .map(|c| c.spec.fmi_component_name(c.index))
+        .filter(|n| !n.ends_with("unstretchedLengthRate"))
         .collect();
     for name in &instantaneous {
         assert!(

@@ -5,21 +5,25 @@
 //! follow from [`variables`].
 //!
 //! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7),
-//! taken from the tables: `0` time, `1..` parameters, `100..105` inputs, `200..` outputs.
+//! taken from the tables: `0` time, `1..` parameters, `100..` inputs (`100..105` external
+//! wrench, `106..113` cable temperatures), `200..` outputs.
 //! Start values are not written here: they are read from a freshly instantiated instance, so
 //! the XML start values are by construction the values the binary has after `fmi2Instantiate`
 //! (fmi2-rules M18).
 //!
 //! Dependencies (ModelStructure), documented choice:
 //! - `Outputs` (communication points): outputs whose table entry depends on the wrench
-//!   ([`Influence::Wrench`]) list the six external-wrench inputs; attitude, length and
-//!   length-rate outputs and `reservedCableLength` depend on time only and list none.
+//!   ([`Influence::Wrench`]) list the six external-wrench inputs; the unstretched lengths and
+//!   their rates ([`Influence::Temperature`]) list those and the eight cable temperatures
+//!   (`crate::model::inputs::input_reaches`); attitude, length and length-rate outputs and
+//!   `reservedCableLength` depend on time only and list none.
 //! - `InitialUnknowns` (initialization mode, parameters are knowns too): the same inputs plus
 //!   every parameter whose [`Influence`] reaches the output (attitude ⊂ geometry ⊂ wrench) —
 //!   an honest over-approximation at that granularity.
 
 use std::sync::OnceLock;
 
+use crate::model::inputs::input_reaches;
 use crate::model::parameters::{Influence, ParameterKind, ParameterSpec, Value};
 use crate::model::record::{InputSpec, OutputKind, OutputSpec, fmi_order};
 use crate::model::{INPUTS, PARAMETERS};
@@ -106,7 +110,7 @@ pub enum Accessor {
     Time,
     /// Component `k` of a parameter.
     Parameter(&'static ParameterSpec, usize),
-    /// Component `i` of W_ext = [externalForce; externalTorque].
+    /// Component `i` of the flat input vector (`crate::model::inputs::INPUTS` layout).
     Input(usize),
     /// Component `k` of an output.
     Output(&'static OutputSpec, usize),
@@ -194,8 +198,8 @@ fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
         initial: None,
         unit: spec.unit.fmi_name(),
         display_unit: None,
-        min: None,
-        max: None,
+        min: spec.range.inclusive_min(),
+        max: spec.range.inclusive_max(),
         description: crate::model::record::component_text(spec.description, k),
         accessor: Accessor::Input(spec.offset + k),
         depends_on: None,
@@ -295,10 +299,10 @@ pub fn index_of(v: &Variable) -> usize {
 
 /// 1-based indices of the knowns an output depends on, at communication points (`Outputs`).
 pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    match v.depends_on {
-        Some(Influence::Wrench) => indices(|w| w.causality == Causality::Input),
-        _ => Vec::new(),
-    }
+    let Some(level) = v.depends_on else {
+        return Vec::new();
+    };
+    indices(|w| matches!(w.accessor, Accessor::Input(i) if input_reaches(i, level)))
 }
 
 /// 1-based indices of the knowns an output depends on in initialization mode
@@ -309,7 +313,7 @@ pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
         return Vec::new();
     };
     indices(|w| match w.accessor {
-        Accessor::Input(_) => level == Influence::Wrench,
+        Accessor::Input(i) => input_reaches(i, level),
         Accessor::Parameter(spec, _) => {
             spec.influence != Influence::Nothing && spec.influence <= level
         }

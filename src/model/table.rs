@@ -148,6 +148,9 @@ pub enum Influence {
     Geometry,
     /// Changes only the wrench, the tensions and what is computed from them.
     Wrench,
+    /// Changes only the winch commands: the unstretched lengths and their rates (SPEC §12).
+    /// An output at this level depends on the tensions and on the cable temperatures.
+    Temperature,
     /// Changes no output (FMU behaviour only).
     Nothing,
 }
@@ -560,7 +563,7 @@ pub struct OutputSpec<R: 'static> {
     /// Running criterion: changes only at communication points (FMI `discrete`).
     pub discrete: bool,
     /// What the output depends on: `Attitude`/`Geometry` = time and parameters only,
-    /// `Wrench` = also the external-wrench inputs.
+    /// `Wrench` = also the external-wrench inputs, `Temperature` = also the cable temperatures.
     pub depends_on: Influence,
     /// First value reference; component k has `value_reference + k · vr_stride`.
     pub value_reference: u32,
