@@ -305,7 +305,7 @@ fn crafted_states_violating_invariants_are_rejected() {
     let f = Fmu::initialized("crafted");
     step_n(&f, 0.0, 2, 360.0);
     let good = f.serialize();
-    let mut data = decode(&good).unwrap();
+    let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
     // postcard encodes a struct as the tuple of its fields
     let fields = (
         u64::MAX,
@@ -322,11 +322,11 @@ fn crafted_states_violating_invariants_are_rejected() {
     g.sink.clear();
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("implausible"));
-    let mut data = decode(&good).unwrap();
+    let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
     data.time = f64::NAN;
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite time"));
-    let mut data = decode(&good).unwrap();
+    let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
     data.inputs[4] = f64::INFINITY;
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert_eq!(g.state(), State::Instantiated);

@@ -327,7 +327,7 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
     check_criteria(&fine, None);
     let coarse = day(&fmu, 360.0);
     // The model is algebraic in time: outputs at t do not depend on the step grid (the running
-    // criteria do; compare the instantaneous outputs only: 18 angles + 24 cable + 6 wrench).
+    // criteria do; compare the instantaneous outputs only: 18 angles + 32 cable + 6 wrench).
     let instantaneous: Vec<&String> = coarse[0]
         .real_names()
         .iter()
@@ -337,7 +337,7 @@ fn day_at_1_s_matches_360_s_day_at_common_points() {
                 .any(|p| n.starts_with(p))
         })
         .collect();
-    assert_eq!(instantaneous.len(), 48, "{instantaneous:?}");
+    assert_eq!(instantaneous.len(), 56, "{instantaneous:?}");
     for (k, c) in coarse.iter().enumerate() {
         let f = &fine[k * 360];
         assert_eq!(f.time, c.time);

@@ -30,7 +30,10 @@ use std::process::{Command, ExitCode};
 use fmi_importer::ModelDescription;
 use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
 use omega_cable::fmi::abi::TEST_HOOKS_MARKER;
-use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
+use omega_cable::fmi::cable::CableFmu;
+use omega_cable::fmi::environment::EnvironmentFmu;
+use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::model_description::{guid_of, render_of};
 use quick_xml::escape::escape;
 use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
@@ -49,6 +52,42 @@ const ALLOWED_NEEDED: [&str; 7] = [
 ];
 
 const INDEX_TEMPLATE: &str = include_str!("../assets/index.html");
+
+/// One FMU of the workspace: its cdylib crate and its model.
+struct FmuTarget {
+    /// `modelIdentifier`.
+    id: &'static str,
+    /// The cdylib crate (`-p`).
+    package: &'static str,
+    /// The cdylib's file name in `target/release/`.
+    library: &'static str,
+    /// The generated modelDescription.xml.
+    xml: String,
+    guid: &'static str,
+    /// The checked-in copy, relative to the workspace root.
+    checked_in: &'static str,
+}
+
+fn fmu_targets() -> [FmuTarget; 2] {
+    [
+        FmuTarget {
+            id: CableFmu::MODEL_IDENTIFIER,
+            package: "omega-cable-fmu",
+            library: "libomega_cable_fmu.so",
+            xml: render_of::<CableFmu>(),
+            guid: guid_of::<CableFmu>(),
+            checked_in: "modelDescription/modelDescription.xml",
+        },
+        FmuTarget {
+            id: EnvironmentFmu::MODEL_IDENTIFIER,
+            package: "omega-environment-fmu",
+            library: "libomega_environment_fmu.so",
+            xml: render_of::<EnvironmentFmu>(),
+            guid: guid_of::<EnvironmentFmu>(),
+            checked_in: "modelDescription/OmegaEnvironment.xml",
+        },
+    ]
+}
 
 struct Paths {
     root: PathBuf,
@@ -84,11 +123,11 @@ fn run() -> Result<(), Error> {
         target: PathBuf::from(json_str(&metadata, "target_directory")?),
     };
 
-    // 1. Build the cdylib.
+    // 1. Build the cdylibs (one cargo invocation: the omega-cable rlib is compiled once).
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         println!(
-            "fmu-build: cargo build --release --lib -p omega-cable -p fmu-build --no-default-features"
+            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p fmu-build --no-default-features"
         );
         let status = Command::new(&cargo)
             // `-p fmu-build` too: cargo then unifies features exactly as for
@@ -99,7 +138,9 @@ fn run() -> Result<(), Error> {
                 "--release",
                 "--lib",
                 "-p",
-                "omega-cable",
+                "omega-cable-fmu",
+                "-p",
+                "omega-environment-fmu",
                 "-p",
                 "fmu-build",
                 // The FMU links only the physics and FMI dependencies, not the CLI's.
@@ -110,76 +151,14 @@ fn run() -> Result<(), Error> {
             .map_err(|e| format!("cannot run {cargo}: {e}"))?;
         if !status.success() {
             return Err(
-                format!("cargo build --release --lib -p omega-cable failed ({status})").into(),
+                format!("cargo build --release --lib of the FMU crates failed ({status})").into(),
             );
         }
     }
-    let so_path = paths.target.join("release").join("libomega_cable.so");
-    let binary = std::fs::read(&so_path).map_err(|e| {
-        format!(
-            "cannot read {} ({e}); build it with `cargo build --release --lib -p omega-cable`",
-            so_path.display()
-        )
-    })?;
-
-    // 2. modelDescription.xml.
-    let xml = render();
-    let checked_in_path = paths
-        .root
-        .join("modelDescription")
-        .join("modelDescription.xml");
-    if update {
-        std::fs::create_dir_all(checked_in_path.parent().ok_or("no parent")?)?;
-        std::fs::write(&checked_in_path, &xml)?;
-        println!("fmu-build: updated {}", checked_in_path.display());
-    }
-    let md = check_model_description(&xml, &checked_in_path, &paths.target)?;
-
-    // 3. Binary checks.
-    let binary_report = check_binary(&so_path)?;
-
-    // 4. Documentation and licenses.
-    let index_html = documentation_index(&md, &binary_report);
     let licenses = license_files(&metadata)?;
-
-    // 5. The archive.
-    let fmu_dir = paths.target.join("fmu");
-    std::fs::create_dir_all(&fmu_dir)?;
-    let fmu_path = fmu_dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
-        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
-        (
-            format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
-            binary,
-            0o755,
-        ),
-        (
-            "documentation/index.html".into(),
-            index_html.into_bytes(),
-            0o644,
-        ),
-    ];
-    for (name, bytes) in licenses {
-        entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
+    for t in fmu_targets() {
+        package(&paths, &t, update, &licenses)?;
     }
-    write_zip(&fmu_path, &entries)?;
-    lint_zip(&fmu_path)?;
-
-    println!("fmu-build: wrote {}", fmu_path.display());
-    let mut license_bytes = (0usize, 0usize);
-    for (name, bytes, _) in &entries {
-        if name.starts_with("documentation/licenses/") {
-            license_bytes = (license_bytes.0 + 1, license_bytes.1 + bytes.len());
-        } else {
-            println!("  {:>10} B  {name}", bytes.len());
-        }
-    }
-    println!(
-        "  {:>10} B  documentation/licenses/ ({} files: crates.txt + license texts)",
-        license_bytes.1, license_bytes.0
-    );
-    println!("fmu-build: GUID {}", md.root_attr("guid"));
-    print!("{}", binary_report.summary());
     Ok(())
 }
 
@@ -228,11 +207,81 @@ fn json_str<'a>(v: &'a serde_json::Value, key: &str) -> Result<&'a str, Error> {
         .ok_or_else(|| format!("cargo metadata: missing string field {key:?}").into())
 }
 
+/// Check and package one FMU: `target/fmu/<id>.fmu`.
+fn package(
+    paths: &Paths,
+    t: &FmuTarget,
+    update: bool,
+    licenses: &[(String, Vec<u8>)],
+) -> Result<(), Error> {
+    let so_path = paths.target.join("release").join(t.library);
+    let binary = std::fs::read(&so_path).map_err(|e| {
+        format!(
+            "cannot read {} ({e}); build it with `cargo build --release --lib -p {}`",
+            so_path.display(),
+            t.package
+        )
+    })?;
+
+    // 2. modelDescription.xml.
+    let xml = t.xml.clone();
+    let checked_in_path = paths.root.join(t.checked_in);
+    if update {
+        std::fs::create_dir_all(checked_in_path.parent().ok_or("no parent")?)?;
+        std::fs::write(&checked_in_path, &xml)?;
+        println!("fmu-build: updated {}", checked_in_path.display());
+    }
+    let md = check_model_description(&xml, &checked_in_path, &paths.target, t)?;
+
+    // 3. Binary checks.
+    let binary_report = check_binary(&so_path, t)?;
+
+    // 4. Documentation and licenses.
+    let index_html = documentation_index(&md, &binary_report, t.id);
+
+    // 5. The archive.
+    let fmu_dir = paths.target.join("fmu");
+    std::fs::create_dir_all(&fmu_dir)?;
+    let fmu_path = fmu_dir.join(format!("{}.fmu", t.id));
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
+        (format!("binaries/linux64/{}.so", t.id), binary, 0o755),
+        (
+            "documentation/index.html".into(),
+            index_html.into_bytes(),
+            0o644,
+        ),
+    ];
+    for (name, bytes) in licenses.iter().cloned() {
+        entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
+    }
+    write_zip(&fmu_path, &entries)?;
+    lint_zip(&fmu_path, t.id)?;
+
+    println!("fmu-build: wrote {}", fmu_path.display());
+    let mut license_bytes = (0usize, 0usize);
+    for (name, bytes, _) in &entries {
+        if name.starts_with("documentation/licenses/") {
+            license_bytes = (license_bytes.0 + 1, license_bytes.1 + bytes.len());
+        } else {
+            println!("  {:>10} B  {name}", bytes.len());
+        }
+    }
+    println!(
+        "  {:>10} B  documentation/licenses/ ({} files: crates.txt + license texts)",
+        license_bytes.1, license_bytes.0
+    );
+    println!("fmu-build: GUID {}", md.root_attr("guid"));
+    print!("{}", binary_report.summary());
+    Ok(())
+}
+
 /// Compare render() with the checked-in file, parse it and check its key attributes.
 fn check_model_description(
     xml: &str,
     checked_in_path: &Path,
     target: &Path,
+    t: &FmuTarget,
 ) -> Result<ModelDescription, Error> {
     if xml.trim().is_empty() {
         return Err(
@@ -243,7 +292,9 @@ fn check_model_description(
     }
     let checked_in = std::fs::read_to_string(checked_in_path).unwrap_or_default();
     if checked_in != xml {
-        let generated = target.join("fmu").join("modelDescription.generated.xml");
+        let generated = target
+            .join("fmu")
+            .join(format!("{}.modelDescription.generated.xml", t.id));
         std::fs::create_dir_all(generated.parent().ok_or("no parent")?)?;
         std::fs::write(&generated, xml)?;
         let first_diff = checked_in
@@ -275,7 +326,7 @@ fn check_model_description(
         }
     };
     expect("fmiVersion", "2.0", md.root_attr("fmiVersion"))?;
-    expect("guid", guid(), md.root_attr("guid"))?;
+    expect("guid", t.guid, md.root_attr("guid"))?;
     expect(
         "variableNamingConvention",
         "structured",
@@ -287,7 +338,7 @@ fn check_model_description(
         .ok_or("modelDescription: no <CoSimulation> element")?;
     expect(
         "CoSimulation/@modelIdentifier",
-        MODEL_IDENTIFIER,
+        t.id,
         cs.get("modelIdentifier").map_or("", String::as_str),
     )?;
     let mut seen = BTreeSet::new();
@@ -353,7 +404,7 @@ fn tool_output(tool: &str, args: &[&str], file: &Path) -> Result<String, Error> 
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
+fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
     // Exported symbols.
     let defined = tool_output("nm", &["-D", "--defined-only", "--format=posix"], so_path)?;
     let exported: Vec<String> = defined
@@ -408,7 +459,7 @@ fn check_binary(so_path: &Path) -> Result<BinaryReport, Error> {
         .map_or_else(|| "none".to_string(), |(_, s)| s.clone());
 
     // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
-    instantiate_smoke_test(so_path)?;
+    instantiate_smoke_test(so_path, t.guid)?;
     Ok(BinaryReport {
         exported,
         me_stubs_missing,
@@ -485,13 +536,13 @@ fn esc(s: &str) -> String {
 
 /// Load the built binary and call fmi2Instantiate (co-simulation) with the GUID of render()
 /// (must succeed) and with a different GUID (must return NULL).
-fn instantiate_smoke_test(so_path: &Path) -> Result<(), Error> {
+fn instantiate_smoke_test(so_path: &Path, guid: &str) -> Result<(), Error> {
     let binary = fmi_importer::Binary::load(so_path).map_err(|e| format!("binary: {e}"))?;
     let accepts = |g: &str| binary.instantiate("fmu-build", g, "file:///tmp", false, false);
-    if let Err(e) = accepts(guid()) {
+    if let Err(e) = accepts(guid) {
         return Err(format!(
             "binary: fmi2Instantiate rejected the GUID {} of render(); were binary and XML built from the same sources? ({e})",
-            guid()
+            guid
         )
         .into());
     }
@@ -502,7 +553,7 @@ fn instantiate_smoke_test(so_path: &Path) -> Result<(), Error> {
 }
 
 /// `documentation/index.html`: the template with the variable table generated from the XML.
-fn documentation_index(md: &ModelDescription, binary: &BinaryReport) -> String {
+fn documentation_index(md: &ModelDescription, binary: &BinaryReport, id: &str) -> String {
     let mut vars = String::new();
     let _ = writeln!(
         vars,
@@ -558,7 +609,7 @@ fn documentation_index(md: &ModelDescription, binary: &BinaryReport) -> String {
         .replace("{{GUID}}", &esc(md.root_attr("guid")))
         .replace("{{VERSION}}", &esc(md.root_attr("version")))
         .replace("{{GENERATION_TOOL}}", &esc(md.root_attr("generationTool")))
-        .replace("{{MODEL_IDENTIFIER}}", MODEL_IDENTIFIER)
+        .replace("{{MODEL_IDENTIFIER}}", id)
         .replace("{{CAPABILITIES}}", &caps)
         .replace("{{DEFAULT_EXPERIMENT}}", &experiment)
         .replace("{{LOG_CATEGORIES}}", &esc(&md.log_categories.join(", ")))
@@ -710,7 +761,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Erro
 }
 
 /// Re-read the archive and check FMI 2.0.4 §2.3 rules (fmi2-rules Z1–Z4).
-fn lint_zip(path: &Path) -> Result<(), Error> {
+fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
     let mut archive = zip::ZipArchive::new(std::fs::File::open(path)?)?;
     let mut names = BTreeSet::new();
     for i in 0..archive.len() {
@@ -745,7 +796,7 @@ fn lint_zip(path: &Path) -> Result<(), Error> {
     }
     for required in [
         "modelDescription.xml".to_string(),
-        format!("binaries/linux64/{MODEL_IDENTIFIER}.so"),
+        format!("binaries/linux64/{id}.so"),
         "documentation/index.html".to_string(),
         "documentation/licenses/crates.txt".to_string(),
     ] {

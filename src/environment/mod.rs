@@ -70,10 +70,11 @@
 //! edge-on (ŝ_z = 0: t = 6 h and 18 h at λ_s = 90°).
 //!
 //! # Parameters
-//! As data in [`REAL_PARAMETERS`], [`INTEGER_PARAMETERS`], [`BOOLEAN_PARAMETERS`]
-//! (ranges: `[`/`]` closed, `(`/`)` open; every Real must be finite):
+//! As data in [`ENVIRONMENT_PARAMETERS`], the same [`crate::model::table::ParameterSpec`]
+//! machinery as the cable model's (ranges: `[`/`]` closed, `(`/`)` open; every Real must be
+//! finite; the FMI names are those of the environment FMU):
 //!
-//! | Rust name | FMI name (suggested) | unit | range | default | description, source |
+//! | Rust name | FMI name | unit | range | default | description, source |
 //! |---|---|---|---|---|---|
 //! | `sun_longitude_epoch` | `sunLongitudeEpoch` | rad (display deg) | (−∞, ∞) | π/2 (90°) | λ_s0 at t = t_0; 90° = June solstice = paper (SPEC §10) |
 //! | `annual_motion` | `annualMotion` | Boolean | — | true | λ_s advances at n_s; false = paper's fixed Sun |
@@ -104,11 +105,9 @@ pub mod sun;
 use nalgebra::{Vector3, Vector6};
 
 pub use parameters::{
-    ASTRONOMICAL_UNIT, BOOLEAN_PARAMETERS, BooleanParameter, Bound, EARTH_RADIUS,
-    EnvironmentParameterError, EnvironmentParameters, INTEGER_PARAMETERS, IntegerParameter, Optics,
-    REAL_PARAMETERS, Range, ReactionMode, RealParameter, SOLAR_PRESSURE_1AU, SUN_RADIUS,
-    ShadowModel, TROPICAL_YEAR_DAYS, day_of_year_from_sun_longitude,
-    sun_longitude_from_day_of_year,
+    ASTRONOMICAL_UNIT, EARTH_RADIUS, ENVIRONMENT_PARAMETERS, EnvironmentParameterError,
+    EnvironmentParameters, Optics, ReactionMode, SOLAR_PRESSURE_1AU, SUN_RADIUS, ShadowModel,
+    TROPICAL_YEAR_DAYS, day_of_year_from_sun_longitude, sun_longitude_from_day_of_year,
 };
 
 use crate::model::{Parameters, Wrench};
@@ -116,8 +115,9 @@ use crate::model::{Parameters, Wrench};
 /// Mean motion of the Sun along the ecliptic n_s = 2π/(365.2422·86 400 s) (rad/s).
 pub const SUN_MEAN_MOTION: f64 = 2.0 * std::f64::consts::PI / (TROPICAL_YEAR_DAYS * 86_400.0);
 
-/// The environment at one instant (body coordinates, SI).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// The environment at one instant (body coordinates, SI). The record the environment FMU's
+/// output table reads (`crate::fmi::environment::OUTPUTS`).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EnvironmentSample {
     /// Time t (s).
     pub time: f64,
@@ -139,6 +139,24 @@ pub struct EnvironmentSample {
     pub external_force: Vector3<f64>,
     /// Torque part of W_ext about O_b (N·m): OmegaCable's `externalTorque`.
     pub external_torque: Vector3<f64>,
+}
+
+impl Default for EnvironmentSample {
+    /// All zero (what an instance holds before its first evaluation).
+    fn default() -> Self {
+        Self {
+            time: 0.0,
+            sun_longitude: 0.0,
+            sun_direction_b: Vector3::zeros(),
+            eclipse: false,
+            illuminated_fraction: 0.0,
+            srp_force_assembly: Vector3::zeros(),
+            srp_torque_assembly: Vector3::zeros(),
+            srp_force_antenna: Vector3::zeros(),
+            external_force: Vector3::zeros(),
+            external_torque: Vector3::zeros(),
+        }
+    }
 }
 
 impl EnvironmentSample {

@@ -4,11 +4,14 @@
 //! which applies exactly the rules of those tables plus the optics sums.
 
 use std::f64::consts::{FRAC_PI_2, PI};
-use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::ParameterError;
+use crate::model::table::{
+    Bound, Choice, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind,
+    ParameterSpec, Range, Value, Vocabulary,
+};
+use crate::model::units::{DisplayUnit, Unit};
 
 /// Solar radiation pressure at 1 AU (N/m²): total solar irradiance 1361 W/m² (Kopp & Lean
 /// 2011, IAU 2015 B3 nominal) divided by c = 299 792 458 m/s gives 4.540e-6; the customary
@@ -100,16 +103,13 @@ impl ShadowModel {
 }
 
 impl TryFrom<i32> for ShadowModel {
-    type Error = EnvironmentParameterError;
-    fn try_from(code: i32) -> Result<Self, Self::Error> {
+    /// The code that has no meaning.
+    type Error = i32;
+    fn try_from(code: i32) -> Result<Self, i32> {
         match code {
             1 => Ok(Self::Cylindrical),
             2 => Ok(Self::Conical),
-            _ => Err(EnvironmentParameterError::InvalidCode {
-                name: "shadow_model",
-                value: code,
-                expected: "1 (cylindrical) or 2 (conical)",
-            }),
+            _ => Err(code),
         }
     }
 }
@@ -136,16 +136,13 @@ impl ReactionMode {
 }
 
 impl TryFrom<i32> for ReactionMode {
-    type Error = EnvironmentParameterError;
-    fn try_from(code: i32) -> Result<Self, Self::Error> {
+    /// The code that has no meaning.
+    type Error = i32;
+    fn try_from(code: i32) -> Result<Self, i32> {
         match code {
             1 => Ok(Self::FreeFlying),
             2 => Ok(Self::AntennaStationKeeping),
-            _ => Err(EnvironmentParameterError::InvalidCode {
-                name: "reaction_mode",
-                value: code,
-                expected: "1 (free-flying) or 2 (antenna station keeping)",
-            }),
+            _ => Err(code),
         }
     }
 }
@@ -222,14 +219,13 @@ impl EnvironmentParameters {
         }
     }
 
-    /// Check every parameter: each Real against its [`REAL_PARAMETERS`] range (finite first),
-    /// then each surface's α + ρ_s + ρ_d = 1 within [`OPTICS_SUM_TOLERANCE`]. Integer and
-    /// Boolean parameters are valid by construction (their codes are checked by
-    /// [`ShadowModel::try_from`], [`ReactionMode::try_from`] and [`INTEGER_PARAMETERS`]'
-    /// setters). The first violation found is returned, in table order.
+    /// Check every parameter against its [`ENVIRONMENT_PARAMETERS`] entry (finite first,
+    /// then range or choice), then each surface's α + ρ_s + ρ_d = 1 within
+    /// [`OPTICS_SUM_TOLERANCE`] (the cross rule the table cannot express). The first
+    /// violation found is returned, in table order.
     pub fn validate(&self) -> Result<(), EnvironmentParameterError> {
-        for p in REAL_PARAMETERS {
-            p.range.check(p.name, (p.get)(self))?;
+        for spec in &ENVIRONMENT_PARAMETERS {
+            spec.check_all(self)?;
         }
         for (optics, names) in [
             (&self.concentrator_optics, CONCENTRATOR_OPTICS_NAMES),
@@ -249,126 +245,27 @@ impl EnvironmentParameters {
     }
 }
 
-const CONCENTRATOR_OPTICS_NAMES: [&str; 3] = [
-    "concentrator_optics.absorbed",
-    "concentrator_optics.specular",
-    "concentrator_optics.diffuse",
-];
-const PV_OPTICS_NAMES: [&str; 3] = [
-    "pv_optics.absorbed",
-    "pv_optics.specular",
-    "pv_optics.diffuse",
-];
-const ANTENNA_OPTICS_NAMES: [&str; 3] = [
-    "antenna_optics.absorbed",
-    "antenna_optics.specular",
-    "antenna_optics.diffuse",
-];
+/// [0, ∞).
+pub const NON_NEGATIVE: Range = Range {
+    min: Bound::Closed(0.0),
+    max: Bound::Unbounded,
+};
+/// [0, 1].
+pub const UNIT_INTERVAL: Range = Range {
+    min: Bound::Closed(0.0),
+    max: Bound::Closed(1.0),
+};
 
-/// One end of a [`Range`].
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Bound {
-    /// No bound on this side (the value must still be finite).
-    Unbounded,
-    /// The end value is admissible (`[` or `]`).
-    Closed(f64),
-    /// The end value is excluded (`(` or `)`).
-    Open(f64),
-}
-
-/// Admissible values of a Real parameter: finite and between `min` and `max`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Range {
-    /// Lower end.
-    pub min: Bound,
-    /// Upper end.
-    pub max: Bound,
-}
-
-impl Range {
-    /// Any finite value.
-    pub const FINITE: Self = Self {
-        min: Bound::Unbounded,
-        max: Bound::Unbounded,
-    };
-    /// [0, ∞).
-    pub const NON_NEGATIVE: Self = Self {
-        min: Bound::Closed(0.0),
-        max: Bound::Unbounded,
-    };
-    /// (0, ∞).
-    pub const POSITIVE: Self = Self {
-        min: Bound::Open(0.0),
-        max: Bound::Unbounded,
-    };
-    /// [0, 1].
-    pub const UNIT_INTERVAL: Self = Self {
-        min: Bound::Closed(0.0),
-        max: Bound::Closed(1.0),
-    };
-
-    /// Whether `value` is finite and inside the range.
-    pub fn contains(&self, value: f64) -> bool {
-        let above = match self.min {
-            Bound::Unbounded => true,
-            Bound::Closed(m) => value >= m,
-            Bound::Open(m) => value > m,
-        };
-        let below = match self.max {
-            Bound::Unbounded => true,
-            Bound::Closed(m) => value <= m,
-            Bound::Open(m) => value < m,
-        };
-        value.is_finite() && above && below
-    }
-
-    /// `Ok(value)` if admissible; else `NonFinite` (NaN, ±∞) or `OutOfRange` naming `name`.
-    pub fn check(&self, name: &'static str, value: f64) -> Result<f64, EnvironmentParameterError> {
-        if !value.is_finite() {
-            Err(EnvironmentParameterError::NonFinite { name, value })
-        } else if self.contains(value) {
-            Ok(value)
-        } else {
-            Err(EnvironmentParameterError::OutOfRange {
-                name,
-                value,
-                range: *self,
-            })
-        }
-    }
-}
-
-impl fmt::Display for Range {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.min {
-            Bound::Unbounded => write!(f, "(-inf, ")?,
-            Bound::Closed(m) => write!(f, "[{m}, ")?,
-            Bound::Open(m) => write!(f, "({m}, ")?,
-        }
-        match self.max {
-            Bound::Unbounded => write!(f, "inf)"),
-            Bound::Closed(m) => write!(f, "{m}]"),
-            Bound::Open(m) => write!(f, "{m})"),
-        }
-    }
-}
-
-/// Why an environment parameter set was rejected. `name`s are Rust field paths
-/// (`solar_pressure`, `antenna_optics.specular`, `pressure_centre[1]`); the tables map them
-/// to FMI names.
+/// Why an environment parameter set was rejected: a table rule (range, finiteness, choice;
+/// [`ParameterError`] names the variable in each vocabulary), or one of the cross rules the
+/// table cannot express.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EnvironmentParameterError {
-    /// A Real is NaN or infinite.
-    #[error("parameter {name} must be finite but was {value}")]
-    NonFinite { name: &'static str, value: f64 },
-    /// A Real lies outside its range.
-    #[error("parameter {name} must be in {range} but was {value}")]
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        range: Range,
-    },
-    /// A surface's optical fractions do not sum to 1.
+    /// A value breaks its table entry, or a shared cable-model parameter (orbit rate,
+    /// obliquity, μ, masses, …) is invalid.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// A surface's optical fractions do not sum to 1. `names` are the FMI names.
     #[error(
         "parameters {} + {} + {} must sum to 1 (tolerance {tolerance}) but sum to {sum}",
         names[0], names[1], names[2]
@@ -378,335 +275,375 @@ pub enum EnvironmentParameterError {
         sum: f64,
         tolerance: f64,
     },
-    /// An Integer parameter has no meaning.
-    #[error("parameter {name} must be {expected} but was {value}")]
-    InvalidCode {
-        name: &'static str,
-        value: i32,
-        expected: &'static str,
-    },
     /// The Earth radius is not below the orbit radius R = (μ/ω_E²)^(1/3).
     #[error(
-        "parameter earth_radius ({earth_radius} m) must be below the orbit radius {orbit_radius} m"
+        "parameter earthRadius ({earth_radius} m) must be below the orbit radius {orbit_radius} m \
+         = (mu/orbitRate^2)^(1/3)"
     )]
     EarthRadiusAboveOrbit {
         earth_radius: f64,
         orbit_radius: f64,
     },
-    /// A shared cable-model parameter (orbit rate, obliquity, μ, masses, …) is invalid.
-    #[error(transparent)]
-    Model(#[from] ParameterError),
 }
 
 impl EnvironmentParameterError {
-    /// The (first) offending parameter's Rust name.
-    pub fn name(&self) -> &'static str {
+    /// The FMI variable name(s) of the offending parameter(s).
+    pub fn fmi_variables(&self) -> String {
         match self {
-            Self::NonFinite { name, .. }
-            | Self::OutOfRange { name, .. }
-            | Self::InvalidCode { name, .. } => name,
-            Self::OpticsSum { names, .. } => names[0],
-            Self::EarthRadiusAboveOrbit { .. } => "earth_radius",
-            Self::Model(e) => match e {
-                ParameterError::NonFinite { name, .. }
-                | ParameterError::OutOfRange { name, .. }
-                | ParameterError::UnknownChoice { name, .. }
-                | ParameterError::WrongKind { name, .. } => name,
-                ParameterError::InconsistentTensionBounds { .. } => "tension_min",
+            Self::Parameter(e) => match e {
+                ParameterError::NonFinite { spec, index, .. }
+                | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
+                _ => e
+                    .parameters()
+                    .iter()
+                    .map(|s| s.fmi_name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
             },
+            Self::OpticsSum { names, .. } => names.join(", "),
+            Self::EarthRadiusAboveOrbit { .. } => "earthRadius".to_string(),
+        }
+    }
+
+    /// The message naming the FMI variable(s).
+    pub fn fmi_message(&self) -> String {
+        match self {
+            Self::Parameter(e) => e.describe(Vocabulary::Fmi),
+            other => other.to_string(),
         }
     }
 }
 
-/// One Real parameter as data.
-#[derive(Debug, Clone, Copy)]
-pub struct RealParameter {
-    /// Rust field path (used in [`EnvironmentParameterError`]).
-    pub name: &'static str,
-    /// Suggested FMI variable name (camelCase, SPEC §9 style).
-    pub fmi_name: &'static str,
-    /// SI unit ("1" for dimensionless).
-    pub unit: &'static str,
-    /// Suggested display unit ("" = the unit itself).
-    pub display_unit: &'static str,
-    /// Admissible values.
-    pub range: Range,
-    /// Default value (SI).
-    pub default: f64,
-    /// What it is and where the default comes from.
-    pub description: &'static str,
-    /// Read it from a parameter set.
-    pub get: fn(&EnvironmentParameters) -> f64,
-    /// Write it into a parameter set (no validation; call [`EnvironmentParameters::validate`]).
-    pub set: fn(&mut EnvironmentParameters, f64),
+fn as_real(v: Value) -> Option<f64> {
+    match v {
+        Value::Real(x) => Some(x),
+        _ => None,
+    }
 }
 
-/// One Integer parameter as data (values `min..=max`).
-#[derive(Debug, Clone, Copy)]
-pub struct IntegerParameter {
-    /// Rust field name.
-    pub name: &'static str,
-    /// Suggested FMI variable name.
-    pub fmi_name: &'static str,
-    /// Smallest admissible code.
-    pub min: i32,
-    /// Largest admissible code.
-    pub max: i32,
-    /// Default code.
-    pub default: i32,
-    /// Meaning of the codes.
-    pub description: &'static str,
-    /// Read its code.
-    pub get: fn(&EnvironmentParameters) -> i32,
-    /// Write a code; `Err(InvalidCode)` outside `min..=max`.
-    pub set: fn(&mut EnvironmentParameters, i32) -> Result<(), EnvironmentParameterError>,
+/// A scalar Real environment parameter.
+macro_rules! env_real {
+    ($fmi:expr, $($field:ident).+, $unit:expr, $display:expr, $range:expr, $default:expr,
+     $influence:expr, $vr:expr, $desc:expr) => {
+        ParameterSpec {
+            info: ParameterInfo {
+                fmi_name: $fmi,
+                fields: &[stringify!($($field).+)],
+                config_key: stringify!($($field).+),
+                symbol: "",
+                kind: ParameterKind::Real {
+                    unit: $unit,
+                    display: $display,
+                    range: $range,
+                },
+                defaults: &[Value::Real($default)],
+                tunable: false,
+                exposure: Exposure::FmuOnly,
+                influence: $influence,
+                value_reference: $vr,
+                description: $desc,
+            },
+            get: |p, _| Value::Real(p.$($field).+),
+            set: |p, _, v| {
+                if let Some(x) = as_real(v) {
+                    p.$($field).+ = x;
+                }
+            },
+        }
+    };
 }
 
-/// One Boolean parameter as data.
-#[derive(Debug, Clone, Copy)]
-pub struct BooleanParameter {
-    /// Rust field name.
-    pub name: &'static str,
-    /// Suggested FMI variable name.
-    pub fmi_name: &'static str,
-    /// Default value.
-    pub default: bool,
-    /// Meaning.
-    pub description: &'static str,
-    /// Read it.
-    pub get: fn(&EnvironmentParameters) -> bool,
-    /// Write it.
-    pub set: fn(&mut EnvironmentParameters, bool),
-}
-
-macro_rules! optics_rows {
-    ($field:ident, $rust:literal, $fmi:literal, $what:literal) => {
+/// The three optical fractions of a surface.
+macro_rules! env_optics {
+    ($field:ident, $fmi:literal, $what:literal, $vr:literal) => {
         [
-            RealParameter {
-                name: concat!($rust, ".absorbed"),
-                fmi_name: concat!($fmi, "Absorbed"),
-                unit: "1",
-                display_unit: "",
-                range: Range::UNIT_INTERVAL,
-                default: 1.0,
-                description: concat!(
-                    "absorbed fraction alpha of the ",
+            env_real!(
+                concat!($fmi, "Absorbed"),
+                $field.absorbed,
+                Unit::One,
+                None,
+                UNIT_INTERVAL,
+                1.0,
+                Influence::Wrench,
+                $vr,
+                concat!(
+                    "Absorbed fraction alpha of the ",
                     $what,
-                    "; alpha + rho_s + rho_d = 1 (default black: SPEC 10)"
-                ),
-                get: |p| p.$field.absorbed,
-                set: |p, v| p.$field.absorbed = v,
-            },
-            RealParameter {
-                name: concat!($rust, ".specular"),
-                fmi_name: concat!($fmi, "Specular"),
-                unit: "1",
-                display_unit: "",
-                range: Range::UNIT_INTERVAL,
-                default: 0.0,
-                description: concat!("specularly reflected fraction rho_s of the ", $what),
-                get: |p| p.$field.specular,
-                set: |p, v| p.$field.specular = v,
-            },
-            RealParameter {
-                name: concat!($rust, ".diffuse"),
-                fmi_name: concat!($fmi, "Diffuse"),
-                unit: "1",
-                display_unit: "",
-                range: Range::UNIT_INTERVAL,
-                default: 0.0,
-                description: concat!(
-                    "diffusely (Lambertian) reflected fraction rho_d of the ",
+                    "; alpha + rho_s + rho_d = 1 (default black, SPEC 10)"
+                )
+            ),
+            env_real!(
+                concat!($fmi, "Specular"),
+                $field.specular,
+                Unit::One,
+                None,
+                UNIT_INTERVAL,
+                0.0,
+                Influence::Wrench,
+                $vr + 1,
+                concat!("Specularly reflected fraction rho_s of the ", $what)
+            ),
+            env_real!(
+                concat!($fmi, "Diffuse"),
+                $field.diffuse,
+                Unit::One,
+                None,
+                UNIT_INTERVAL,
+                0.0,
+                Influence::Wrench,
+                $vr + 2,
+                concat!(
+                    "Diffusely (Lambertian) reflected fraction rho_d of the ",
                     $what
-                ),
-                get: |p| p.$field.diffuse,
-                set: |p, v| p.$field.diffuse = v,
-            },
+                )
+            ),
         ]
     };
 }
 
-const CONCENTRATOR_OPTICS_ROWS: [RealParameter; 3] = optics_rows!(
-    concentrator_optics,
-    "concentrator_optics",
-    "concentrator",
-    "concentrator orb"
-);
-const PV_OPTICS_ROWS: [RealParameter; 3] = optics_rows!(pv_optics, "pv_optics", "pv", "PV plate");
-const ANTENNA_OPTICS_ROWS: [RealParameter; 3] =
-    optics_rows!(antenna_optics, "antenna_optics", "antenna", "antenna plate");
+const CONCENTRATOR_OPTICS_ROWS: [ParameterSpec<EnvironmentParameters>; 3] =
+    env_optics!(concentrator_optics, "concentrator", "concentrator orb", 46);
+const PV_OPTICS_ROWS: [ParameterSpec<EnvironmentParameters>; 3] =
+    env_optics!(pv_optics, "pv", "PV plate", 50);
+const ANTENNA_OPTICS_ROWS: [ParameterSpec<EnvironmentParameters>; 3] =
+    env_optics!(antenna_optics, "antenna", "antenna plate", 54);
 
-/// Every Real parameter, in validation order. Defaults equal [`EnvironmentParameters::default`]
-/// (tested).
-pub const REAL_PARAMETERS: [RealParameter; 19] = [
-    RealParameter {
-        name: "sun_longitude_epoch",
-        fmi_name: "sunLongitudeEpoch",
-        unit: "rad",
-        display_unit: "deg",
-        range: Range::FINITE,
-        default: FRAC_PI_2,
-        description: "mean ecliptic longitude of the Sun lambda_s0 at t = t_0; 90 deg = June \
-                      solstice = the paper's Sun (SPEC 10); day of year d gives \
-                      90 deg + 360 deg (d - 172)/365.2422",
-        get: |p| p.sun_longitude_epoch,
-        set: |p, v| p.sun_longitude_epoch = v,
+/// The choices of `shadowModel`.
+pub const SHADOW_CHOICES: &[Choice] = &[
+    Choice {
+        code: 1,
+        label: "cylindrical",
+        description: "cylinder of radius R_E, factor 0 or 1",
     },
-    RealParameter {
-        name: "earth_radius",
-        fmi_name: "earthRadius",
-        unit: "m",
-        display_unit: "",
-        range: Range::POSITIVE,
-        default: EARTH_RADIUS,
-        description: "Earth radius R_E of the shadow, WGS-84 equatorial (SPEC 10); must be \
-                      below the orbit radius",
-        get: |p| p.earth_radius,
-        set: |p, v| p.earth_radius = v,
+    Choice {
+        code: 2,
+        label: "conical",
+        description: "umbra and penumbra (Montenbruck & Gill 3.4.2)",
     },
-    RealParameter {
-        name: "solar_pressure",
-        fmi_name: "solarPressure",
-        unit: "N/m2",
-        display_unit: "",
-        range: Range::NON_NEGATIVE,
-        default: SOLAR_PRESSURE_1AU,
-        description: "solar radiation pressure P at 1 AU, flux / c (SPEC 10; Montenbruck & \
-                      Gill 3.4)",
-        get: |p| p.solar_pressure,
-        set: |p, v| p.solar_pressure = v,
+];
+
+/// The choices of `reactionMode`.
+pub const REACTION_CHOICES: &[Choice] = &[
+    Choice {
+        code: 1,
+        label: "free-flying",
+        description: "free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna)",
     },
-    RealParameter {
-        name: "concentrator_area",
-        fmi_name: "concentratorArea",
-        unit: "m2",
-        display_unit: "",
-        range: Range::NON_NEGATIVE,
-        default: DEFAULT_CONCENTRATOR_AREA,
-        description: "projected area of the concentrator orb, pi R_1^2 with R_1 = 1500 m \
-                      (SPEC 9, 10)",
-        get: |p| p.concentrator_area,
-        set: |p, v| p.concentrator_area = v,
+    Choice {
+        code: 2,
+        label: "antenna-station-keeping",
+        description: "antenna held by its own station keeping: W_ext = F_a",
     },
+];
+
+/// The FMI names of each surface's optical fractions (absorbed, specular, diffuse).
+const CONCENTRATOR_OPTICS_NAMES: [&str; 3] = [
+    "concentratorAbsorbed",
+    "concentratorSpecular",
+    "concentratorDiffuse",
+];
+const PV_OPTICS_NAMES: [&str; 3] = ["pvAbsorbed", "pvSpecular", "pvDiffuse"];
+const ANTENNA_OPTICS_NAMES: [&str; 3] = ["antennaAbsorbed", "antennaSpecular", "antennaDiffuse"];
+
+/// Every environment parameter, in FMI `ModelVariables` order: **the one declaration** of
+/// each (name, unit, range, default, source), in the same table machinery as the cable
+/// model's [`crate::model::PARAMETERS`] ([`ParameterSpec`]). Value references 40…; the
+/// defaults equal [`EnvironmentParameters::default`] (tested). Validation
+/// ([`EnvironmentParameters::validate`]) checks every entry, then the optics sums.
+pub static ENVIRONMENT_PARAMETERS: [ParameterSpec<EnvironmentParameters>; 20] = [
+    env_real!(
+        "sunLongitudeEpoch",
+        sun_longitude_epoch,
+        Unit::Radian,
+        Some(DisplayUnit::Degree),
+        Range::ANY,
+        FRAC_PI_2,
+        Influence::Attitude,
+        40,
+        "Mean ecliptic longitude of the Sun lambda_s0 at t = t_0; 90 deg = June solstice = the \
+         paper's Sun (SPEC 10); day of year d gives 90 deg + 360 deg (d - 172)/365.2422"
+    ),
+    ParameterSpec {
+        info: ParameterInfo {
+            fmi_name: "annualMotion",
+            fields: &["annual_motion"],
+            config_key: "annual_motion",
+            symbol: "",
+            kind: ParameterKind::Flag,
+            defaults: &[Value::Boolean(true)],
+            tunable: false,
+            exposure: Exposure::FmuOnly,
+            influence: Influence::Attitude,
+            value_reference: 41,
+            description: "The Sun advances along the ecliptic at n_s = 2 pi/(365.2422 d); false \
+                          freezes it at lambda_s0 (the paper's fixed Sun)",
+        },
+        get: |p, _| Value::Boolean(p.annual_motion),
+        set: |p, _, v| {
+            if let Value::Boolean(b) = v {
+                p.annual_motion = b;
+            }
+        },
+    },
+    ParameterSpec {
+        info: ParameterInfo {
+            fmi_name: "shadowModel",
+            fields: &["shadow_model"],
+            config_key: "shadow_model",
+            symbol: "",
+            kind: ParameterKind::Choice(SHADOW_CHOICES),
+            defaults: &[Value::Integer(1)],
+            tunable: false,
+            exposure: Exposure::FmuOnly,
+            influence: Influence::Geometry,
+            value_reference: 42,
+            description: "Earth shadow: 1 cylindrical (factor 0/1), 2 conical umbra + penumbra \
+                          (Montenbruck & Gill 3.4.2)",
+        },
+        get: |p, _| Value::Integer(p.shadow_model.code()),
+        set: |p, _, v| {
+            if let Value::Integer(c) = v
+                && let Ok(m) = ShadowModel::try_from(c)
+            {
+                p.shadow_model = m;
+            }
+        },
+    },
+    env_real!(
+        "earthRadius",
+        earth_radius,
+        Unit::Metre,
+        None,
+        Range::POSITIVE,
+        EARTH_RADIUS,
+        Influence::Geometry,
+        43,
+        "Earth radius R_E of the shadow, WGS-84 equatorial (SPEC 10); must be below the orbit \
+         radius"
+    ),
+    env_real!(
+        "solarPressure",
+        solar_pressure,
+        Unit::NewtonPerMetre2,
+        None,
+        NON_NEGATIVE,
+        SOLAR_PRESSURE_1AU,
+        Influence::Wrench,
+        44,
+        "Solar radiation pressure P at 1 AU, flux / c (SPEC 10; Montenbruck & Gill 3.4)"
+    ),
+    env_real!(
+        "concentratorArea",
+        concentrator_area,
+        Unit::Metre2,
+        None,
+        NON_NEGATIVE,
+        DEFAULT_CONCENTRATOR_AREA,
+        Influence::Wrench,
+        45,
+        "Projected area of the concentrator orb, pi R_1^2 with R_1 = 1500 m (SPEC 9, 10)"
+    ),
     CONCENTRATOR_OPTICS_ROWS[0],
     CONCENTRATOR_OPTICS_ROWS[1],
     CONCENTRATOR_OPTICS_ROWS[2],
-    RealParameter {
-        name: "pv_area",
-        fmi_name: "pvArea",
-        unit: "m2",
-        display_unit: "",
-        range: Range::NON_NEGATIVE,
-        default: 0.0,
-        description: "area of the Sun-pointing PV plate; 0 because it sits inside the orb and \
-                      shares its light (SPEC 10)",
-        get: |p| p.pv_area,
-        set: |p, v| p.pv_area = v,
-    },
+    env_real!(
+        "pvArea",
+        pv_area,
+        Unit::Metre2,
+        None,
+        NON_NEGATIVE,
+        0.0,
+        Influence::Wrench,
+        49,
+        "Area of the Sun-pointing PV plate; 0 because it sits inside the orb and shares its \
+         light (SPEC 10)"
+    ),
     PV_OPTICS_ROWS[0],
     PV_OPTICS_ROWS[1],
     PV_OPTICS_ROWS[2],
-    RealParameter {
-        name: "antenna_area",
-        fmi_name: "antennaArea",
-        unit: "m2",
-        display_unit: "",
-        range: Range::NON_NEGATIVE,
-        default: DEFAULT_ANTENNA_AREA,
-        description: "antenna plate area, pi R_B^2 with R_B = 500 m, normal +-Z_b (SPEC 9, 10)",
-        get: |p| p.antenna_area,
-        set: |p, v| p.antenna_area = v,
-    },
+    env_real!(
+        "antennaArea",
+        antenna_area,
+        Unit::Metre2,
+        None,
+        NON_NEGATIVE,
+        DEFAULT_ANTENNA_AREA,
+        Influence::Wrench,
+        53,
+        "Antenna plate area, pi R_B^2 with R_B = 500 m, normal +-Z_b (SPEC 9, 10)"
+    ),
     ANTENNA_OPTICS_ROWS[0],
     ANTENNA_OPTICS_ROWS[1],
     ANTENNA_OPTICS_ROWS[2],
-    RealParameter {
-        name: "pressure_centre[0]",
-        fmi_name: "pressureCentre[1]",
-        unit: "m",
-        display_unit: "",
-        range: Range::FINITE,
-        default: 0.0,
-        description: "X_b of the assembly's centre of pressure relative to O_b (0: orb centred, \
-                      SPEC 10)",
-        get: |p| p.pressure_centre[0],
-        set: |p, v| p.pressure_centre[0] = v,
-    },
-    RealParameter {
-        name: "pressure_centre[1]",
-        fmi_name: "pressureCentre[2]",
-        unit: "m",
-        display_unit: "",
-        range: Range::FINITE,
-        default: 0.0,
-        description: "Y_b of the assembly's centre of pressure relative to O_b",
-        get: |p| p.pressure_centre[1],
-        set: |p, v| p.pressure_centre[1] = v,
-    },
-    RealParameter {
-        name: "pressure_centre[2]",
-        fmi_name: "pressureCentre[3]",
-        unit: "m",
-        display_unit: "",
-        range: Range::FINITE,
-        default: 0.0,
-        description: "Z_b of the assembly's centre of pressure relative to O_b",
-        get: |p| p.pressure_centre[2],
-        set: |p, v| p.pressure_centre[2] = v,
-    },
-    RealParameter {
-        name: "antenna_mass",
-        fmi_name: "antennaMass",
-        unit: "kg",
-        display_unit: "",
-        range: Range::NON_NEGATIVE,
-        default: 1.0e6,
-        description: "antenna mass for reaction mode 1; 1.0e6 kg is an assumption (not in the \
-                      paper, SPEC 10)",
-        get: |p| p.antenna_mass,
-        set: |p, v| p.antenna_mass = v,
-    },
-];
-
-/// Every Integer parameter.
-pub const INTEGER_PARAMETERS: [IntegerParameter; 2] = [
-    IntegerParameter {
-        name: "shadow_model",
-        fmi_name: "shadowModel",
-        min: 1,
-        max: 2,
-        default: 1,
-        description: "Earth shadow: 1 cylindrical (factor 0/1), 2 conical umbra + penumbra \
-                      (Montenbruck & Gill 3.4.2)",
-        get: |p| p.shadow_model.code(),
-        set: |p, v| {
-            p.shadow_model = ShadowModel::try_from(v)?;
-            Ok(())
+    ParameterSpec {
+        info: ParameterInfo {
+            fmi_name: "pressureCentre",
+            fields: &[
+                "pressure_centre[0]",
+                "pressure_centre[1]",
+                "pressure_centre[2]",
+            ],
+            config_key: "pressure_centre_m",
+            symbol: "r_cp",
+            kind: ParameterKind::Real {
+                unit: Unit::Metre,
+                display: None,
+                range: Range::ANY,
+            },
+            defaults: &[Value::Real(0.0), Value::Real(0.0), Value::Real(0.0)],
+            tunable: false,
+            exposure: Exposure::FmuOnly,
+            influence: Influence::Wrench,
+            value_reference: 57,
+            description: "Centre of pressure of the concentrator-PV assembly relative to O_b, \
+                          body frame (0: orb centred, SPEC 10)",
+        },
+        get: |p, k| Value::Real(p.pressure_centre.get(k).copied().unwrap_or(f64::NAN)),
+        set: |p, k, v| {
+            if let (Some(x), Some(slot)) = (as_real(v), p.pressure_centre.get_mut(k)) {
+                *slot = x;
+            }
         },
     },
-    IntegerParameter {
-        name: "reaction_mode",
-        fmi_name: "reactionMode",
-        min: 1,
-        max: 2,
-        default: 2,
-        description: "1 free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna); 2 antenna \
-                      held by its own station keeping: W_ext = F_a (SPEC 10)",
-        get: |p| p.reaction_mode.code(),
-        set: |p, v| {
-            p.reaction_mode = ReactionMode::try_from(v)?;
-            Ok(())
+    ParameterSpec {
+        info: ParameterInfo {
+            fmi_name: "reactionMode",
+            fields: &["reaction_mode"],
+            config_key: "reaction_mode",
+            symbol: "",
+            kind: ParameterKind::Choice(REACTION_CHOICES),
+            defaults: &[Value::Integer(2)],
+            tunable: false,
+            exposure: Exposure::FmuOnly,
+            influence: Influence::Wrench,
+            value_reference: 60,
+            description: "1 free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna); 2 \
+                          antenna held by its own station keeping: W_ext = F_a (SPEC 10)",
+        },
+        get: |p, _| Value::Integer(p.reaction_mode.code()),
+        set: |p, _, v| {
+            if let Value::Integer(c) = v
+                && let Ok(m) = ReactionMode::try_from(c)
+            {
+                p.reaction_mode = m;
+            }
         },
     },
+    env_real!(
+        "antennaMass",
+        antenna_mass,
+        Unit::Kilogram,
+        None,
+        NON_NEGATIVE,
+        1.0e6,
+        Influence::Wrench,
+        61,
+        "Antenna mass for reaction mode 1; 1.0e6 kg is an assumption (not in the paper, \
+         SPEC 10)"
+    ),
 ];
 
-/// Every Boolean parameter.
-pub const BOOLEAN_PARAMETERS: [BooleanParameter; 1] = [BooleanParameter {
-    name: "annual_motion",
-    fmi_name: "annualMotion",
-    default: true,
-    description: "the Sun advances along the ecliptic at n_s = 2 pi/(365.2422 d); false \
-                  freezes it at lambda_s0 (the paper's fixed Sun)",
-    get: |p| p.annual_motion,
-    set: |p, v| p.annual_motion = v,
-}];
+/// The entry of an environment parameter by FMI name.
+pub fn by_fmi_name(name: &str) -> Option<&'static ParameterSpec<EnvironmentParameters>> {
+    ENVIRONMENT_PARAMETERS.iter().find(|s| s.fmi_name == name)
+}

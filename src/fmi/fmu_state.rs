@@ -17,30 +17,34 @@
 //! FNV-1a-64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) is a tiny documented hash;
 //! it detects truncation and random corruption, it is not a cryptographic signature.
 
+use super::cable::CableFmu;
 use super::instance::InstanceData;
-use super::model_description::guid;
+use super::model::FmuModel;
+use super::model_description::guid_of;
 use super::state::State;
 
-/// Magic bytes at the start of a serialized state.
-pub const MAGIC: [u8; 8] = *b"OMGCABLE";
+/// Magic bytes at the start of a serialized OmegaCable state (each model has its own,
+/// [`FmuModel::STATE_MAGIC`]).
+pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// Version of the serialized layout and payload schema.
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
-pub const FORMAT_VERSION: u32 = 2;
+/// 3: the running criteria before the current sample (direct feedthrough).
+pub const FORMAT_VERSION: u32 = 3;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
-/// Upper bound on the criteria sample count of a plausible state (2^53, far beyond any run).
-pub const MAX_SAMPLES: u64 = 1 << 53;
+pub use super::cable::MAX_SAMPLES;
 
 /// Tag marking a live [`Snapshot`] (detects foreign or freed pointers on a best-effort basis).
 pub const SNAPSHOT_TAG: u64 = 0x4f4d_4547_4153_5441; // "OMEGASTA"
 
 /// What `fmi2FMUstate` points to.
 #[derive(Debug, Clone)]
-pub struct Snapshot {
+#[repr(C)]
+pub struct Snapshot<M: FmuModel> {
     pub tag: u64,
-    pub data: InstanceData,
+    pub data: InstanceData<M>,
 }
 
 /// FNV-1a, 64 bit.
@@ -54,14 +58,14 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 }
 
 /// Serialize instance data (header + payload).
-pub fn encode(data: &InstanceData) -> Result<Vec<u8>, String> {
+pub fn encode<M: FmuModel>(data: &InstanceData<M>) -> Result<Vec<u8>, String> {
     let payload =
         postcard::to_stdvec(data).map_err(|e| format!("cannot encode the FMU state: {e}"))?;
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
-    out.extend_from_slice(&MAGIC);
+    out.extend_from_slice(&M::STATE_MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&0u32.to_le_bytes());
-    out.extend_from_slice(&fnv1a64(guid().as_bytes()).to_le_bytes());
+    out.extend_from_slice(&fnv1a64(guid_of::<M>().as_bytes()).to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
     out.extend_from_slice(&payload);
@@ -77,15 +81,18 @@ fn u64_at(bytes: &[u8], at: usize) -> u64 {
 }
 
 /// Parse and validate a serialized state. Never panics on any input.
-pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
+pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
     if bytes.len() < HEADER_LEN {
         return Err(format!(
             "truncated state: expected at least {HEADER_LEN} bytes but was {}",
             bytes.len()
         ));
     }
-    if bytes[..8] != MAGIC {
-        return Err("not an OmegaCable FMU state (bad magic)".to_string());
+    if bytes[..8] != M::STATE_MAGIC {
+        return Err(format!(
+            "not an {} FMU state (bad magic)",
+            M::MODEL_IDENTIFIER
+        ));
     }
     let mut v = [0u8; 4];
     v.copy_from_slice(&bytes[8..12]);
@@ -95,7 +102,7 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
             "unsupported state format: expected version {FORMAT_VERSION} but was {version}"
         ));
     }
-    let expected_guid = fnv1a64(guid().as_bytes());
+    let expected_guid = fnv1a64(guid_of::<M>().as_bytes());
     let guid_hash = u64_at(bytes, 16);
     if guid_hash != expected_guid {
         return Err(format!(
@@ -116,7 +123,7 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
     if fnv1a64(payload) != checksum {
         return Err("corrupted state: payload checksum mismatch".to_string());
     }
-    let (data, rest): (InstanceData, &[u8]) = postcard::take_from_bytes(payload)
+    let (data, rest): (InstanceData<M>, &[u8]) = postcard::take_from_bytes(payload)
         .map_err(|e| format!("corrupted state: cannot decode the payload: {e}"))?;
     if !rest.is_empty() {
         return Err(format!(
@@ -130,10 +137,10 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
     if times.iter().any(|t| !t.is_finite()) || data.stop_time.is_some_and(|t| !t.is_finite()) {
         return Err("corrupted state: non-finite time".to_string());
     }
-    if data.inputs.iter().any(|x| !x.is_finite()) {
+    if data.inputs.as_ref().iter().any(|x| !x.is_finite()) {
         return Err("corrupted state: non-finite input".to_string());
     }
-    if data.criteria.sample_count() > MAX_SAMPLES {
+    if !M::running_plausible(&data.criteria) || !M::running_plausible(&data.criteria_before) {
         return Err("corrupted state: implausible number of criteria samples".to_string());
     }
     if matches!(data.state, State::Fatal | State::StepInProgress) {

@@ -5,21 +5,24 @@
 //! evaluated at that time with the inputs current when the step was requested; the running
 //! criteria are fed with the samples at the communication points (the start time included).
 //! In initialization mode outputs are recomputed lazily, so values set there are visible to
-//! `fmi2GetReal` in the same mode (fmi2-rules G4).
+//! `fmi2GetReal` in the same mode (fmi2-rules G4). Direct feedthrough (as `ModelStructure`
+//! declares): after an input changes at a communication point, the first get of an output
+//! (or the next `fmi2DoStep`) re-evaluates the model once at the current time with the new
+//! input; that sample replaces the communication point's sample in the running criteria, so
+//! the criteria always use the communication points' values with the inputs current there.
 //!
 //! Get/set dispatch goes through the table entry behind each variable
 //! ([`Accessor`]): nothing here names an individual parameter or output. The parameters live
-//! in one place, [`InstanceData::parameters`]; the [`Mechanism`] is a cache built from the
+//! in one place, [`InstanceData::parameters`]; the model cache is built from the
 //! fixed ones and reads the tunables from there at every evaluation.
 
 use serde::{Deserialize, Serialize};
 
+use super::model::{FmuModel, Outcome};
 use super::state::State;
 use super::variables::{Accessor, Causality, VarType, Variability, Variable};
-use crate::model::criteria::CriteriaMonitor;
 use crate::model::parameters::Value;
-use crate::model::tension::AllocationStatus;
-use crate::model::{DayRecord, Mechanism, ParameterError, Parameters, Vocabulary, Wrench};
+use crate::model::{ParameterError, Vocabulary};
 
 /// Why a parameter set is not usable, with the FMI variable name(s).
 #[derive(Debug, Clone, PartialEq)]
@@ -55,66 +58,66 @@ pub fn invalid_parameter(e: &ParameterError) -> InvalidParameter {
 }
 
 /// Everything an FMU state holds: the complete, pointer-free instance data (the cached
-/// [`Mechanism`] is rebuilt from the parameters when missing).
+/// model is rebuilt from the parameters when missing).
 #[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct InstanceData {
+#[serde(bound = "")]
+pub struct InstanceData<M: FmuModel> {
     pub state: State,
     /// The parameters (the one place they live; tunables included).
-    pub parameters: Parameters,
-    /// W_ext = [externalForce; externalTorque] (body frame, about O_b).
-    pub inputs: [f64; 6],
+    pub parameters: M::Parameters,
+    /// The inputs (OmegaCable: W_ext = [externalForce; externalTorque], body frame, about O_b).
+    pub inputs: M::Inputs,
     /// Current time = last communication point (start time before the first step).
     pub time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
-    pub outputs: DayRecord,
-    /// False when parameters/inputs changed in instantiated/initialization mode since the
-    /// outputs were computed.
+    pub outputs: M::Record,
+    /// False when parameters/inputs changed since the outputs were computed: the next get
+    /// of an output re-evaluates at the current time (initialization: lazily, G4; after
+    /// `fmi2ExitInitializationMode`: direct feedthrough of the inputs).
     pub outputs_valid: bool,
     /// Tunable parameters changed in stepComplete; validated once, at the next step.
     pub tunables_pending: bool,
-    pub criteria: CriteriaMonitor,
+    /// The running criteria, the sample at the current communication point included.
+    pub criteria: M::Running,
+    /// The running criteria before the current communication point's sample (restored when
+    /// that sample is re-evaluated with new inputs).
+    pub criteria_before: M::Running,
     pub last_successful_time: f64,
     /// Cache built from the fixed parameters (not part of the state).
     #[serde(skip)]
-    pub model: Option<Mechanism>,
+    pub model: Option<M::Cache>,
 }
 
-impl InstanceData {
+impl<M: FmuModel> InstanceData<M> {
     /// The data right after `fmi2Instantiate`: defaults = XML start values.
     pub fn instantiated() -> Self {
         Self {
             state: State::Instantiated,
-            parameters: Parameters::default(),
-            inputs: [0.0; 6],
+            parameters: M::Parameters::default(),
+            inputs: M::Inputs::default(),
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
-            outputs: DayRecord::default(),
+            outputs: M::Record::default(),
             outputs_valid: false,
             tunables_pending: false,
-            criteria: CriteriaMonitor::new(),
+            criteria: M::Running::default(),
+            criteria_before: M::Running::default(),
             last_successful_time: 0.0,
             model: None,
         }
     }
 
-    fn external_wrench(&self) -> Wrench {
-        Wrench::from_column_slice(&self.inputs)
-    }
-
     /// Check the current parameters; errors name the FMI variable.
     pub fn validate_parameters(&self) -> Result<(), InvalidParameter> {
-        self.parameters
-            .validate()
-            .map_err(|e| invalid_parameter(&e))
+        M::validate(&self.parameters)
     }
 
-    /// Build the mechanism if needed (validating the parameters).
-    pub fn ensure_model(&mut self) -> Result<&mut Mechanism, InvalidParameter> {
+    /// Build the model cache if needed (validating the parameters).
+    pub fn ensure_model(&mut self) -> Result<&mut M::Cache, InvalidParameter> {
         if self.model.is_none() {
-            let m = Mechanism::new(&self.parameters).map_err(|e| invalid_parameter(&e))?;
-            self.model = Some(m);
+            self.model = Some(M::build(&self.parameters)?);
         }
         match self.model.as_mut() {
             Some(m) => Ok(m),
@@ -126,21 +129,33 @@ impl InstanceData {
     }
 
     /// Start the running criteria at the start time: evaluate, fresh monitor, first sample.
-    /// Returns the allocation status of the sample.
-    pub fn compute_initial_outputs(&mut self) -> Result<AllocationStatus, InvalidParameter> {
-        self.criteria = CriteriaMonitor::new();
-        let status = self.evaluate_at(self.time)?;
+    pub fn compute_initial_outputs(&mut self) -> Result<Outcome, InvalidParameter> {
+        self.criteria = M::Running::default();
+        self.criteria_before = M::Running::default();
+        let outcome = self.evaluate_at(self.time)?;
         self.outputs_valid = true;
-        Ok(status)
+        Ok(outcome)
     }
 
-    /// Recompute the outputs in instantiated / initialization mode when inputs or parameters
-    /// changed (lazy, G4).
-    pub fn refresh_initial_outputs(&mut self) -> Result<(), InvalidParameter> {
-        if !self.outputs_valid {
-            self.compute_initial_outputs()?;
+    /// Recompute the outputs when inputs or parameters changed since they were computed:
+    /// in instantiated / initialization mode from scratch (lazy, G4); at a communication
+    /// point (direct feedthrough) the current sample is replaced, the running criteria
+    /// restored to their value before it. `Ok(None)` when nothing had to be done.
+    pub fn refresh_outputs(&mut self) -> Result<Option<Outcome>, InvalidParameter> {
+        if self.outputs_valid {
+            return Ok(None);
         }
-        Ok(())
+        match self.state {
+            State::Instantiated | State::InitializationMode => {
+                self.compute_initial_outputs().map(Some)
+            }
+            _ => {
+                self.criteria = self.criteria_before.clone();
+                let outcome = self.evaluate_at(self.time)?;
+                self.outputs_valid = true;
+                Ok(Some(outcome))
+            }
+        }
     }
 
     /// Validate pending tunable parameters (once, at a communication point). On error
@@ -149,48 +164,52 @@ impl InstanceData {
         if !self.tunables_pending {
             return Ok(());
         }
-        self.parameters
-            .validate_tunables()
-            .map_err(|e| invalid_parameter(&e))?;
+        M::validate_tunables(&self.parameters)?;
         self.tunables_pending = false;
         Ok(())
     }
 
-    /// Advance to `t_end`: the one pipeline ([`Mechanism::step`]) at `t_end` with the current
-    /// inputs, the sample pushed into the running criteria. No heap allocation on this path.
-    pub fn advance(&mut self, t_end: f64) -> Result<AllocationStatus, InvalidParameter> {
-        let status = self.evaluate_at(t_end)?;
+    /// Advance to `t_end`: the model at `t_end` with the current inputs, the sample pushed
+    /// into the running criteria. No heap allocation on this path.
+    pub fn advance(&mut self, t_end: f64) -> Result<Outcome, InvalidParameter> {
+        if !self.outputs_valid {
+            // the current point's sample with the inputs set since (feedthrough, never read)
+            self.refresh_outputs()?;
+        }
+        self.criteria_before = self.criteria.clone();
+        let outcome = self.evaluate_at(t_end)?;
         self.time = t_end;
         self.last_successful_time = t_end;
-        Ok(status)
+        self.outputs_valid = true;
+        Ok(outcome)
     }
 
-    fn evaluate_at(&mut self, t: f64) -> Result<AllocationStatus, InvalidParameter> {
-        let external = self.external_wrench();
+    fn evaluate_at(&mut self, t: f64) -> Result<Outcome, InvalidParameter> {
         self.ensure_model()?;
         let Self {
             model,
             parameters,
             criteria,
             outputs,
+            inputs,
             ..
         } = self;
-        let Some(mechanism) = model.as_mut() else {
+        let Some(cache) = model.as_mut() else {
             return Err(InvalidParameter {
                 variable: String::new(),
                 message: "internal: model missing".to_string(),
             });
         };
-        let (record, sample) = mechanism.step(parameters, t, &external, criteria);
+        let (record, outcome) = M::evaluate(cache, parameters, t, inputs, criteria);
         *outputs = record;
-        Ok(sample.status)
+        Ok(outcome)
     }
 
-    fn value(&self, v: &Variable) -> Option<Value> {
+    fn value(&self, v: &Variable<M>) -> Option<Value> {
         Some(match v.accessor {
             Accessor::Time => Value::Real(self.time),
             Accessor::Parameter(spec, k) => spec.get(&self.parameters, k),
-            Accessor::Input(i) => Value::Real(*self.inputs.get(i)?),
+            Accessor::Input(i) => Value::Real(*self.inputs.as_ref().get(i)?),
             Accessor::Output(spec, k) => {
                 let x = spec.read(&self.outputs, k);
                 match v.var_type {
@@ -202,7 +221,7 @@ impl InstanceData {
     }
 
     /// Read a Real variable (outputs as last computed).
-    pub fn get_real(&self, v: &Variable) -> Result<f64, String> {
+    pub fn get_real(&self, v: &Variable<M>) -> Result<f64, String> {
         match self.value(v) {
             Some(Value::Real(x)) => Ok(x),
             _ => Err(wrong_type(v, VarType::Real)),
@@ -210,7 +229,7 @@ impl InstanceData {
     }
 
     /// Read an Integer variable.
-    pub fn get_integer(&self, v: &Variable) -> Result<i32, String> {
+    pub fn get_integer(&self, v: &Variable<M>) -> Result<i32, String> {
         match self.value(v) {
             Some(Value::Integer(i)) => Ok(i),
             _ => Err(wrong_type(v, VarType::Integer)),
@@ -218,7 +237,7 @@ impl InstanceData {
     }
 
     /// Read a Boolean variable.
-    pub fn get_boolean(&self, v: &Variable) -> Result<bool, String> {
+    pub fn get_boolean(&self, v: &Variable<M>) -> Result<bool, String> {
         match self.value(v) {
             Some(Value::Boolean(b)) => Ok(b),
             _ => Err(wrong_type(v, VarType::Boolean)),
@@ -226,7 +245,7 @@ impl InstanceData {
     }
 
     /// The XML start value of `v` in this (freshly instantiated) instance.
-    pub fn start_value_text(&self, v: &Variable) -> Option<String> {
+    pub fn start_value_text(&self, v: &Variable<M>) -> Option<String> {
         if !v.has_start() {
             return None;
         }
@@ -234,7 +253,7 @@ impl InstanceData {
     }
 
     /// May `v` be set in the current state? (fmi2-rules §3.5, G1, G3.)
-    pub fn check_settable(&self, v: &Variable) -> Result<(), String> {
+    pub fn check_settable(&self, v: &Variable<M>) -> Result<(), String> {
         match v.causality {
             Causality::Output => Err(format!(
                 "variable {} (vr = {}) is an output and cannot be set",
@@ -268,7 +287,7 @@ impl InstanceData {
     /// Can `value` be stored into `v` now? Settability, type, and the value itself: finite
     /// for Reals (the range is checked with the whole set, at initialization or the next
     /// step), a declared choice for Integers. Nothing changes.
-    pub fn check(&self, v: &Variable, value: Value) -> Result<(), String> {
+    pub fn check(&self, v: &Variable<M>, value: Value) -> Result<(), String> {
         let kind_ok = matches!(
             (v.var_type, value),
             (VarType::Real, Value::Real(_))
@@ -297,25 +316,30 @@ impl InstanceData {
     }
 
     /// Can `value` be stored into Real `v` now?
-    pub fn check_real(&self, v: &Variable, value: f64) -> Result<(), String> {
+    pub fn check_real(&self, v: &Variable<M>, value: f64) -> Result<(), String> {
         self.check(v, Value::Real(value))
     }
 
     /// Can `value` be stored into Integer `v` now?
-    pub fn check_integer(&self, v: &Variable, value: i32) -> Result<(), String> {
+    pub fn check_integer(&self, v: &Variable<M>, value: i32) -> Result<(), String> {
         self.check(v, Value::Integer(value))
     }
 
     /// Can a Boolean be stored into `v` now?
-    pub fn check_boolean(&self, v: &Variable) -> Result<(), String> {
+    pub fn check_boolean(&self, v: &Variable<M>) -> Result<(), String> {
         self.check(v, Value::Boolean(false))
     }
 
     /// Store a value; checks like [`Self::check`].
-    pub fn set(&mut self, v: &Variable, value: Value) -> Result<(), String> {
+    pub fn set(&mut self, v: &Variable<M>, value: Value) -> Result<(), String> {
         self.check(v, value)?;
         match (v.accessor, value) {
-            (Accessor::Input(i), Value::Real(x)) if i < 6 => self.inputs[i] = x,
+            (Accessor::Input(i), Value::Real(x)) => match self.inputs.as_mut().get_mut(i) {
+                // an unchanged input changes no output (masters re-set every input each step)
+                Some(slot) if slot.to_bits() == x.to_bits() => return Ok(()),
+                Some(slot) => *slot = x,
+                None => return Err(wrong_type(v, v.var_type)),
+            },
             (Accessor::Parameter(spec, k), _) => spec.set(&mut self.parameters, k, value),
             _ => return Err(wrong_type(v, v.var_type)),
         }
@@ -329,6 +353,9 @@ impl InstanceData {
             _ => {
                 if v.causality == Causality::Parameter {
                     self.tunables_pending = true;
+                } else {
+                    // direct feedthrough: the next get re-evaluates at the current time
+                    self.outputs_valid = false;
                 }
             }
         }
@@ -336,28 +363,28 @@ impl InstanceData {
     }
 
     /// Store a Real.
-    pub fn set_real(&mut self, v: &Variable, value: f64) -> Result<(), String> {
+    pub fn set_real(&mut self, v: &Variable<M>, value: f64) -> Result<(), String> {
         self.set(v, Value::Real(value))
     }
 
     /// Store an Integer.
-    pub fn set_integer(&mut self, v: &Variable, value: i32) -> Result<(), String> {
+    pub fn set_integer(&mut self, v: &Variable<M>, value: i32) -> Result<(), String> {
         self.set(v, Value::Integer(value))
     }
 
     /// Store a Boolean.
-    pub fn set_boolean(&mut self, v: &Variable, value: bool) -> Result<(), String> {
+    pub fn set_boolean(&mut self, v: &Variable<M>, value: bool) -> Result<(), String> {
         self.set(v, Value::Boolean(value))
     }
 }
 
 /// Error text for a type mismatch.
-pub fn wrong_type(v: &Variable, requested: VarType) -> String {
+pub fn wrong_type<M: FmuModel>(v: &Variable<M>, requested: VarType) -> String {
     wrong_type_name(v, requested.xml_name())
 }
 
 /// Error text for a type mismatch (requested type by name, e.g. `String`).
-pub fn wrong_type_name(v: &Variable, requested: &str) -> String {
+pub fn wrong_type_name<M: FmuModel>(v: &Variable<M>, requested: &str) -> String {
     format!(
         "variable {} (vr = {}) is of type {} but was accessed as {requested}",
         v.name,

@@ -61,11 +61,17 @@
 
 pub mod abi;
 #[forbid(unsafe_code)]
+pub mod cable;
+#[forbid(unsafe_code)]
+pub mod environment;
+#[forbid(unsafe_code)]
 pub mod fmu_state;
 #[forbid(unsafe_code)]
 pub mod instance;
 #[forbid(unsafe_code)]
 pub mod logging;
+#[forbid(unsafe_code)]
+pub mod model;
 #[forbid(unsafe_code)]
 pub mod model_description;
 #[forbid(unsafe_code)]

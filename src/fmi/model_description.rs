@@ -8,24 +8,21 @@
 //! `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi_model_description`.
 
 use std::io;
-use std::sync::OnceLock;
 
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use sha2::{Digest, Sha256};
 
+use super::cable::CableFmu;
 use super::instance::InstanceData;
-use super::variables::{
-    Causality, Variable, format_real, index_of, initial_dependencies, output_dependencies,
-    variables,
-};
-use crate::model::units::Unit;
+use super::model::FmuModel;
+use super::variables::{Causality, Variable, VariableTable, format_real};
 
-/// The model identifier (binary base name, `CoSimulation/@modelIdentifier`).
-pub const MODEL_IDENTIFIER: &str = "OmegaCable";
+/// OmegaCable's model identifier (binary base name, `CoSimulation/@modelIdentifier`).
+pub const MODEL_IDENTIFIER: &str = CableFmu::MODEL_IDENTIFIER;
 
-/// The model name.
-pub const MODEL_NAME: &str = "OmegaCable";
+/// OmegaCable's model name.
+pub const MODEL_NAME: &str = CableFmu::MODEL_NAME;
 
 /// Log categories (standard names first, then project ones) with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -56,11 +53,21 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 /// DefaultExperiment: start, stop, step (SPEC §9).
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 86400.0, 360.0);
 
-/// The GUID, derived from the variable table (content hash of the XML without the GUID).
+/// OmegaCable's GUID.
 pub fn guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| {
-        let canonical = render_with_guid("").unwrap_or_default();
+    guid_of::<CableFmu>()
+}
+
+/// OmegaCable's complete modelDescription.xml text.
+pub fn render() -> String {
+    render_of::<CableFmu>()
+}
+
+/// The GUID of model `M`, derived from its variable table (content hash of the XML without
+/// the GUID).
+pub fn guid_of<M: FmuModel>() -> &'static str {
+    M::table().guid.get_or_init(|| {
+        let canonical = render_with_guid::<M>("").unwrap_or_default();
         let digest = Sha256::digest(canonical.as_bytes());
         let mut b = [0u8; 16];
         b.copy_from_slice(&digest[..16]);
@@ -80,9 +87,9 @@ pub fn guid() -> &'static str {
     })
 }
 
-/// The complete modelDescription.xml text.
-pub fn render() -> String {
-    render_with_guid(guid()).unwrap_or_default()
+/// The complete modelDescription.xml text of model `M`.
+pub fn render_of<M: FmuModel>() -> String {
+    render_with_guid::<M>(guid_of::<M>()).unwrap_or_default()
 }
 
 fn attr_dependencies(deps: &[usize]) -> String {
@@ -94,16 +101,17 @@ fn attr_dependencies(deps: &[usize]) -> String {
 
 /// One `ModelStructure` list (`Outputs` or `InitialUnknowns`): an `Unknown` per variable with
 /// its 1-based index and `dependencies` (M13).
-fn write_unknowns(
+fn write_unknowns<M: FmuModel>(
     w: &mut Writer<Vec<u8>>,
     list: &str,
-    unknowns: &[&Variable],
-    dependencies: fn(&Variable) -> Vec<usize>,
+    table: &VariableTable<M>,
+    unknowns: &[&Variable<M>],
+    dependencies: fn(&VariableTable<M>, &Variable<M>) -> Vec<usize>,
 ) -> io::Result<()> {
     w.create_element(list).write_inner_content(|w| {
         for v in unknowns {
-            let index = index_of(v).to_string();
-            let deps = attr_dependencies(&dependencies(v));
+            let index = table.index_of(v).to_string();
+            let deps = attr_dependencies(&dependencies(table, v));
             w.create_element("Unknown")
                 .with_attribute(("index", index.as_str()))
                 .with_attribute(("dependencies", deps.as_str()))
@@ -114,10 +122,10 @@ fn write_unknowns(
     Ok(())
 }
 
-fn write_variable(
+fn write_variable<M: FmuModel>(
     w: &mut Writer<Vec<u8>>,
-    v: &Variable,
-    defaults: &InstanceData,
+    v: &Variable<M>,
+    defaults: &InstanceData<M>,
 ) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut sv = w
@@ -159,20 +167,18 @@ fn write_variable(
     Ok(())
 }
 
-fn render_with_guid(guid: &str) -> io::Result<String> {
-    let defaults = InstanceData::instantiated();
+fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
+    let defaults = InstanceData::<M>::instantiated();
+    let table = M::table();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let (start, stop, step) = DEFAULT_EXPERIMENT;
     let root = w
         .create_element("fmiModelDescription")
         .with_attribute(("fmiVersion", "2.0"))
-        .with_attribute(("modelName", MODEL_NAME))
+        .with_attribute(("modelName", M::MODEL_NAME))
         .with_attribute(("guid", guid))
-        .with_attribute((
-            "description",
-            "SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)",
-        ))
+        .with_attribute(("description", M::DESCRIPTION))
         .with_attribute(("author", "omega-cable contributors"))
         .with_attribute(("version", env!("CARGO_PKG_VERSION")))
         .with_attribute(("copyright", "omega-cable contributors"))
@@ -185,7 +191,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
         .with_attribute(("numberOfEventIndicators", "0"));
     root.write_inner_content(|w| {
         w.create_element("CoSimulation")
-            .with_attribute(("modelIdentifier", MODEL_IDENTIFIER))
+            .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))
             .with_attribute(("needsExecutionTool", "false"))
             .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
             .with_attribute(("canInterpolateInputs", "false"))
@@ -199,7 +205,7 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             .write_empty()?;
         w.create_element("UnitDefinitions")
             .write_inner_content(|w| {
-                for u in Unit::ALL {
+                for u in M::units() {
                     let Some(name) = u.fmi_name() else { continue };
                     w.create_element("Unit")
                         .with_attribute(("name", name))
@@ -245,8 +251,8 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             .write_empty()?;
         w.create_element("ModelVariables")
             .write_inner_content(|w| {
-                for v in variables() {
-                    let index = index_of(v).to_string();
+                for v in table.variables() {
+                    let index = table.index_of(v).to_string();
                     w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
                         " index {index} "
                     ))))?;
@@ -256,20 +262,33 @@ fn render_with_guid(guid: &str) -> io::Result<String> {
             })?;
         w.create_element("ModelStructure")
             .write_inner_content(|w| {
-                let outputs: Vec<&Variable> = variables()
+                let outputs: Vec<&Variable<M>> = table
+                    .variables()
                     .iter()
                     .filter(|v| v.causality == Causality::Output)
                     .collect();
-                write_unknowns(w, "Outputs", &outputs, output_dependencies)?;
+                write_unknowns(
+                    w,
+                    "Outputs",
+                    table,
+                    &outputs,
+                    VariableTable::output_dependencies,
+                )?;
                 // InitialUnknowns = outputs with initial calculated (no calculatedParameters, no
                 // Derivatives), ascending by index (M12)
-                let mut initial: Vec<&Variable> = outputs
+                let mut initial: Vec<&Variable<M>> = outputs
                     .iter()
                     .copied()
                     .filter(|v| v.initial == Some(super::variables::Initial::Calculated))
                     .collect();
-                initial.sort_by_key(|v| index_of(v));
-                write_unknowns(w, "InitialUnknowns", &initial, initial_dependencies)?;
+                initial.sort_by_key(|v| table.index_of(v));
+                write_unknowns(
+                    w,
+                    "InitialUnknowns",
+                    table,
+                    &initial,
+                    VariableTable::initial_dependencies,
+                )?;
                 Ok(())
             })?;
         Ok(())

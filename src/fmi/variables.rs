@@ -20,9 +20,11 @@
 
 use std::sync::OnceLock;
 
-use crate::model::parameters::{Influence, ParameterKind, ParameterSpec, Value};
-use crate::model::record::{InputSpec, OutputKind, OutputSpec, fmi_order};
-use crate::model::{INPUTS, PARAMETERS};
+use super::cable::CableFmu;
+use super::model::FmuModel;
+use crate::model::parameters::{Influence, ParameterKind, Value};
+use crate::model::record::InputSpec;
+use crate::model::table::{OutputKind, OutputSpec, ParameterSpec, fmi_order_of};
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -100,21 +102,28 @@ impl Initial {
 }
 
 /// Where a variable's value lives.
-#[derive(Debug, Clone, Copy)]
-pub enum Accessor {
+#[derive(Debug)]
+pub enum Accessor<M: FmuModel> {
     /// The independent variable (read only).
     Time,
     /// Component `k` of a parameter.
-    Parameter(&'static ParameterSpec, usize),
-    /// Component `i` of W_ext = [externalForce; externalTorque].
+    Parameter(&'static ParameterSpec<M::Parameters>, usize),
+    /// Component `i` of the input vector (OmegaCable: W_ext = [externalForce; externalTorque]).
     Input(usize),
     /// Component `k` of an output.
-    Output(&'static OutputSpec, usize),
+    Output(&'static OutputSpec<M::Record>, usize),
 }
+
+impl<M: FmuModel> Clone for Accessor<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M: FmuModel> Copy for Accessor<M> {}
 
 /// One scalar variable of the FMU.
 #[derive(Debug, Clone)]
-pub struct Variable {
+pub struct Variable<M: FmuModel = CableFmu> {
     pub name: String,
     pub vr: u32,
     pub var_type: VarType,
@@ -127,19 +136,21 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: String,
-    pub accessor: Accessor,
+    pub accessor: Accessor<M>,
     /// For outputs: what it depends on (ModelStructure).
     pub depends_on: Option<Influence>,
 }
 
-impl Variable {
+impl<M: FmuModel> Variable<M> {
     /// True if the XML carries a start value (initial exact, or an input).
     pub fn has_start(&self) -> bool {
         matches!(self.initial, Some(Initial::Exact)) || self.causality == Causality::Input
     }
 }
 
-fn parameter_variables(spec: &'static ParameterSpec) -> impl Iterator<Item = Variable> {
+fn parameter_variables<M: FmuModel>(
+    spec: &'static ParameterSpec<M::Parameters>,
+) -> impl Iterator<Item = Variable<M>> {
     (0..spec.len()).map(move |k| {
         let (var_type, unit, display_unit, min, max) = match spec.kind {
             ParameterKind::Real {
@@ -184,7 +195,7 @@ fn parameter_variables(spec: &'static ParameterSpec) -> impl Iterator<Item = Var
     })
 }
 
-fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
+fn input_variables<M: FmuModel>(spec: &'static InputSpec) -> impl Iterator<Item = Variable<M>> {
     (0..spec.len).map(move |k| Variable {
         name: spec.fmi_name.replace('#', &(k + 1).to_string()),
         vr: spec.value_reference + k as u32,
@@ -196,13 +207,13 @@ fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
         display_unit: None,
         min: None,
         max: None,
-        description: crate::model::record::component_text(spec.description, k),
+        description: crate::model::table::component_text(spec.description, k),
         accessor: Accessor::Input(spec.offset + k),
         depends_on: None,
     })
 }
 
-fn output_variable(spec: &'static OutputSpec, k: usize) -> Variable {
+fn output_variable<M: FmuModel>(spec: &'static OutputSpec<M::Record>, k: usize) -> Variable<M> {
     let var_type = match spec.kind {
         OutputKind::Real => VarType::Real,
         OutputKind::Boolean => VarType::Boolean,
@@ -228,15 +239,18 @@ fn output_variable(spec: &'static OutputSpec, k: usize) -> Variable {
     }
 }
 
-struct Table {
-    variables: Vec<Variable>,
+/// The variable table of a model (built once per process, see [`FmuModel::table`]) and its
+/// GUID cache.
+pub struct VariableTable<M: FmuModel> {
+    variables: Vec<Variable<M>>,
     /// Position in `variables` by value reference (dense; `u16::MAX` = none).
     by_vr: Vec<u16>,
+    pub(crate) guid: OnceLock<String>,
 }
 
-fn table() -> &'static Table {
-    static TABLE: OnceLock<Table> = OnceLock::new();
-    TABLE.get_or_init(|| {
+impl<M: FmuModel> VariableTable<M> {
+    /// Build the table from the model's parameter, input and output tables.
+    pub fn build() -> Self {
         let mut variables = vec![Variable {
             name: "time".to_string(),
             vr: 0,
@@ -252,78 +266,111 @@ fn table() -> &'static Table {
             accessor: Accessor::Time,
             depends_on: None,
         }];
-        variables.extend(PARAMETERS.iter().flat_map(parameter_variables));
-        variables.extend(INPUTS.iter().flat_map(input_variables));
+        variables.extend(M::parameters().iter().flat_map(parameter_variables::<M>));
+        variables.extend(M::inputs().iter().flat_map(input_variables::<M>));
         variables.extend(
-            fmi_order()
+            fmi_order_of(M::outputs())
                 .into_iter()
-                .map(|c| output_variable(c.spec, c.index)),
+                .map(|c| output_variable::<M>(c.spec, c.index)),
         );
         let top = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
         let mut by_vr = vec![u16::MAX; top + 1];
         for (i, v) in variables.iter().enumerate() {
             by_vr[v.vr as usize] = i as u16;
         }
-        Table { variables, by_vr }
-    })
-}
+        Self {
+            variables,
+            by_vr,
+            guid: OnceLock::new(),
+        }
+    }
 
-/// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
-pub fn variables() -> &'static [Variable] {
-    &table().variables
-}
+    /// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
+    pub fn variables(&self) -> &[Variable<M>] {
+        &self.variables
+    }
 
-/// Look a variable up by value reference (all VRs are globally unique). O(1).
-pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    let t = table();
-    let i = *t.by_vr.get(vr as usize)?;
-    t.variables.get(usize::from(i))
-}
+    /// Look a variable up by value reference (all VRs are globally unique). O(1).
+    pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
+        let i = *self.by_vr.get(vr as usize)?;
+        self.variables.get(usize::from(i))
+    }
 
-/// Look a variable up by name.
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    variables().iter().find(|v| v.name == name)
-}
+    /// Look a variable up by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
+        self.variables.iter().find(|v| v.name == name)
+    }
 
-/// 1-based `ModelVariables` index of a variable.
-pub fn index_of(v: &Variable) -> usize {
-    table()
-        .by_vr
-        .get(v.vr as usize)
-        .map_or(0, |&i| usize::from(i) + 1)
-}
+    /// 1-based `ModelVariables` index of a variable.
+    pub fn index_of(&self, v: &Variable<M>) -> usize {
+        self.by_vr
+            .get(v.vr as usize)
+            .map_or(0, |&i| usize::from(i) + 1)
+    }
 
-/// 1-based indices of the knowns an output depends on, at communication points (`Outputs`).
-pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    match v.depends_on {
-        Some(Influence::Wrench) => indices(|w| w.causality == Causality::Input),
-        _ => Vec::new(),
+    /// 1-based indices of the knowns an output depends on, at communication points
+    /// (`Outputs`).
+    pub fn output_dependencies(&self, v: &Variable<M>) -> Vec<usize> {
+        match v.depends_on {
+            Some(Influence::Wrench) => self.indices(|w| w.causality == Causality::Input),
+            _ => Vec::new(),
+        }
+    }
+
+    /// 1-based indices of the knowns an output depends on in initialization mode
+    /// (`InitialUnknowns`): the inputs (for wrench outputs) and every parameter whose
+    /// influence reaches the output.
+    pub fn initial_dependencies(&self, v: &Variable<M>) -> Vec<usize> {
+        let Some(level) = v.depends_on else {
+            return Vec::new();
+        };
+        self.indices(|w| match w.accessor {
+            Accessor::Input(_) => level == Influence::Wrench,
+            Accessor::Parameter(spec, _) => {
+                spec.influence != Influence::Nothing && spec.influence <= level
+            }
+            _ => false,
+        })
+    }
+
+    fn indices(&self, keep: impl Fn(&Variable<M>) -> bool) -> Vec<usize> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, w)| keep(w))
+            .map(|(i, _)| i + 1)
+            .collect()
     }
 }
 
-/// 1-based indices of the knowns an output depends on in initialization mode
-/// (`InitialUnknowns`): the inputs (for wrench outputs) and every parameter whose influence
-/// reaches the output.
-pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
-    let Some(level) = v.depends_on else {
-        return Vec::new();
-    };
-    indices(|w| match w.accessor {
-        Accessor::Input(_) => level == Influence::Wrench,
-        Accessor::Parameter(spec, _) => {
-            spec.influence != Influence::Nothing && spec.influence <= level
-        }
-        _ => false,
-    })
+/// OmegaCable's variables in `ModelVariables` order.
+pub fn variables() -> &'static [Variable] {
+    CableFmu::table().variables()
 }
 
-fn indices(keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
-    variables()
-        .iter()
-        .enumerate()
-        .filter(|(_, w)| keep(w))
-        .map(|(i, _)| i + 1)
-        .collect()
+/// OmegaCable's variable of a value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    CableFmu::table().by_vr(vr)
+}
+
+/// OmegaCable's variable of a name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    CableFmu::table().by_name(name)
+}
+
+/// 1-based `ModelVariables` index of an OmegaCable variable.
+pub fn index_of(v: &Variable) -> usize {
+    CableFmu::table().index_of(v)
+}
+
+/// OmegaCable's `Outputs` dependencies of `v`.
+pub fn output_dependencies(v: &Variable) -> Vec<usize> {
+    CableFmu::table().output_dependencies(v)
+}
+
+/// OmegaCable's `InitialUnknowns` dependencies of `v`.
+pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
+    CableFmu::table().initial_dependencies(v)
 }
 
 /// The XML start value text of a parameter or input component, from its value.

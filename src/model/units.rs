@@ -24,6 +24,10 @@ pub enum Unit {
     Radian,
     RadianPerSecond,
     RadianPerSecond2,
+    /// m² (areas; the environment FMU only, not in [`Unit::ALL`]).
+    Metre2,
+    /// N/m² (pressure; the environment FMU only, not in [`Unit::ALL`]).
+    NewtonPerMetre2,
 }
 
 /// A display unit: `display value = factor · SI value`.
@@ -72,6 +76,8 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad/s",
             Unit::RadianPerSecond2 => "rad/s2",
+            Unit::Metre2 => "m2",
+            Unit::NewtonPerMetre2 => "N/m2",
         })
     }
 
@@ -90,6 +96,8 @@ impl Unit {
             Unit::Radian => [0, 0, 0, 1],
             Unit::RadianPerSecond => [0, 0, -1, 1],
             Unit::RadianPerSecond2 => [0, 0, -2, 1],
+            Unit::Metre2 => [0, 2, 0, 0],
+            Unit::NewtonPerMetre2 => [1, -1, -2, 0],
         }
     }
 
@@ -121,6 +129,8 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad_per_s",
             Unit::RadianPerSecond2 => "rad_per_s2",
+            Unit::Metre2 => "m2",
+            Unit::NewtonPerMetre2 => "N_per_m2",
         }
     }
 
@@ -139,6 +149,8 @@ impl Unit {
             Unit::Radian => "rad",
             Unit::RadianPerSecond => "rad/s",
             Unit::RadianPerSecond2 => "rad/s²",
+            Unit::Metre2 => "m²",
+            Unit::NewtonPerMetre2 => "N/m²",
         }
     }
 }

@@ -2,6 +2,7 @@
 //! A state pointer is a boxed [`Snapshot`] (see [`crate::fmi::fmu_state`]), recognised by its
 //! tag.
 
+use crate::fmi::model::FmuModel;
 use std::ffi::c_void;
 
 use super::guard::{Failure, c_slice, c_slice_mut, guard, reject, write_out};
@@ -15,23 +16,28 @@ use crate::fmi::status::Status;
 ///
 /// # Safety
 /// `s` NULL or a pointer from fmi2GetFMUstate/fmi2DeSerializeFMUstate not yet freed.
-unsafe fn snapshot<'a>(s: Fmi2FmuState) -> Result<&'a mut Snapshot, Failure> {
+unsafe fn snapshot<'a, M: FmuModel>(s: Fmi2FmuState) -> Result<&'a mut Snapshot<M>, Failure> {
     if s.is_null() {
         return Err(reject("FMUstate is NULL"));
     }
     // SAFETY: caller contract: a live Snapshot allocated by Box::into_raw.
-    let snap = unsafe { &mut *s.cast::<Snapshot>() };
-    if snap.tag != SNAPSHOT_TAG {
+    // The tag is the first field (`repr(C)`), read before the model-specific part.
+    let tag = unsafe { *s.cast::<u64>() };
+    if tag != SNAPSHOT_TAG ^ M::INSTANCE_TAG {
         return Err(reject("FMUstate is not a state of this FMU (or was freed)"));
     }
-    Ok(snap)
+    // SAFETY: as above; the tag says it is a `Snapshot<M>`.
+    Ok(unsafe { &mut *s.cast::<Snapshot<M>>() })
 }
 
 /// Store `data` into `*out`: reuse the state it points to, or allocate one.
 ///
 /// # Safety
 /// `out` NULL or valid for reads and writes; `*out` NULL or a live state of this FMU.
-unsafe fn store_state(out: *mut Fmi2FmuState, data: InstanceData) -> Result<(), Failure> {
+unsafe fn store_state<M: FmuModel>(
+    out: *mut Fmi2FmuState,
+    data: InstanceData<M>,
+) -> Result<(), Failure> {
     if out.is_null() {
         return Err(reject("FMUstate is NULL"));
     }
@@ -39,14 +45,14 @@ unsafe fn store_state(out: *mut Fmi2FmuState, data: InstanceData) -> Result<(), 
     let existing = unsafe { *out };
     if existing.is_null() {
         let snap = Box::new(Snapshot {
-            tag: SNAPSHOT_TAG,
+            tag: SNAPSHOT_TAG ^ M::INSTANCE_TAG,
             data,
         });
         // SAFETY: non-NULL and valid for writes (caller contract).
         unsafe { *out = Box::into_raw(snap).cast::<c_void>() };
     } else {
         // SAFETY: `existing` is a live state (caller contract), checked by tag.
-        let snap = unsafe { snapshot(existing)? };
+        let snap = unsafe { snapshot::<M>(existing)? };
         snap.data = data;
     }
     Ok(())
@@ -56,11 +62,13 @@ unsafe fn store_state(out: *mut Fmi2FmuState, data: InstanceData) -> Result<(), 
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or valid, `*FMUstate` NULL or a live state.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, FMUstate: *mut Fmi2FmuState) -> Status {
+pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
+    c: Fmi2Component,
+    FMUstate: *mut Fmi2FmuState,
+) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::GetFMUstate, |inst| {
+        guard::<M, _>(c, Function::GetFMUstate, |inst| {
             // SAFETY: caller contract on `FMUstate`.
             store_state(FMUstate, inst.data.clone())?;
             Ok(Status::Ok)
@@ -73,13 +81,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, FMUstate: *mut Fmi2Fm
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Status {
+pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::SetFMUstate, |inst| {
+        guard::<M, _>(c, Function::SetFMUstate, |inst| {
             // SAFETY: caller contract.
-            let snap = snapshot(FMUstate)?;
+            let snap = snapshot::<M>(FMUstate)?;
             inst.data = snap.data.clone();
             Ok(Status::Ok)
         })
@@ -90,19 +97,21 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, FMUstate: Fmi2FmuStat
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or valid; `*FMUstate` NULL or a live state.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, FMUstate: *mut Fmi2FmuState) -> Status {
+pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
+    c: Fmi2Component,
+    FMUstate: *mut Fmi2FmuState,
+) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::FreeFMUstate, |_inst| {
+        guard::<M, _>(c, Function::FreeFMUstate, |_inst| {
             if FMUstate.is_null() || (*FMUstate).is_null() {
                 return Ok(Status::Ok);
             }
             // SAFETY: caller contract: a live state.
-            let snap = snapshot(*FMUstate)?;
+            let snap = snapshot::<M>(*FMUstate)?;
             snap.tag = 0;
             // SAFETY: allocated by Box::into_raw in store_state; not used after this.
-            drop(Box::from_raw((*FMUstate).cast::<Snapshot>()));
+            drop(Box::from_raw((*FMUstate).cast::<Snapshot<M>>()));
             *FMUstate = std::ptr::null_mut();
             Ok(Status::Ok)
         })
@@ -113,17 +122,16 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: Fmi2Component, FMUstate: *mut Fmi2F
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state; `size` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     size: *mut usize,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::SerializedFMUstateSize, |_inst| {
+        guard::<M, _>(c, Function::SerializedFMUstateSize, |_inst| {
             // SAFETY: caller contract.
-            let snap = snapshot(FMUstate)?;
+            let snap = snapshot::<M>(FMUstate)?;
             if size.is_null() {
                 return Err(reject("size is NULL"));
             }
@@ -140,8 +148,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state; `serializedState` NULL or
 /// `size` writable bytes.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     serializedState: *mut u8,
@@ -149,9 +156,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::SerializeFMUstate, |_inst| {
+        guard::<M, _>(c, Function::SerializeFMUstate, |_inst| {
             // SAFETY: caller contract.
-            let snap = snapshot(FMUstate)?;
+            let snap = snapshot::<M>(FMUstate)?;
             let bytes = encode(&snap.data).map_err(reject)?;
             if size != bytes.len() {
                 return Err(reject(format!(
@@ -172,8 +179,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 /// # Safety
 /// `c` NULL or a live instance; `serializedState` NULL or `size` readable bytes; `FMUstate`
 /// NULL or valid, `*FMUstate` NULL or a live state.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
     c: Fmi2Component,
     serializedState: *const u8,
     size: usize,
@@ -181,7 +187,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::DeSerializeFMUstate, |_inst| {
+        guard::<M, _>(c, Function::DeSerializeFMUstate, |_inst| {
             if FMUstate.is_null() {
                 return Err(reject("FMUstate is NULL"));
             }
@@ -190,7 +196,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             }
             // SAFETY: caller contract on the buffer.
             let bytes = c_slice(serializedState, size, "serializedState")?;
-            let data = decode(bytes).map_err(reject)?;
+            let data = decode::<M>(bytes).map_err(reject)?;
             // SAFETY: non-NULL, caller contract on `*FMUstate`.
             store_state(FMUstate, data)?;
             Ok(Status::Ok)

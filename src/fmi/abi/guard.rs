@@ -8,11 +8,12 @@
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use super::{Fmi2Component, Fmi2ValueReference, INSTANCE_TAG, Instance};
+use super::{Fmi2Component, Fmi2ValueReference, Instance};
 use crate::fmi::logging::Category;
+use crate::fmi::model::FmuModel;
 use crate::fmi::state::{Function, State, is_allowed};
 use crate::fmi::status::Status;
-use crate::fmi::variables::{Variable, by_vr};
+use crate::fmi::variables::Variable;
 
 /// How an instance function ends when it does not succeed.
 #[derive(Debug)]
@@ -65,26 +66,32 @@ fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, not used
 /// concurrently from another thread (FMI 2.0: instance functions need not be thread-safe).
-pub(super) unsafe fn instance<'a>(c: Fmi2Component) -> Option<&'a mut Instance> {
+pub(super) unsafe fn instance<'a, M: FmuModel>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
     // SAFETY: per this function's contract `c` points to a live `Instance` created by
     // `Box::into_raw` in fmi2Instantiate, exclusively accessed during this call.
-    let instance = unsafe { &mut *c.cast::<Instance>() };
-    (instance.tag == INSTANCE_TAG).then_some(instance)
+    // The tag is the first field of every `Instance<M>` (same offset for every model, it is
+    // read before the model-specific part), so another model's instance is refused here.
+    let tag = unsafe { *c.cast::<u64>() };
+    if tag != M::INSTANCE_TAG {
+        return None;
+    }
+    // SAFETY: as above; the tag says it is an `Instance<M>`.
+    Some(unsafe { &mut *c.cast::<Instance<M>>() })
 }
 
 /// The single entry-point guard (see the module docs).
 ///
 /// # Safety
 /// As [`instance`]: `c` NULL or a live instance, not used concurrently.
-pub(super) unsafe fn guard<F>(c: Fmi2Component, f: Function, body: F) -> Status
+pub(super) unsafe fn guard<M: FmuModel, F>(c: Fmi2Component, f: Function, body: F) -> Status
 where
-    F: FnOnce(&mut Instance) -> Result<Status, Failure>,
+    F: FnOnce(&mut Instance<M>) -> Result<Status, Failure>,
 {
     // SAFETY: forwarded caller contract.
-    let Some(instance) = (unsafe { instance(c) }) else {
+    let Some(instance) = (unsafe { instance::<M>(c) }) else {
         return Status::Error;
     };
     let name = f.name();
@@ -188,6 +195,8 @@ pub(super) unsafe fn write_out<T>(p: *mut T, value: T, what: &str) -> Result<(),
 }
 
 /// The variable of a value reference.
-pub(super) fn lookup(vr: Fmi2ValueReference) -> Result<&'static Variable, Failure> {
-    by_vr(vr).ok_or_else(|| reject(format!("unknown value reference {vr}")))
+pub(super) fn lookup<M: FmuModel>(vr: Fmi2ValueReference) -> Result<&'static Variable<M>, Failure> {
+    M::table()
+        .by_vr(vr)
+        .ok_or_else(|| reject(format!("unknown value reference {vr}")))
 }

@@ -6,28 +6,27 @@
 //! be finite; the step ends exactly at `tc + h` (the master's time), snapped to `stopTime` when
 //! within the same tolerance of it.
 
+use crate::fmi::model::FmuModel;
 use std::ffi::{CStr, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::callbacks::{CLogger, CallbackFunctions};
 use super::guard::{Failure, c_slice, fail, guard, reject};
-use super::{Fmi2Component, INSTANCE_TAG, Instance, TIME_TOLERANCE};
+use super::{Fmi2Component, Instance, TIME_TOLERANCE};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger};
-use crate::fmi::model_description::guid;
+use crate::fmi::model::Outcome;
+use crate::fmi::model_description::guid_of;
 use crate::fmi::state::{Function, State};
 use crate::fmi::status::{FmuType, Status};
-use crate::model::tension::AllocationStatus;
 
 /// `fmi2GetTypesPlatform`: `"default"`.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
 /// `fmi2GetVersion`: `"2.0"`.
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
@@ -36,8 +35,7 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 /// # Safety
 /// `c` NULL or a live instance; `categories` NULL or `nCategories` valid pointers to
 /// NUL-terminated strings.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
     c: Fmi2Component,
     loggingOn: c_int,
     nCategories: usize,
@@ -45,7 +43,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> Status {
     // SAFETY: forwarded caller contract (see `guard`).
     unsafe {
-        guard(c, Function::SetDebugLogging, |inst| {
+        guard::<M, _>(c, Function::SetDebugLogging, |inst| {
             // SAFETY: caller contract on `categories`.
             let names = c_slice(categories, nCategories, "categories")?;
             let mut indices = Vec::with_capacity(names.len());
@@ -86,8 +84,7 @@ fn is_blank(s: &CStr) -> bool {
 /// String arguments NULL or NUL-terminated; `functions` NULL or a valid
 /// `fmi2CallbackFunctions` whose logger stays callable while the instance lives. All are
 /// copied; none is kept after the call.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+pub unsafe fn fmi2Instantiate<M: FmuModel>(
     instanceName: *const c_char,
     fmuType: c_int,
     fmuGUID: *const c_char,
@@ -148,10 +145,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         // SAFETY: non-NULL, NUL-terminated per the caller contract.
         let given = unsafe { CStr::from_ptr(fmuGUID) };
-        if given.to_bytes() != guid().as_bytes() {
+        if given.to_bytes() != guid_of::<M>().as_bytes() {
             return refuse(format!(
                 "expected fmuGUID = {} but was {}",
-                guid(),
+                guid_of::<M>(),
                 given.to_string_lossy()
             ));
         }
@@ -159,8 +156,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             // SAFETY: non-NULL, NUL-terminated per the caller contract.
             .then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_owned());
         let instance = Box::new(Instance {
-            tag: INSTANCE_TAG,
-            data: InstanceData::instantiated(),
+            tag: M::INSTANCE_TAG,
+            data: InstanceData::<M>::instantiated(),
             logger,
             resource_location,
             #[cfg(feature = "test-hooks")]
@@ -175,17 +172,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ///
 /// # Safety
 /// `c` NULL or a live instance; it must not be used afterwards.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
     // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
-    let Some(instance) = (unsafe { super::guard::instance(c) }) else {
+    let Some(instance) = (unsafe { super::guard::instance::<M>(c) }) else {
         return;
     };
     instance.tag = 0;
     // SAFETY: a live instance allocated by Box::into_raw in fmi2Instantiate; we own it from
     // here (tag cleared) and nobody uses it afterwards (caller contract).
     let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
-        drop(Box::from_raw(c.cast::<Instance>()));
+        drop(Box::from_raw(c.cast::<Instance<M>>()));
     }));
 }
 
@@ -193,8 +189,7 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
     c: Fmi2Component,
     toleranceDefined: c_int,
     tolerance: f64,
@@ -204,7 +199,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::SetupExperiment, |inst| {
+        guard::<M, _>(c, Function::SetupExperiment, |inst| {
             if !startTime.is_finite() {
                 return Err(reject(format!(
                     "expected a finite startTime but was {startTime}"
@@ -240,44 +235,50 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::EnterInitializationMode, |inst| {
+        guard::<M, _>(c, Function::EnterInitializationMode, |inst| {
             inst.data.state = State::InitializationMode;
             Ok(Status::Ok)
         })
     }
 }
 
-/// Status of a finished evaluation (start sample or step): Warning / Error when the tensions do
-/// not solve the problem (`tensionFeasible = false`, [`crate::model::tension::is_feasible`]).
-fn allocation_outcome(
-    inst: &mut Instance,
-    status: AllocationStatus,
+/// Status of a finished evaluation (start sample, step or feedthrough re-evaluation):
+/// Warning / Error when the tensions do not solve the problem (`tensionFeasible = false`).
+pub(super) fn evaluation_outcome<M: FmuModel>(
+    inst: &mut Instance<M>,
+    outcome: Outcome,
     t: f64,
 ) -> Result<Status, Failure> {
-    if inst.data.outputs.feasible {
-        if status == AllocationStatus::Degenerate && inst.logger.enabled(Category::Tension) {
-            inst.logger.log(
-                Status::Ok,
-                Category::Tension,
-                &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
-            );
+    match outcome {
+        Outcome::Ok => Ok(Status::Ok),
+        Outcome::Degenerate => {
+            if inst.logger.enabled(Category::Tension) {
+                inst.logger.log(
+                    Status::Ok,
+                    Category::Tension,
+                    &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
+                );
+            }
+            Ok(Status::Ok)
         }
-        return Ok(Status::Ok);
-    }
-    let residual = inst.data.outputs.residual;
-    let msg = format!(
-        "tension distribution infeasible at t = {t} s: no tension within \
-         [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
-    );
-    if inst.data.parameters.fail_on_infeasible {
-        Err(fail(format!("{msg} (failOnInfeasible = true)")))
-    } else {
-        inst.log(Status::Warning, &msg);
-        Ok(Status::Warning)
+        Outcome::Infeasible {
+            residual,
+            fail: fail_on,
+        } => {
+            let msg = format!(
+                "tension distribution infeasible at t = {t} s: no tension within \
+                 [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
+            );
+            if fail_on {
+                Err(fail(format!("{msg} (failOnInfeasible = true)")))
+            } else {
+                inst.log(Status::Warning, &msg);
+                Ok(Status::Warning)
+            }
+        }
     }
 }
 
@@ -286,21 +287,20 @@ fn allocation_outcome(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::ExitInitializationMode, |inst| {
+        guard::<M, _>(c, Function::ExitInitializationMode, |inst| {
             inst.data.model = None;
             inst.data.tunables_pending = false;
-            let status = inst
+            let outcome = inst
                 .data
                 .compute_initial_outputs()
                 .map_err(|e| fail(e.to_string()))?;
             inst.data.state = State::StepComplete;
             inst.data.last_successful_time = inst.data.time;
             let t = inst.data.time;
-            allocation_outcome(inst, status, t)
+            evaluation_outcome(inst, outcome, t)
         })
     }
 }
@@ -309,11 +309,10 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Status 
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2Terminate<M: FmuModel>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::Terminate, |inst| {
+        guard::<M, _>(c, Function::Terminate, |inst| {
             inst.data.state = State::Terminated;
             Ok(Status::Ok)
         })
@@ -324,12 +323,11 @@ pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2Reset<M: FmuModel>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::Reset, |inst| {
-            inst.data = InstanceData::instantiated();
+        guard::<M, _>(c, Function::Reset, |inst| {
+            inst.data = InstanceData::<M>::instantiated();
             #[cfg(feature = "test-hooks")]
             {
                 inst.panic_in_next_step = false;
@@ -344,7 +342,7 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 /// The end of a step `tc + h`, or why the step is rejected (instance unchanged).
-fn step_end(inst: &Instance, tc: f64, h: f64) -> Result<f64, Failure> {
+fn step_end<M: FmuModel>(inst: &Instance<M>, tc: f64, h: f64) -> Result<f64, Failure> {
     if !tc.is_finite() {
         return Err(reject(format!(
             "expected a finite currentCommunicationPoint but was {tc}"
@@ -381,8 +379,7 @@ fn step_end(inst: &Instance, tc: f64, h: f64) -> Result<f64, Failure> {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: FmuModel>(
     c: Fmi2Component,
     currentCommunicationPoint: f64,
     communicationStepSize: f64,
@@ -391,7 +388,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     let _ = noSetFMUStatePriorToCurrentPoint;
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::DoStep, |inst| {
+        guard::<M, _>(c, Function::DoStep, |inst| {
             let t_end = step_end(inst, currentCommunicationPoint, communicationStepSize)?;
             inst.data.apply_tunables().map_err(|e| {
                 reject(format!(
@@ -400,8 +397,8 @@ pub unsafe extern "C" fn fmi2DoStep(
             })?;
             #[cfg(feature = "test-hooks")]
             super::testing::panic_if_armed(inst);
-            let status = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
-            allocation_outcome(inst, status, t_end)
+            let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+            evaluation_outcome(inst, outcome, t_end)
         })
     }
 }

@@ -31,8 +31,10 @@ use std::ffi::{CString, c_void};
 
 use super::instance::InstanceData;
 use super::logging::{Category, Logger};
+use super::model::FmuModel;
 
 mod callbacks;
+mod export;
 mod fmu_state;
 mod guard;
 mod lifecycle;
@@ -44,11 +46,20 @@ mod values;
 
 pub use super::status::{FmuType, Status, StatusKind};
 pub use callbacks::{CallbackFunctions, LoggerFn};
-pub use fmu_state::*;
-pub use lifecycle::*;
-pub use status::*;
-pub use unsupported::*;
-pub use values::*;
+
+/// The C ABI generic over the model: every `fmi2*` function as `fmi2X::<M>`, called by the
+/// `extern "C"` functions that [`crate::export_fmi2!`] generates per cdylib.
+pub mod generic {
+    pub use super::fmu_state::*;
+    pub use super::lifecycle::*;
+    pub use super::status::*;
+    pub use super::unsupported::*;
+    pub use super::values::*;
+}
+
+// OmegaCable's functions as Rust-callable `extern "C"` items (mangled, not exported: the
+// `omega-cable-fmu` cdylib exports them with `export_fmi2!`), for the tests.
+crate::fmi2_functions!(crate::fmi::cable::CableFmu);
 
 /// `fmi2Component`.
 pub type Fmi2Component = *mut c_void;
@@ -57,9 +68,6 @@ pub type Fmi2FmuState = *mut c_void;
 /// `fmi2ValueReference`.
 pub type Fmi2ValueReference = u32;
 
-/// Tag of a live instance (best-effort detection of foreign or freed pointers).
-const INSTANCE_TAG: u64 = 0x4f4d_4547_4143_4142; // "OMEGACAB"
-
 /// Text present in a binary built with the cargo feature `test-hooks` (the message of the
 /// injected panic, see `testing`); `fmu-build` refuses to package a binary that contains it.
 pub const TEST_HOOKS_MARKER: &str = "omega-cable test-hooks: panic requested in fmi2DoStep";
@@ -67,10 +75,12 @@ pub const TEST_HOOKS_MARKER: &str = "omega-cable test-hooks: panic requested in 
 /// Absolute and relative tolerance of the communication-point check.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-/// One FMU instance (what `fmi2Component` points to).
-struct Instance {
+/// One FMU instance (what `fmi2Component` points to); `tag` is [`FmuModel::INSTANCE_TAG`]
+/// while it lives (best-effort detection of foreign or freed pointers).
+#[repr(C)]
+struct Instance<M: FmuModel> {
     tag: u64,
-    data: InstanceData,
+    data: InstanceData<M>,
     logger: Logger,
     /// The copied `fmuResourceLocation` (fmi2-rules I2); this FMU ships no resources.
     #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]
@@ -80,7 +90,7 @@ struct Instance {
     panic_in_next_step: bool,
 }
 
-impl Instance {
+impl<M: FmuModel> Instance<M> {
     fn log(&self, status: Status, message: &str) {
         self.logger
             .log(status, Category::for_status(status), message);

@@ -3,6 +3,7 @@
 //! `fmi2LastSuccessfulTime` (Real) and `fmi2Terminated` (Boolean) are available; other kinds
 //! return `fmi2Discard` with a log message (FMI 2.0 §4.2.3).
 
+use crate::fmi::model::FmuModel;
 use std::ffi::{c_char, c_int};
 
 use super::Fmi2Component;
@@ -18,17 +19,17 @@ fn kind(raw: c_int) -> Result<StatusKind, Failure> {
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid for a write.
-unsafe fn status_query<T>(
+unsafe fn status_query<M: FmuModel, T>(
     c: Fmi2Component,
     f: Function,
     s: c_int,
     value: *mut T,
     type_name: &str,
-    read: impl FnOnce(StatusKind, &super::Instance) -> Option<T>,
+    read: impl FnOnce(StatusKind, &super::Instance<M>) -> Option<T>,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, f, |inst| {
+        guard::<M, _>(c, f, |inst| {
             let kind = kind(s)?;
             if value.is_null() {
                 return Err(reject("value is NULL"));
@@ -52,11 +53,10 @@ unsafe fn status_query<T>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, value: *mut c_int) -> Status {
+pub unsafe fn fmi2GetStatus<M: FmuModel>(c: Fmi2Component, s: c_int, value: *mut c_int) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        status_query(
+        status_query::<M, _>(
             c,
             Function::GetStatus,
             s,
@@ -71,11 +71,14 @@ pub unsafe extern "C" fn fmi2GetStatus(c: Fmi2Component, s: c_int, value: *mut c
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, s: c_int, value: *mut f64) -> Status {
+pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
+    c: Fmi2Component,
+    s: c_int,
+    value: *mut f64,
+) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        status_query(
+        status_query::<M, _>(
             c,
             Function::GetRealStatus,
             s,
@@ -92,15 +95,14 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: Fmi2Component, s: c_int, value: *m
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
     c: Fmi2Component,
     s: c_int,
     value: *mut c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        status_query(
+        status_query::<M, _>(
             c,
             Function::GetIntegerStatus,
             s,
@@ -115,15 +117,14 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
     c: Fmi2Component,
     s: c_int,
     value: *mut c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        status_query(
+        status_query::<M, _>(
             c,
             Function::GetBooleanStatus,
             s,
@@ -139,15 +140,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
     c: Fmi2Component,
     s: c_int,
     value: *mut *const c_char,
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        status_query(
+        status_query::<M, _>(
             c,
             Function::GetStringStatus,
             s,
@@ -162,11 +162,10 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2CancelStep<M: FmuModel>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, Function::CancelStep, |_inst| {
+        guard::<M, _>(c, Function::CancelStep, |_inst| {
             Err(reject(
                 "fmi2DoStep is synchronous; there is no step to cancel",
             ))

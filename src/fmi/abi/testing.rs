@@ -4,10 +4,12 @@
 
 use super::guard::instance;
 use super::{Fmi2Component, Instance, TEST_HOOKS_MARKER};
+use crate::fmi::cable::CableFmu;
+use crate::fmi::model::FmuModel;
 use crate::fmi::state::State;
 
 /// Panic if [`arm_panic_in_next_step`] was called (inside the guard of `fmi2DoStep`).
-pub(super) fn panic_if_armed(inst: &mut Instance) {
+pub(super) fn panic_if_armed<M: FmuModel>(inst: &mut Instance<M>) {
     if inst.panic_in_next_step {
         inst.panic_in_next_step = false;
         #[allow(clippy::panic)]
@@ -24,7 +26,7 @@ pub(super) fn panic_if_armed(inst: &mut Instance) {
 /// `c` must be NULL or a live instance from `fmi2Instantiate`, not used concurrently.
 pub unsafe fn arm_panic_in_next_step(c: Fmi2Component) -> bool {
     // SAFETY: caller contract.
-    match unsafe { instance(c) } {
+    match unsafe { instance::<CableFmu>(c) } {
         Some(inst) => {
             inst.panic_in_next_step = true;
             true
@@ -39,7 +41,7 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi2Component) -> bool {
 /// `c` must be NULL or a live instance, not used concurrently.
 pub unsafe fn state(c: Fmi2Component) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance(c) }.map(|inst| inst.data.state)
+    unsafe { instance::<CableFmu>(c) }.map(|inst| inst.data.state)
 }
 
 /// Force the state-machine state (to test the call table in states this synchronous FMU
@@ -49,14 +51,14 @@ pub unsafe fn state(c: Fmi2Component) -> Option<State> {
 /// `c` must be NULL or a live instance, not used concurrently.
 pub unsafe fn force_state(c: Fmi2Component, state: State) {
     // SAFETY: caller contract.
-    if let Some(inst) = unsafe { instance(c) } {
+    if let Some(inst) = unsafe { instance::<CableFmu>(c) } {
         inst.data.state = state;
     }
 }
 
 /// Size in bytes of one instance (bounded, no growth with simulated time).
 pub fn instance_size() -> usize {
-    std::mem::size_of::<Instance>()
+    std::mem::size_of::<Instance<CableFmu>>()
 }
 
 /// The resource location copied at instantiation.
@@ -65,7 +67,7 @@ pub fn instance_size() -> usize {
 /// `c` must be NULL or a live instance, not used concurrently.
 pub unsafe fn resource_location(c: Fmi2Component) -> Option<String> {
     // SAFETY: caller contract.
-    unsafe { instance(c) }.and_then(|inst| {
+    unsafe { instance::<CableFmu>(c) }.and_then(|inst| {
         inst.resource_location
             .as_ref()
             .map(|s| s.to_string_lossy().into_owned())

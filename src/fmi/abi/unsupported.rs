@@ -4,6 +4,7 @@
 //! `canInterpolateInputs="false"`, `maxOutputDerivativeOrder="0"`). None reads its array
 //! arguments.
 
+use crate::fmi::model::FmuModel;
 use std::ffi::{c_int, c_void};
 
 use super::guard::{guard, reject};
@@ -16,17 +17,16 @@ use crate::fmi::status::Status;
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-unsafe fn not_provided(c: Fmi2Component, f: Function, reason: &'static str) -> Status {
+unsafe fn not_provided<M: FmuModel>(c: Fmi2Component, f: Function, reason: &'static str) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { guard(c, f, |_inst| Err(reject(reason))) }
+    unsafe { guard::<M, _>(c, f, |_inst| Err(reject(reason))) }
 }
 
 /// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).
 ///
 /// # Safety
 /// `c` NULL or a live instance (the arrays are not read).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(
     c: Fmi2Component,
     vUnknown_ref: *const Fmi2ValueReference,
     nUnknown: usize,
@@ -45,7 +45,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     );
     // SAFETY: forwarded caller contract.
     unsafe {
-        not_provided(
+        not_provided::<M>(
             c,
             Function::GetDirectionalDerivative,
             "directional derivatives are not provided (providesDirectionalDerivative = false)",
@@ -57,8 +57,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ///
 /// # Safety
 /// `c` NULL or a live instance (the arrays are not read).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -68,7 +67,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     let _ = (vr, nvr, order, value);
     // SAFETY: forwarded caller contract.
     unsafe {
-        not_provided(
+        not_provided::<M>(
             c,
             Function::SetRealInputDerivatives,
             "input derivatives are not supported (canInterpolateInputs = false)",
@@ -80,8 +79,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ///
 /// # Safety
 /// `c` NULL or a live instance (the arrays are not read).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -91,7 +89,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     let _ = (vr, nvr, order, value);
     // SAFETY: forwarded caller contract.
     unsafe {
-        not_provided(
+        not_provided::<M>(
             c,
             Function::GetRealOutputDerivatives,
             "output derivatives are not supported (maxOutputDerivativeOrder = 0)",
@@ -107,11 +105,10 @@ macro_rules! me_stub {
         ///
         /// # Safety
         /// `c` NULL or a live instance (other arguments are not read).
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $fname(c: Fmi2Component $(, $arg: $ty)*) -> Status {
+        pub unsafe fn $fname<M: FmuModel>(c: Fmi2Component $(, $arg: $ty)*) -> Status {
             $(let _ = $arg;)*
             // SAFETY: forwarded caller contract.
-            unsafe { not_provided(c, $func, "Model Exchange is not supported") }
+            unsafe { not_provided::<M>(c, $func, "Model Exchange is not supported") }
         }
     };
 }

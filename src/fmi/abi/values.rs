@@ -5,6 +5,7 @@
 //! output is requested. Setters check every value before any is stored (a rejected call leaves
 //! the instance unchanged).
 
+use crate::fmi::model::FmuModel;
 use std::ffi::{c_char, c_int};
 
 use super::guard::{Failure, c_slice, c_slice_mut, fail, guard, lookup, reject};
@@ -12,7 +13,7 @@ use super::{Fmi2Component, Fmi2ValueReference, Instance};
 use crate::fmi::instance::{InstanceData, wrong_type_name};
 use crate::fmi::state::{Function, State};
 use crate::fmi::status::Status;
-use crate::fmi::variables::{Causality, Variable, by_vr};
+use crate::fmi::variables::{Causality, Variable};
 
 /// An FMI base type as it crosses the C ABI: its C representation and how it is read, checked
 /// and written on the instance data.
@@ -23,9 +24,10 @@ trait BaseType {
     const SET: Function;
     /// Whether a get may need the outputs (false for a type without variables).
     const HAS_VARIABLES: bool = true;
-    fn get(d: &InstanceData, v: &Variable) -> Result<Self::C, String>;
-    fn check(d: &InstanceData, v: &Variable, x: Self::C) -> Result<(), String>;
-    fn set(d: &mut InstanceData, v: &Variable, x: Self::C) -> Result<(), String>;
+    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<Self::C, String>;
+    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: Self::C) -> Result<(), String>;
+    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: Self::C)
+    -> Result<(), String>;
 }
 
 /// `fmi2Real`.
@@ -41,13 +43,13 @@ impl BaseType for Real {
     type C = f64;
     const GET: Function = Function::GetReal;
     const SET: Function = Function::SetReal;
-    fn get(d: &InstanceData, v: &Variable) -> Result<f64, String> {
+    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<f64, String> {
         d.get_real(v)
     }
-    fn check(d: &InstanceData, v: &Variable, x: f64) -> Result<(), String> {
+    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
         d.check_real(v, x)
     }
-    fn set(d: &mut InstanceData, v: &Variable, x: f64) -> Result<(), String> {
+    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
         d.set_real(v, x)
     }
 }
@@ -56,13 +58,13 @@ impl BaseType for Integer {
     type C = c_int;
     const GET: Function = Function::GetInteger;
     const SET: Function = Function::SetInteger;
-    fn get(d: &InstanceData, v: &Variable) -> Result<c_int, String> {
+    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
         d.get_integer(v)
     }
-    fn check(d: &InstanceData, v: &Variable, x: c_int) -> Result<(), String> {
+    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.check_integer(v, x)
     }
-    fn set(d: &mut InstanceData, v: &Variable, x: c_int) -> Result<(), String> {
+    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.set_integer(v, x)
     }
 }
@@ -71,13 +73,13 @@ impl BaseType for Boolean {
     type C = c_int;
     const GET: Function = Function::GetBoolean;
     const SET: Function = Function::SetBoolean;
-    fn get(d: &InstanceData, v: &Variable) -> Result<c_int, String> {
+    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
         d.get_boolean(v).map(c_int::from)
     }
-    fn check(d: &InstanceData, v: &Variable, _x: c_int) -> Result<(), String> {
+    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, _x: c_int) -> Result<(), String> {
         d.check_boolean(v)
     }
-    fn set(d: &mut InstanceData, v: &Variable, x: c_int) -> Result<(), String> {
+    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.set_boolean(v, x != 0)
     }
 }
@@ -87,39 +89,62 @@ impl BaseType for Text {
     const GET: Function = Function::GetString;
     const SET: Function = Function::SetString;
     const HAS_VARIABLES: bool = false;
-    fn get(_d: &InstanceData, v: &Variable) -> Result<*const c_char, String> {
+    fn get<M: FmuModel>(_d: &InstanceData<M>, v: &Variable<M>) -> Result<*const c_char, String> {
         Err(wrong_type_name(v, "String"))
     }
-    fn check(_d: &InstanceData, v: &Variable, _x: *const c_char) -> Result<(), String> {
+    fn check<M: FmuModel>(
+        _d: &InstanceData<M>,
+        v: &Variable<M>,
+        _x: *const c_char,
+    ) -> Result<(), String> {
         Err(wrong_type_name(v, "String"))
     }
-    fn set(_d: &mut InstanceData, v: &Variable, _x: *const c_char) -> Result<(), String> {
+    fn set<M: FmuModel>(
+        _d: &mut InstanceData<M>,
+        v: &Variable<M>,
+        _x: *const c_char,
+    ) -> Result<(), String> {
         Err(wrong_type_name(v, "String"))
     }
 }
 
-/// In instantiated/initialization mode, compute the outputs if one is requested.
-fn refresh_for_get(inst: &mut Instance, vrs: &[Fmi2ValueReference]) -> Result<(), Failure> {
-    if matches!(
-        inst.data.state,
-        State::InitializationMode | State::Instantiated
-    ) && !inst.data.outputs_valid
-        && vrs
-            .iter()
-            .any(|&vr| by_vr(vr).is_some_and(|v| v.causality == Causality::Output))
+/// Before outputs are read: recompute them once if inputs or parameters changed since they
+/// were computed (initialization: lazily, G4; at a communication point: direct feedthrough
+/// of the inputs, see `instance`). Returns the status of that evaluation (OK when none).
+fn refresh_for_get<M: FmuModel>(
+    inst: &mut Instance<M>,
+    vrs: &[Fmi2ValueReference],
+) -> Result<Status, Failure> {
+    if inst.data.outputs_valid
+        || !matches!(
+            inst.data.state,
+            State::InitializationMode | State::Instantiated | State::StepComplete
+        )
+        || !vrs.iter().any(|&vr| {
+            M::table()
+                .by_vr(vr)
+                .is_some_and(|v| v.causality == Causality::Output)
+        })
     {
-        inst.data
-            .refresh_initial_outputs()
-            .map_err(|e| reject(format!("cannot compute the outputs: {e}")))?;
+        return Ok(Status::Ok);
     }
-    Ok(())
+    let initializing = inst.data.state != State::StepComplete;
+    match inst.data.refresh_outputs() {
+        Ok(Some(outcome)) if !initializing => {
+            let t = inst.data.time;
+            super::lifecycle::evaluation_outcome(inst, outcome, t)
+        }
+        Ok(_) => Ok(Status::Ok),
+        Err(e) if initializing => Err(reject(format!("cannot compute the outputs: {e}"))),
+        Err(e) => Err(fail(format!("cannot compute the outputs: {e}"))),
+    }
 }
 
 /// The one getter.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn get_values<T: BaseType>(
+unsafe fn get_values<M: FmuModel, T: BaseType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -127,17 +152,19 @@ unsafe fn get_values<T: BaseType>(
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, T::GET, |inst| {
+        guard::<M, _>(c, T::GET, |inst| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "vr")?;
             let values = c_slice_mut(value, nvr, "value")?;
-            if T::HAS_VARIABLES {
-                refresh_for_get(inst, vrs)?;
-            }
+            let status = if T::HAS_VARIABLES {
+                refresh_for_get(inst, vrs)?
+            } else {
+                Status::Ok
+            };
             for (&r, out) in vrs.iter().zip(values.iter_mut()) {
-                *out = T::get(&inst.data, lookup(r)?).map_err(reject)?;
+                *out = T::get::<M>(&inst.data, lookup::<M>(r)?).map_err(reject)?;
             }
-            Ok(Status::Ok)
+            Ok(status)
         })
     }
 }
@@ -146,7 +173,7 @@ unsafe fn get_values<T: BaseType>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn set_values<T: BaseType>(
+unsafe fn set_values<M: FmuModel, T: BaseType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -154,15 +181,15 @@ unsafe fn set_values<T: BaseType>(
 ) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
-        guard(c, T::SET, |inst| {
+        guard::<M, _>(c, T::SET, |inst| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "vr")?;
             let values = c_slice(value, nvr, "value")?;
             for (&r, &x) in vrs.iter().zip(values) {
-                T::check(&inst.data, lookup(r)?, x).map_err(reject)?;
+                T::check::<M>(&inst.data, lookup::<M>(r)?, x).map_err(reject)?;
             }
             for (&r, &x) in vrs.iter().zip(values) {
-                T::set(&mut inst.data, lookup(r)?, x).map_err(fail)?;
+                T::set::<M>(&mut inst.data, lookup::<M>(r)?, x).map_err(fail)?;
             }
             Ok(Status::Ok)
         })
@@ -173,118 +200,110 @@ unsafe fn set_values<T: BaseType>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *mut f64,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { get_values::<Real>(c, vr, nvr, value) }
+    unsafe { get_values::<M, Real>(c, vr, nvr, value) }
 }
 
 /// `fmi2GetInteger`.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *mut c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { get_values::<Integer>(c, vr, nvr, value) }
+    unsafe { get_values::<M, Integer>(c, vr, nvr, value) }
 }
 
 /// `fmi2GetBoolean`.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *mut c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { get_values::<Boolean>(c, vr, nvr, value) }
+    unsafe { get_values::<M, Boolean>(c, vr, nvr, value) }
 }
 
 /// `fmi2GetString`: no String variables, so every reference is an error.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
+pub unsafe fn fmi2GetString<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *mut *const c_char,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { get_values::<Text>(c, vr, nvr, value) }
+    unsafe { get_values::<M, Text>(c, vr, nvr, value) }
 }
 
 /// `fmi2SetReal`.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const f64,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { set_values::<Real>(c, vr, nvr, value) }
+    unsafe { set_values::<M, Real>(c, vr, nvr, value) }
 }
 
 /// `fmi2SetInteger`.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { set_values::<Integer>(c, vr, nvr, value) }
+    unsafe { set_values::<M, Integer>(c, vr, nvr, value) }
 }
 
 /// `fmi2SetBoolean`.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const c_int,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { set_values::<Boolean>(c, vr, nvr, value) }
+    unsafe { set_values::<M, Boolean>(c, vr, nvr, value) }
 }
 
 /// `fmi2SetString`: no String variables, so every reference is an error.
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: FmuModel>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
     value: *const *const c_char,
 ) -> Status {
     // SAFETY: forwarded caller contract.
-    unsafe { set_values::<Text>(c, vr, nvr, value) }
+    unsafe { set_values::<M, Text>(c, vr, nvr, value) }
 }

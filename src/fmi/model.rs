@@ -1,0 +1,89 @@
+//! What the FMI layer needs from a model: [`FmuModel`]. The whole C ABI (`abi`), the variable
+//! table (`variables`), `modelDescription.xml` (`model_description`), the instance data
+//! (`instance`) and FMU states (`fmu_state`) are generic over it; the two FMUs of this
+//! workspace are [`crate::fmi::cable::CableFmu`] (`OmegaCable`) and
+//! [`crate::fmi::environment::EnvironmentFmu`] (`OmegaEnvironment`). Each cdylib exports the
+//! `fmi2*` symbols of one model with [`crate::export_fmi2!`].
+
+use std::fmt::Debug;
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use super::instance::InvalidParameter;
+use super::variables::VariableTable;
+use crate::model::record::InputSpec;
+use crate::model::table::{OutputSpec, ParameterSpec};
+use crate::model::units::Unit;
+
+/// How an evaluation ended (besides its record). Carries no heap data: the messages are
+/// formatted by the FMI layer, only when logged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Outcome {
+    /// Nothing to report.
+    Ok,
+    /// A degenerate problem solved by a fallback (debug message in `logTension`, status OK).
+    Degenerate,
+    /// The tension problem is infeasible: `fmi2Warning`, or `fmi2Error` + error state when
+    /// `fail` (`failOnInfeasible`).
+    Infeasible { residual: f64, fail: bool },
+}
+
+/// A model exported as an FMI 2.0 co-simulation FMU.
+///
+/// Semantics the layer implements for every model: outputs at a communication point are the
+/// model evaluated at that time with the inputs current then ([`Self::evaluate`] with
+/// `commit`); after `fmi2SetReal` of an input, the first get re-evaluates once at the current
+/// time (direct feedthrough), replacing the communication point's sample in the running
+/// state ([`Self::Running`] is restored to its value before that sample first).
+pub trait FmuModel: Sized + Copy + Debug + 'static {
+    /// The parameter struct the parameter table reads and writes.
+    type Parameters: Clone + Debug + Default + Serialize + DeserializeOwned;
+    /// The output record the output table reads.
+    type Record: Clone + Debug + Default + Serialize + DeserializeOwned;
+    /// State carried from one communication point to the next (running criteria).
+    type Running: Clone + Debug + Default + Serialize + DeserializeOwned;
+    /// Cache built from validated parameters (not part of an FMU state).
+    type Cache: Clone + Debug;
+    /// The input vector (a fixed-size array).
+    type Inputs: Copy + Debug + Default + Serialize + DeserializeOwned + AsRef<[f64]> + AsMut<[f64]>;
+
+    /// `CoSimulation/@modelIdentifier` and the binary's base name.
+    const MODEL_IDENTIFIER: &'static str;
+    /// `modelName`.
+    const MODEL_NAME: &'static str;
+    /// `fmiModelDescription/@description`.
+    const DESCRIPTION: &'static str;
+    /// Tag of a live instance (detects foreign pointers, also another model's instances).
+    const INSTANCE_TAG: u64;
+    /// Magic bytes of a serialized FMU state.
+    const STATE_MAGIC: [u8; 8];
+
+    /// The parameter table.
+    fn parameters() -> &'static [ParameterSpec<Self::Parameters>];
+    /// The input table.
+    fn inputs() -> &'static [InputSpec];
+    /// The output table.
+    fn outputs() -> &'static [OutputSpec<Self::Record>];
+    /// The `UnitDefinitions`, in order.
+    fn units() -> &'static [Unit];
+    /// The variable table and GUID of this model (a `static` in the implementation).
+    fn table() -> &'static VariableTable<Self>;
+
+    /// Check a whole parameter set; errors name the FMI variable(s).
+    fn validate(p: &Self::Parameters) -> Result<(), InvalidParameter>;
+    /// Check the tunable parameters changed at a communication point.
+    fn validate_tunables(p: &Self::Parameters) -> Result<(), InvalidParameter>;
+    /// Build the cache from a parameter set (validating it).
+    fn build(p: &Self::Parameters) -> Result<Self::Cache, InvalidParameter>;
+    /// Evaluate at `t` with `inputs`, pushing the sample into `running`. No heap allocation.
+    fn evaluate(
+        cache: &mut Self::Cache,
+        p: &Self::Parameters,
+        t: f64,
+        inputs: &Self::Inputs,
+        running: &mut Self::Running,
+    ) -> (Self::Record, Outcome);
+    /// A deserialized running state is plausible (invariants of states this FMU produces).
+    fn running_plausible(running: &Self::Running) -> bool;
+}
