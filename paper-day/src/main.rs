@@ -14,6 +14,8 @@ use omega_cable::model::record::OutputKind;
 use omega_cable::report::{DayFigures, DayRecord, plot_day, write_csv};
 use std::path::{Path, PathBuf};
 
+mod system;
+
 const DAY: f64 = 86_400.0;
 const STEP: f64 = 360.0;
 
@@ -77,6 +79,31 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     for png in plot_day(&out_dir, &records)? {
         println!("paper_day: wrote {}", png.display());
     }
+
+    // The system story: the station with the environment FMU, per reaction mode.
+    let env_path = fmu_path.with_file_name("OmegaEnvironment.fmu");
+    println!(
+        "paper_day: station (OmegaEnvironment -> OmegaCable, default layout, {STEP} s steps; winch \
+         power = sum_j |F_j dL_j/dt| from the outputs, energy by the trapezoid rule):"
+    );
+    let runs = [None, Some(1), Some(2)]
+        .into_iter()
+        .map(|m| system::run_station(&env_path, &fmu_path, m, DAY, STEP))
+        .collect::<Result<Vec<_>, _>>()?;
+    for r in &runs {
+        println!("  {}", r.line());
+    }
+    let labels: Vec<&str> = runs.iter().map(|r| r.label.as_str()).collect();
+    let tensions: Vec<Vec<[f64; 8]>> = runs.iter().map(|r| r.tensions.clone()).collect();
+    let eclipse: Vec<Vec<bool>> = runs.iter().map(|r| r.eclipse.clone()).collect();
+    let png = omega_cable::report::plot_system_tensions(
+        &out_dir,
+        &runs[0].times,
+        &labels,
+        &tensions,
+        &eclipse,
+    )?;
+    println!("paper_day: wrote {}", png.display());
     Ok(())
 }
 

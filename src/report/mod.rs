@@ -25,7 +25,7 @@ pub use sweep::{
 
 pub use csv_out::{csv_header, write_csv};
 pub use figures::{FigureRow, reference_markdown_table};
-pub use plot::{HeatCell, plot_day, plot_heat_map};
+pub use plot::{HeatCell, plot_day, plot_heat_map, plot_system_tensions};
 
 /// Re-exported for the callers of [`DayFigures::table`] (defined in this module).
 pub use crate::analysis::DayFigures;

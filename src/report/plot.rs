@@ -538,3 +538,116 @@ pub fn plot_heat_map(
     root.present()?;
     Ok(())
 }
+
+/// `system_tensions_srp.png`: the four up-cable tensions (1–4; cables 5–8 behave the same)
+/// over the day without SRP (thin) and with the environment's SRP wrench of each reaction
+/// mode (one panel per mode), eclipse intervals shaded grey. `times` in s; `tensions[m][i]`
+/// are the eight tensions at `times[i]` of run `m` (`labels[m]`; run 0 is the no-SRP
+/// reference drawn in every panel); `eclipse[m][i]` whether run `m` is in shadow.
+pub fn plot_system_tensions(
+    dir: &Path,
+    times: &[f64],
+    labels: &[&str],
+    tensions: &[Vec<[f64; 8]>],
+    eclipse: &[Vec<bool>],
+) -> Result<PathBuf, Box<dyn Error>> {
+    register_font()?;
+    std::fs::create_dir_all(dir)?;
+    let path = dir.join("system_tensions_srp.png");
+    let hours: Vec<f64> = times.iter().map(|t| t / 3600.0).collect();
+    let x = match (hours.first(), hours.last()) {
+        (Some(&a), Some(&b)) if b > a => a..b,
+        _ => 0.0..24.0,
+    };
+    let panels = tensions.len().saturating_sub(1).max(1);
+    save_stacked(
+        &path,
+        "Cable tensions with and without solar-radiation pressure (grey: eclipse)",
+        panels,
+        |k, area| {
+            let run = k + 1;
+            let mut all = Vec::new();
+            for j in 0..4 {
+                let pts = |m: usize| -> Vec<(f64, f64)> {
+                    tensions
+                        .get(m)
+                        .map(|t| hours.iter().zip(t).map(|(&h, f)| (h, f[j])).collect())
+                        .unwrap_or_default()
+                };
+                all.push(Series {
+                    label: format!("F{} without SRP", j + 1),
+                    color: lighten(PALETTE[j]),
+                    points: pts(0),
+                });
+                all.push(Series {
+                    label: format!("F{} {}", j + 1, labels.get(run).unwrap_or(&"")),
+                    color: PALETTE[j],
+                    points: pts(run),
+                });
+            }
+            let (ylo, yhi) = value_range(all.iter());
+            let mut chart = ChartBuilder::on(area)
+                .caption(
+                    format!(
+                        "({}) {}",
+                        (b'a' + k as u8) as char,
+                        labels.get(run).unwrap_or(&"")
+                    ),
+                    (FONT, 22),
+                )
+                .margin(12)
+                .x_label_area_size(42)
+                .y_label_area_size(80)
+                .build_cartesian_2d(x.clone(), ylo..yhi)?;
+            chart
+                .configure_mesh()
+                .x_desc("time (h)")
+                .y_desc("tension (N)")
+                .label_style((FONT, 15))
+                .axis_desc_style((FONT, 17))
+                .light_line_style(RGBColor(235, 235, 235))
+                .draw()?;
+            let shade = eclipse.get(run).cloned().unwrap_or_default();
+            let dt = hours.get(1).zip(hours.first()).map_or(0.1, |(b, a)| b - a);
+            chart.draw_series(
+                hours
+                    .iter()
+                    .zip(&shade)
+                    .filter(|(_, e)| **e)
+                    .map(|(&h, _)| {
+                        Rectangle::new(
+                            [(h - dt / 2.0, ylo), (h + dt / 2.0, yhi)],
+                            RGBColor(200, 200, 200).filled(),
+                        )
+                    }),
+            )?;
+            for s in &all {
+                let color = s.color;
+                chart
+                    .draw_series(LineSeries::new(
+                        s.points.iter().copied(),
+                        color.stroke_width(2),
+                    ))?
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
+                    });
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .label_font((FONT, 13))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()?;
+            Ok(())
+        },
+    )?;
+    Ok(path)
+}
+
+/// `c` blended 65 % toward white (the reference curves).
+fn lighten(c: RGBColor) -> RGBColor {
+    let m = |x: u8| (f64::from(x) + 0.65 * (255.0 - f64::from(x))).round() as u8;
+    RGBColor(m(c.0), m(c.1), m(c.2))
+}

@@ -1,0 +1,143 @@
+//! The system story of the main job: the station (OmegaEnvironment → OmegaCable, both packaged
+//! FMUs through the importer crate) over the paper's day, once per reaction mode, next to the
+//! cable mechanism without solar pressure.
+//!
+//! Coupling: at each communication point the environment steps first and its W_ext at the new
+//! time is set into OmegaCable before OmegaCable's step (with the direct feedthrough of the
+//! inputs, the tensions at t carry the solar pressure at t, no step of lag).
+//!
+//! Winch figures: until OmegaCable's winch-power outputs are merged (branch `winch`), the
+//! winch power is computed here from the outputs as Σ_j |F_j L̇_j| (W, every winch counted as
+//! doing work whichever way it turns) and its daily energy by the trapezoid rule over the
+//! communication points.
+
+use fmi_importer::Fmu;
+use std::path::Path;
+
+/// One day of the station at 360 s steps.
+pub struct StationDay {
+    pub label: String,
+    pub times: Vec<f64>,
+    pub tensions: Vec<[f64; 8]>,
+    pub eclipse: Vec<bool>,
+    pub feasible: Vec<bool>,
+    /// |externalForce| the cables carry (N).
+    pub srp_force: Vec<f64>,
+    /// Σ_j |F_j L̇_j| (W).
+    pub winch_power: Vec<f64>,
+}
+
+const WRENCH: [&str; 6] = [
+    "externalForce[1]",
+    "externalForce[2]",
+    "externalForce[3]",
+    "externalTorque[1]",
+    "externalTorque[2]",
+    "externalTorque[3]",
+];
+
+/// Run the day; `mode` None = OmegaCable alone (no SRP).
+pub fn run_station(
+    env_path: &Path,
+    cable_path: &Path,
+    mode: Option<i32>,
+    day: f64,
+    step: f64,
+) -> Result<StationDay, Box<dyn std::error::Error>> {
+    let cable_fmu = Fmu::load(cable_path)?;
+    let env_fmu = Fmu::load(env_path)?;
+    let cable = cable_fmu.instantiate_with("cable", false, false)?;
+    let env = env_fmu.instantiate_with("environment", false, false)?;
+    env.setup_experiment(0.0, Some(day))?;
+    if let Some(m) = mode {
+        env.set_integer("reactionMode", m)?;
+    }
+    env.enter_initialization_mode()?;
+    env.exit_initialization_mode()?;
+    cable.initialize(0.0, Some(day))?;
+    let wrench_vrs: Vec<u32> = WRENCH.iter().map(|n| env.vr(n)).collect::<Result<_, _>>()?;
+    let eclipse_vr = [env.vr("eclipse")?];
+    let names = |q: &'static str| (1..=8).map(move |j| format!("cable[{j}].{q}"));
+    let tension_vrs: Vec<u32> = names("tension")
+        .map(|n| cable.vr(&n))
+        .collect::<Result<_, _>>()?;
+    let rate_vrs: Vec<u32> = names("lengthRate")
+        .map(|n| cable.vr(&n))
+        .collect::<Result<_, _>>()?;
+    let feasible_vr = [cable.vr("tensionFeasible")?];
+    let mut out = StationDay {
+        label: match mode {
+            None => "without SRP".to_string(),
+            Some(1) => "mode 1 (free-flying station)".to_string(),
+            Some(_) => "mode 2 (antenna station keeping)".to_string(),
+        },
+        times: Vec::new(),
+        tensions: Vec::new(),
+        eclipse: Vec::new(),
+        feasible: Vec::new(),
+        srp_force: Vec::new(),
+        winch_power: Vec::new(),
+    };
+    let n = (day / step).round() as usize;
+    for i in 0..=n {
+        let t = i as f64 * step;
+        if i > 0 {
+            env.do_step(t - step, step)?;
+        }
+        let w = if mode.is_some() {
+            env.get_reals(&wrench_vrs)?
+        } else {
+            vec![0.0; 6]
+        };
+        cable.set_reals(&WRENCH, &w)?;
+        if i > 0 {
+            cable.do_step(t - step, step)?;
+        }
+        let f = cable.get_reals(&tension_vrs)?;
+        let r = cable.get_reals(&rate_vrs)?;
+        let mut ft = [0.0; 8];
+        ft.copy_from_slice(&f);
+        out.times.push(t);
+        out.tensions.push(ft);
+        out.eclipse
+            .push(mode.is_some() && env.get_booleans(&eclipse_vr)?.first() == Some(&true));
+        out.feasible
+            .push(cable.get_booleans(&feasible_vr)?.first() == Some(&true));
+        out.srp_force
+            .push(w[..3].iter().map(|x| x * x).sum::<f64>().sqrt());
+        out.winch_power
+            .push(f.iter().zip(&r).map(|(a, b)| (a * b).abs()).sum());
+    }
+    Ok(out)
+}
+
+impl StationDay {
+    /// Peak SRP force (N), % of the day feasible, peak tension (N), peak winch power (W),
+    /// daily winch energy (kJ).
+    pub fn line(&self) -> String {
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+        let feasible = 100.0 * self.feasible.iter().filter(|f| **f).count() as f64
+            / self.feasible.len().max(1) as f64;
+        let peak_tension = self
+            .tensions
+            .iter()
+            .flat_map(|f| f.iter().copied())
+            .fold(0.0, f64::max);
+        let energy: f64 = self
+            .times
+            .windows(2)
+            .zip(self.winch_power.windows(2))
+            .map(|(t, p)| 0.5 * (p[0] + p[1]) * (t[1] - t[0]))
+            .sum();
+        format!(
+            "{:<34} peak SRP force {:>7.3} N | feasible {:>5.1} % of the day | peak tension {:>8.2} N | \
+             peak winch power {:>7.3} W | daily winch energy {:>8.2} kJ",
+            self.label,
+            max(&self.srp_force),
+            feasible,
+            peak_tension,
+            max(&self.winch_power),
+            energy / 1e3
+        )
+    }
+}
