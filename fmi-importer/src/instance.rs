@@ -202,6 +202,21 @@ impl Instance<'_> {
         self.check("fmi2SetReal", s)
     }
 
+    /// `fmi2SetReal` by value reference (no name lookup: what a master does in its loop).
+    pub fn set_reals_vr(&self, vrs: &[u32], values: &[f64]) -> Result<Status> {
+        if vrs.len() != values.len() {
+            return Err(Error::new(format!(
+                "set_reals_vr: expected as many values as value references ({}) but got {}",
+                vrs.len(),
+                values.len()
+            )));
+        }
+        // SAFETY: both arrays have vrs.len() elements.
+        let s =
+            unsafe { (self.f.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetReal", s)
+    }
+
     /// `fmi2SetInteger` of one variable by name.
     pub fn set_integer(&self, name: &str, value: i32) -> Result<Status> {
         let vr = [self.vr(name)?];
