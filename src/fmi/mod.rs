@@ -40,8 +40,13 @@
 //! - **Time**: `currentCommunicationPoint` must equal the FMU's time within
 //!   1e-9 s + 1e-9·|t|; the step ends at `tc + h` (snapped to `stopTime` within the same
 //!   tolerance). Outputs after a step are the model at that time with the inputs current at
-//!   the `fmi2DoStep` call; `fmi2GetReal` after `fmi2SetReal` without a step returns the last
-//!   communication point's values (no direct feedthrough in CS).
+//!   the `fmi2DoStep` call; after `fmi2SetReal` of an input the first `fmi2GetReal` of an
+//!   output re-evaluates the model once at the current time with the new input (direct
+//!   feedthrough, as `ModelStructure` declares), replacing the current point's sample in the
+//!   running criteria.
+//! - **Models**: the layer is generic over [`model::FmuModel`]; [`cable::CableFmu`] and
+//!   [`environment::EnvironmentFmu`] are the two FMUs, each exported from its own cdylib crate
+//!   by [`crate::export_fmi2!`].
 //! - **Infeasible tensions**: `tensionFeasible = false`, `tensionResidual > 0`, a
 //!   `logStatusWarning` message and `fmi2Warning` (`fmi2Error` + error state with
 //!   `failOnInfeasible = true`). Degenerate allocations are reported in `logTension` only.
