@@ -101,7 +101,9 @@ fn benches(c: &mut Criterion) {
     };
 
     // The FMI layer's instance data in process (no C boundary): what fmi2DoStep does inside.
-    let mut data = omega_cable::fmi::instance::InstanceData::instantiated();
+    let mut data =
+        omega_cable::fmi::instance::InstanceData::<omega_cable::fmi::cable::CableFmu>::instantiated(
+        );
     data.compute_initial_outputs().expect("initial outputs");
     let mut t3 = 0.0;
     let mut advance = || {

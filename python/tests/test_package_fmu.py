@@ -33,7 +33,7 @@ def _flags_1(path) -> str:
 def test_the_fmu_binary_is_linked_nodelete(fmu_path, tmp_path):
     with zipfile.ZipFile(fmu_path) as z:
         z.extract("binaries/linux64/OmegaCable.so", tmp_path)
-    for so in (tmp_path / "binaries" / "linux64" / "OmegaCable.so", TARGET / "release" / "libomega_cable.so"):
+    for so in (tmp_path / "binaries" / "linux64" / "OmegaCable.so", TARGET / "release" / "libomega_cable_fmu.so"):
         flags = _flags_1(so)
         assert "NODELETE" in flags, f"{so}: readelf -d shows no FLAGS_1 NODELETE ({flags!r}); see build.rs"
 

@@ -5,28 +5,26 @@
 //! follow from [`variables`].
 //!
 //! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7),
-//! taken from the tables: `0` time, `1..` parameters, `100..` inputs (`100..105` external
-//! wrench, `106..113` cable temperatures), `200..` outputs.
+//! taken from the tables: `0` time, `1..` parameters, `100..105` inputs, `200..` outputs.
 //! Start values are not written here: they are read from a freshly instantiated instance, so
 //! the XML start values are by construction the values the binary has after `fmi2Instantiate`
 //! (fmi2-rules M18).
 //!
 //! Dependencies (ModelStructure), documented choice:
 //! - `Outputs` (communication points): outputs whose table entry depends on the wrench
-//!   ([`Influence::Wrench`]) list the six external-wrench inputs; the unstretched lengths and
-//!   their rates ([`Influence::Temperature`]) list those and the eight cable temperatures
-//!   (`crate::model::inputs::input_reaches`); attitude, length and length-rate outputs and
-//!   `reservedCableLength` depend on time only and list none.
+//!   ([`Influence::Wrench`]) list the six external-wrench inputs; attitude, length and
+//!   length-rate outputs and `reservedCableLength` depend on time only and list none.
 //! - `InitialUnknowns` (initialization mode, parameters are knowns too): the same inputs plus
 //!   every parameter whose [`Influence`] reaches the output (attitude ⊂ geometry ⊂ wrench) —
 //!   an honest over-approximation at that granularity.
 
 use std::sync::OnceLock;
 
-use crate::model::inputs::input_reaches;
-use crate::model::parameters::{Influence, ParameterKind, ParameterSpec, Value};
-use crate::model::record::{InputSpec, OutputKind, OutputSpec, fmi_order};
-use crate::model::{INPUTS, PARAMETERS};
+use super::cable::CableFmu;
+use super::model::FmuModel;
+use crate::model::parameters::{Influence, ParameterKind, Value};
+use crate::model::record::InputSpec;
+use crate::model::table::{OutputKind, OutputSpec, ParameterSpec, fmi_order_of};
 
 /// FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -104,21 +102,28 @@ impl Initial {
 }
 
 /// Where a variable's value lives.
-#[derive(Debug, Clone, Copy)]
-pub enum Accessor {
+#[derive(Debug)]
+pub enum Accessor<M: FmuModel> {
     /// The independent variable (read only).
     Time,
     /// Component `k` of a parameter.
-    Parameter(&'static ParameterSpec, usize),
-    /// Component `i` of the flat input vector (`crate::model::inputs::INPUTS` layout).
+    Parameter(&'static ParameterSpec<M::Parameters>, usize),
+    /// Component `i` of the input vector (OmegaCable: W_ext = [externalForce; externalTorque]).
     Input(usize),
     /// Component `k` of an output.
-    Output(&'static OutputSpec, usize),
+    Output(&'static OutputSpec<M::Record>, usize),
 }
+
+impl<M: FmuModel> Clone for Accessor<M> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<M: FmuModel> Copy for Accessor<M> {}
 
 /// One scalar variable of the FMU.
 #[derive(Debug, Clone)]
-pub struct Variable {
+pub struct Variable<M: FmuModel = CableFmu> {
     pub name: String,
     pub vr: u32,
     pub var_type: VarType,
@@ -131,19 +136,21 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: String,
-    pub accessor: Accessor,
+    pub accessor: Accessor<M>,
     /// For outputs: what it depends on (ModelStructure).
     pub depends_on: Option<Influence>,
 }
 
-impl Variable {
+impl<M: FmuModel> Variable<M> {
     /// True if the XML carries a start value (initial exact, or an input).
     pub fn has_start(&self) -> bool {
         matches!(self.initial, Some(Initial::Exact)) || self.causality == Causality::Input
     }
 }
 
-fn parameter_variables(spec: &'static ParameterSpec) -> impl Iterator<Item = Variable> {
+fn parameter_variables<M: FmuModel>(
+    spec: &'static ParameterSpec<M::Parameters>,
+) -> impl Iterator<Item = Variable<M>> {
     (0..spec.len()).map(move |k| {
         let (var_type, unit, display_unit, min, max) = match spec.kind {
             ParameterKind::Real {
@@ -188,7 +195,7 @@ fn parameter_variables(spec: &'static ParameterSpec) -> impl Iterator<Item = Var
     })
 }
 
-fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
+fn input_variables<M: FmuModel>(spec: &'static InputSpec) -> impl Iterator<Item = Variable<M>> {
     (0..spec.len).map(move |k| Variable {
         name: spec.fmi_name.replace('#', &(k + 1).to_string()),
         vr: spec.value_reference + k as u32,
@@ -200,13 +207,13 @@ fn input_variables(spec: &'static InputSpec) -> impl Iterator<Item = Variable> {
         display_unit: None,
         min: spec.range.inclusive_min(),
         max: spec.range.inclusive_max(),
-        description: crate::model::record::component_text(spec.description, k),
+        description: crate::model::table::component_text(spec.description, k),
         accessor: Accessor::Input(spec.offset + k),
         depends_on: None,
     })
 }
 
-fn output_variable(spec: &'static OutputSpec, k: usize) -> Variable {
+fn output_variable<M: FmuModel>(spec: &'static OutputSpec<M::Record>, k: usize) -> Variable<M> {
     let var_type = match spec.kind {
         OutputKind::Real => VarType::Real,
         OutputKind::Boolean => VarType::Boolean,
@@ -232,15 +239,18 @@ fn output_variable(spec: &'static OutputSpec, k: usize) -> Variable {
     }
 }
 
-struct Table {
-    variables: Vec<Variable>,
+/// The variable table of a model (built once per process, see [`FmuModel::table`]) and its
+/// GUID cache.
+pub struct VariableTable<M: FmuModel> {
+    variables: Vec<Variable<M>>,
     /// Position in `variables` by value reference (dense; `u16::MAX` = none).
     by_vr: Vec<u16>,
+    pub(crate) guid: OnceLock<String>,
 }
 
-fn table() -> &'static Table {
-    static TABLE: OnceLock<Table> = OnceLock::new();
-    TABLE.get_or_init(|| {
+impl<M: FmuModel> VariableTable<M> {
+    /// Build the table from the model's parameter, input and output tables.
+    pub fn build() -> Self {
         let mut variables = vec![Variable {
             name: "time".to_string(),
             vr: 0,
@@ -256,78 +266,119 @@ fn table() -> &'static Table {
             accessor: Accessor::Time,
             depends_on: None,
         }];
-        variables.extend(PARAMETERS.iter().flat_map(parameter_variables));
-        variables.extend(INPUTS.iter().flat_map(input_variables));
+        variables.extend(M::parameters().iter().flat_map(parameter_variables::<M>));
+        variables.extend(M::inputs().iter().flat_map(input_variables::<M>));
         variables.extend(
-            fmi_order()
+            fmi_order_of(M::outputs())
                 .into_iter()
-                .map(|c| output_variable(c.spec, c.index)),
+                .map(|c| output_variable::<M>(c.spec, c.index)),
         );
         let top = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
         let mut by_vr = vec![u16::MAX; top + 1];
         for (i, v) in variables.iter().enumerate() {
             by_vr[v.vr as usize] = i as u16;
         }
-        Table { variables, by_vr }
-    })
-}
-
-/// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
-pub fn variables() -> &'static [Variable] {
-    &table().variables
-}
-
-/// Look a variable up by value reference (all VRs are globally unique). O(1).
-pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    let t = table();
-    let i = *t.by_vr.get(vr as usize)?;
-    t.variables.get(usize::from(i))
-}
-
-/// Look a variable up by name.
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    variables().iter().find(|v| v.name == name)
-}
-
-/// 1-based `ModelVariables` index of a variable.
-pub fn index_of(v: &Variable) -> usize {
-    table()
-        .by_vr
-        .get(v.vr as usize)
-        .map_or(0, |&i| usize::from(i) + 1)
-}
-
-/// 1-based indices of the knowns an output depends on, at communication points (`Outputs`).
-pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    let Some(level) = v.depends_on else {
-        return Vec::new();
-    };
-    indices(|w| matches!(w.accessor, Accessor::Input(i) if input_reaches(i, level)))
-}
-
-/// 1-based indices of the knowns an output depends on in initialization mode
-/// (`InitialUnknowns`): the inputs (for wrench outputs) and every parameter whose influence
-/// reaches the output.
-pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
-    let Some(level) = v.depends_on else {
-        return Vec::new();
-    };
-    indices(|w| match w.accessor {
-        Accessor::Input(i) => input_reaches(i, level),
-        Accessor::Parameter(spec, _) => {
-            spec.influence != Influence::Nothing && spec.influence <= level
+        Self {
+            variables,
+            by_vr,
+            guid: OnceLock::new(),
         }
-        _ => false,
-    })
+    }
+
+    /// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
+    pub fn variables(&self) -> &[Variable<M>] {
+        &self.variables
+    }
+
+    /// Look a variable up by value reference (all VRs are globally unique). O(1).
+    pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
+        let i = *self.by_vr.get(vr as usize)?;
+        self.variables.get(usize::from(i))
+    }
+
+    /// Look a variable up by name.
+    pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// 1-based `ModelVariables` index of a variable.
+    pub fn index_of(&self, v: &Variable<M>) -> usize {
+        self.by_vr
+            .get(v.vr as usize)
+            .map_or(0, |&i| usize::from(i) + 1)
+    }
+
+    /// 1-based indices of the knowns an output depends on, at communication points
+    /// (`Outputs`).
+    pub fn output_dependencies(&self, v: &Variable<M>) -> Vec<usize> {
+        let Some(level) = v.depends_on else {
+            return Vec::new();
+        };
+        self.indices(|w| matches!(w.accessor, Accessor::Input(i) if input_reaches::<M>(i, level)))
+    }
+
+    /// 1-based indices of the knowns an output depends on in initialization mode
+    /// (`InitialUnknowns`): the inputs (for wrench outputs) and every parameter whose
+    /// influence reaches the output.
+    pub fn initial_dependencies(&self, v: &Variable<M>) -> Vec<usize> {
+        let Some(level) = v.depends_on else {
+            return Vec::new();
+        };
+        self.indices(|w| match w.accessor {
+            Accessor::Input(i) => input_reaches::<M>(i, level),
+            Accessor::Parameter(spec, _) => {
+                spec.influence != Influence::Nothing && spec.influence <= level
+            }
+            _ => false,
+        })
+    }
+
+    fn indices(&self, keep: impl Fn(&Variable<M>) -> bool) -> Vec<usize> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter(|(_, w)| keep(w))
+            .map(|(i, _)| i + 1)
+            .collect()
+    }
 }
 
-fn indices(keep: impl Fn(&Variable) -> bool) -> Vec<usize> {
-    variables()
-        .iter()
-        .enumerate()
-        .filter(|(_, w)| keep(w))
-        .map(|(i, _)| i + 1)
-        .collect()
+/// Does flat input `i` reach outputs at `level`? Inputs reach the wrench outputs (and all
+/// after them) or, for the cable temperatures, only the temperature-level outputs (the
+/// unstretched lengths and their rates); see the input table's `influence`.
+fn input_reaches<M: FmuModel>(i: usize, level: Influence) -> bool {
+    matches!(level, Influence::Wrench | Influence::Temperature)
+        && M::input_spec(i).is_some_and(|s| s.influence <= level)
+}
+
+/// OmegaCable's variables in `ModelVariables` order.
+pub fn variables() -> &'static [Variable] {
+    CableFmu::table().variables()
+}
+
+/// OmegaCable's variable of a value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable> {
+    CableFmu::table().by_vr(vr)
+}
+
+/// OmegaCable's variable of a name.
+pub fn by_name(name: &str) -> Option<&'static Variable> {
+    CableFmu::table().by_name(name)
+}
+
+/// 1-based `ModelVariables` index of an OmegaCable variable.
+pub fn index_of(v: &Variable) -> usize {
+    CableFmu::table().index_of(v)
+}
+
+/// OmegaCable's `Outputs` dependencies of `v`.
+pub fn output_dependencies(v: &Variable) -> Vec<usize> {
+    CableFmu::table().output_dependencies(v)
+}
+
+/// OmegaCable's `InitialUnknowns` dependencies of `v`.
+pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
+    CableFmu::table().initial_dependencies(v)
 }
 
 /// The XML start value text of a parameter or input component, from its value.

@@ -35,6 +35,10 @@ pub enum Unit {
     Watt,
     /// Joule (winch energy).
     Joule,
+    /// m² (areas; the environment FMU only, not in [`Unit::ALL`]).
+    Metre2,
+    /// N/m² (pressure; the environment FMU only, not in [`Unit::ALL`]).
+    NewtonPerMetre2,
 }
 
 /// A display unit: `display value = factor · SI value`.
@@ -91,6 +95,8 @@ impl Unit {
             Unit::PerKelvin => "1/K",
             Unit::Watt => "W",
             Unit::Joule => "J",
+            Unit::Metre2 => "m2",
+            Unit::NewtonPerMetre2 => "N/m2",
         })
     }
 
@@ -113,6 +119,8 @@ impl Unit {
             Unit::PerKelvin => [0, 0, 0, -1, 0],
             Unit::Watt => [1, 2, -3, 0, 0],
             Unit::Joule => [1, 2, -2, 0, 0],
+            Unit::Metre2 => [0, 2, 0, 0, 0],
+            Unit::NewtonPerMetre2 => [1, -1, -2, 0, 0],
         }
     }
 
@@ -148,6 +156,8 @@ impl Unit {
             Unit::PerKelvin => "per_K",
             Unit::Watt => "W",
             Unit::Joule => "J",
+            Unit::Metre2 => "m2",
+            Unit::NewtonPerMetre2 => "N_per_m2",
         }
     }
 
@@ -170,6 +180,8 @@ impl Unit {
             Unit::PerKelvin => "1/K",
             Unit::Watt => "W",
             Unit::Joule => "J",
+            Unit::Metre2 => "m²",
+            Unit::NewtonPerMetre2 => "N/m²",
         }
     }
 }

@@ -1,5 +1,5 @@
-//! Build script of the omega-cable package: one link argument for its cdylib, the FMU binary
-//! (`binaries/linux64/OmegaCable.so`, built by `fmu-build`).
+//! Build script of the OmegaCable FMU's cdylib crate: one link argument for the FMU binary
+//! (`binaries/linux64/<modelIdentifier>.so`, built by `fmu-build`).
 //!
 //! `-z nodelete` (DF_1_NODELETE): `dlclose` never unmaps the library. A Rust cdylib registers
 //! thread-local destructors (std's TLS keys, e.g. the thread-info and output-capture slots) with
