@@ -20,8 +20,10 @@ CORPUS=fuzz/corpus/deserialize_state
 mkdir -p "$CORPUS"
 OMEGA_FUZZ_SEED_DIR="$PWD/$CORPUS" cargo test --quiet --test fmi_state fuzz_seed_states_restore
 
+LOG="${CARGO_TARGET_DIR:-target}/fuzz-deserialize_state.log"
+mkdir -p "$(dirname "$LOG")"
 export RUSTC_BOOTSTRAP=1
 cargo fuzz run --sanitizer none deserialize_state "$CORPUS" -- \
-    -max_total_time="$SECONDS_TO_RUN" -print_final_stats=1 2>&1 | tee target/fuzz-deserialize_state.log
+    -max_total_time="$SECONDS_TO_RUN" -print_final_stats=1 2>&1 | tee "$LOG"
 # libFuzzer exits non-zero on a crash (and set -o pipefail propagates it); report the count
-grep -E "stat::number_of_executed_units" target/fuzz-deserialize_state.log || true
+grep -E "stat::number_of_executed_units" "$LOG" || true
