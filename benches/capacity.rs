@@ -10,10 +10,8 @@
 //! 2^8 corners; one Clarabel LP per facet direction (112 LPs). A summary prints the median time
 //! per instant and the ratios. Targets: margin ≤ 5 µs for 8 cables, ≥ 100× the brute force.
 
-#[path = "../tests/capacity_support/mod.rs"]
-mod capacity_support;
-#[path = "../tests/tension_support/mod.rs"]
-mod tension_support;
+use omega_test_support::capacity_support;
+use omega_test_support::tension_support;
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

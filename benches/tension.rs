@@ -9,8 +9,7 @@
 //! time per solve (each round solves the whole set once, time / set size), for both
 //! allocators, and the ratio Clarabel / exact. Target: exact ≤ 0.5 µs, ≥ 100× faster.
 
-#[path = "../tests/tension_support/mod.rs"]
-mod tension_support;
+use omega_test_support::tension_support;
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

@@ -3,8 +3,8 @@
 //! Clarabel LP per direction), on seeded random problems, other cable counts, degenerate
 //! layouts and the OMEGA day; its agreement with the allocator's feasibility; bad input.
 
-mod capacity_support;
-mod tension_support;
+use omega_test_support::capacity_support;
+use omega_test_support::tension_support;
 
 use capacity_support::*;
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3};

@@ -2,7 +2,7 @@
 //! allocation made while the zonotope is built and queried (margin and four directions) for
 //! M = 8 and M = 10, inside, outside and rank-deficient.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};

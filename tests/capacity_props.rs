@@ -4,8 +4,8 @@
 //! - `W → −W` with symmetric bounds `[−a, a]` gives the same margin;
 //! - the directional margin equals the LP `max σ s.t. J_b F = W + σ (d, 0), bounds` (Clarabel).
 
-mod capacity_support;
-mod tension_support;
+use omega_test_support::capacity_support;
+use omega_test_support::tension_support;
 
 use nalgebra::Vector3;
 use omega_cable::model::Wrench;

@@ -5,7 +5,7 @@
 //! Checks: same tensions as Clarabel to 1e-4 N, exact bounds, relative residual < 1e-9
 //! (relative to |W| + F_max |J|_F), independent KKT certificate, status and solve path.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{

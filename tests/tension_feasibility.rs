@@ -4,7 +4,7 @@
 //! `tests/tension_rule.rs`) — checked on answers of the real allocator, with the residual
 //! recomputed here from J_b and F.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{

@@ -7,7 +7,7 @@
 //! the same problem (residuals equal to 1e-6 relative) — and (ii) be, among all minimisers, the
 //! one closest to the target — checked by the KKT conditions of Eq. 29 with W replaced by J F.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use nalgebra::SMatrix;
 use omega_cable::model::Wrench;

@@ -2,7 +2,7 @@
 //! allocation made while it solves feasible (2-D polygon), bound-active, infeasible
 //! (bounded least squares), M = 10 (general null space) and non-finite problems.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};

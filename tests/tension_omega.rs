@@ -5,7 +5,7 @@
 //! make the problem infeasible there while they are carried at 6 h; measured with the default
 //! bounds: the largest feasible X_b force is ≈ 15.2 N at 0 h and 12 h, ≈ 72.8 N at 6 h).
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use omega_cable::model::tension::{
     AllocationStatus, ClarabelAllocator, ExactAllocator, SolvePath, TensionAllocator,

@@ -6,7 +6,7 @@
 //!   most L·|δW| with a finite, problem-dependent Lipschitz bound (checked as: the response to
 //!   δW and to δW/10 scale linearly, i.e. no jump).
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use nalgebra::SMatrix;
 use omega_cable::model::Wrench;

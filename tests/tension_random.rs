@@ -5,7 +5,7 @@
 //! `|J F − W| < 1e-9 (|W| + F_max |J|_F)`; bounds hold exactly; KKT conditions (independent
 //! least-squares multipliers: stationarity, signs, complementarity); status `Optimal`.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use omega_cable::model::tension::{AllocationStatus, SolvePath, solve_exact};
 use tension_support::*;

@@ -11,7 +11,7 @@
 //!   not carried), and Clarabel (unreduced problem) reports it feasible only when it really
 //!   carries it, residual below the floor; W = 0 stays feasible.
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use nalgebra::{DMatrix, SMatrix, SVector};
 use omega_cable::model::tension::{
