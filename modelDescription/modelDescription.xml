@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{5c7c9520-9bf8-8040-b05a-a48165fd17f2}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{b5814963-f799-8e9e-88db-25d1537d7376}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -436,6 +436,70 @@
     <ScalarVariable name="reservedCableLength" valueReference="415" description="Running sum over cables of max_t L_j (Eq. 33)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="capacityMargin" valueReference="420" description="SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="solarPressureMargin" valueReference="421" description="Largest additional external force along -s (away from the paper&apos;s Sun, SPEC 10) the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="axisMarginPositive[1]" valueReference="422" description="Largest additional external force along +X_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="axisMarginPositive[2]" valueReference="423" description="Largest additional external force along +Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="axisMarginPositive[3]" valueReference="424" description="Largest additional external force along +Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="axisMarginNegative[1]" valueReference="425" description="Largest additional external force along -X_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="axisMarginNegative[2]" valueReference="426" description="Largest additional external force along -Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="axisMarginNegative[3]" valueReference="427" description="Largest additional external force along -Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="minCapacityMargin" valueReference="430" description="Running min of capacityMargin over communication points" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="minSolarPressureMargin" valueReference="431" description="Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="minAxisMarginPositive[1]" valueReference="432" description="Running min of axisMarginPositive: largest constant force along +X_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="minAxisMarginPositive[2]" valueReference="433" description="Running min of axisMarginPositive: largest constant force along +Y_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="minAxisMarginPositive[3]" valueReference="434" description="Running min of axisMarginPositive: largest constant force along +Z_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="minAxisMarginNegative[1]" valueReference="435" description="Running min of axisMarginNegative: largest constant force along -X_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="minAxisMarginNegative[2]" valueReference="436" description="Running min of axisMarginNegative: largest constant force along -Y_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="minAxisMarginNegative[3]" valueReference="437" description="Running min of axisMarginNegative: largest constant force along -Z_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -501,6 +565,22 @@
       <Unknown index="94" dependencies="29 30 31 32 33 34"/>
       <Unknown index="95" dependencies="29 30 31 32 33 34"/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="98" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="99" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="100" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="101" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="102" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="103" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="104" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="105" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="106" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="107" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="108" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="109" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="110" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="111" dependencies="29 30 31 32 33 34"/>
+      <Unknown index="112" dependencies="29 30 31 32 33 34"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="35" dependencies="16 17 27"/>
@@ -565,6 +645,22 @@
       <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="96" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="100" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="101" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="103" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="104" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="105" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="106" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="107" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="108" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="109" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="110" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="111" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
+      <Unknown index="112" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

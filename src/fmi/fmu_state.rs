@@ -26,7 +26,8 @@ pub const MAGIC: [u8; 8] = *b"OMGCABLE";
 /// Version of the serialized layout and payload schema.
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
-pub const FORMAT_VERSION: u32 = 2;
+/// 3: SPEC §11 margins and their running minima in the record and the criteria monitor.
+pub const FORMAT_VERSION: u32 = 3;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
@@ -135,6 +136,13 @@ pub fn decode(bytes: &[u8]) -> Result<InstanceData, String> {
     }
     if data.criteria.sample_count() > MAX_SAMPLES {
         return Err("corrupted state: implausible number of criteria samples".to_string());
+    }
+    let margins = [data.criteria.margins(), data.criteria.min_margins()];
+    if margins
+        .iter()
+        .any(|m| !m.capacity.is_finite() || m.directional().iter().any(|x| !x.is_finite()))
+    {
+        return Err("corrupted state: non-finite margin in the running criteria".to_string());
     }
     if matches!(data.state, State::Fatal | State::StepInProgress) {
         return Err(format!(

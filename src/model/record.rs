@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use super::attitude::EulerMotion;
 use super::criteria::CriteriaMonitor;
+use super::margins::DisturbanceMargins;
 use super::parameters::{Influence, Parameters};
 use super::units::{DisplayUnit, EdgeUnit, Unit};
 use super::{CABLE_COUNT, Sample};
@@ -50,6 +51,11 @@ pub struct DayRecord {
     pub tension_continuous: bool,
     /// Running Eq. 33 figure (m).
     pub reserved_cable_length: f64,
+    /// SPEC §11 margins of this instant (N; [`crate::model::margins`]): the last valid ones
+    /// when they could not be computed.
+    pub margins: DisturbanceMargins,
+    /// Running minima of the margins since the start (N).
+    pub min_margins: DisturbanceMargins,
 }
 
 impl DayRecord {
@@ -67,8 +73,8 @@ impl DayRecord {
         r
     }
 
-    /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
-    /// pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
+    /// The record of `sample`, with the running criteria (and the margins,
+    /// [`CriteriaMonitor::push_margins`]) of `monitor` *after* `sample` was pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
     /// `feasible` is [`Sample::is_feasible`].
     pub fn from_sample(
         sample: &Sample,
@@ -95,6 +101,8 @@ impl DayRecord {
             max_tension_second_difference: monitor.max_tension_second_difference(),
             tension_continuous: monitor.is_continuous(parameters.delta1, parameters.delta2),
             reserved_cable_length: monitor.reserved_cable_length(),
+            margins: *monitor.margins(),
+            min_margins: *monitor.min_margins(),
         }
     }
 }
@@ -387,7 +395,7 @@ use Influence::{Geometry, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 30] = [
+pub static OUTPUTS: [OutputSpec; 38] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -417,6 +425,22 @@ pub static OUTPUTS: [OutputSpec; 30] = [
         "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", (|r, _| bool_value(r.tension_continuous), |r, _, x| r.tension_continuous = x != 0.0)),
     real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
         "Running sum over cables of max_t L_j (Eq. 33)", (|r, _| r.reserved_cable_length, |r, _, x| r.reserved_cable_length = x)),
+    real("capacityMargin", "capacity_margin", Layout::Scalar, Unit::Newton, None, None, false, Wrench, 420, 1,
+        "SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside", (|r, _| r.margins.capacity, |r, _, x| r.margins.capacity = x)),
+    real("solarPressureMargin", "solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 421, 1,
+        "Largest additional external force along -s (away from the paper's Sun, SPEC 10) the cables carry", (|r, _| r.margins.solar_pressure, |r, _, x| r.margins.solar_pressure = x)),
+    real("axisMarginPositive[#]", "axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 422, 1,
+        "Largest additional external force along +@ the cables carry", (|r, k| at(&r.margins.axis_plus, k), |r, k, x| put(&mut r.margins.axis_plus, k, x))),
+    real("axisMarginNegative[#]", "axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 425, 1,
+        "Largest additional external force along -@ the cables carry", (|r, k| at(&r.margins.axis_minus, k), |r, k, x| put(&mut r.margins.axis_minus, k, x))),
+    real("minCapacityMargin", "min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 430, 1,
+        "Running min of capacityMargin over communication points", (|r, _| r.min_margins.capacity, |r, _, x| r.min_margins.capacity = x)),
+    real("minSolarPressureMargin", "min_solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 431, 1,
+        "Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far", (|r, _| r.min_margins.solar_pressure, |r, _, x| r.min_margins.solar_pressure = x)),
+    real("minAxisMarginPositive[#]", "min_axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 432, 1,
+        "Running min of axisMarginPositive: largest constant force along +@ carried so far", (|r, k| at(&r.min_margins.axis_plus, k), |r, k, x| put(&mut r.min_margins.axis_plus, k, x))),
+    real("minAxisMarginNegative[#]", "min_axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 435, 1,
+        "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
 ];
 
 /// One entry of the input table (external wrench on concentrator + PV, SPEC §5, §9).
