@@ -12,6 +12,7 @@ mod importer;
 
 use importer::{Fmu, OutputReader, Outputs, default_fmu_path};
 use nalgebra::Vector3;
+use omega_cable::model::DisturbanceMargins;
 use omega_cable::model::attitude::EulerMotion;
 use omega_cable::report::{DayFigures, DayRecord, plot_day, write_csv};
 use std::path::PathBuf;
@@ -59,6 +60,28 @@ fn record(o: &Outputs) -> DayRecord {
         max_tension_second_difference: o.get("maxTensionSecondDifference"),
         tension_continuous: o.continuous,
         reserved_cable_length: o.get("reservedCableLength"),
+        margins: margins(o, ""),
+        min_margins: margins(o, "min"),
+    }
+}
+
+/// The SPEC §11 margin outputs (`capacityMargin`, … or `minCapacityMargin`, …).
+fn margins(o: &Outputs, prefix: &str) -> DisturbanceMargins {
+    let name = |base: &str| {
+        if prefix.is_empty() {
+            base.to_string()
+        } else {
+            let mut c = base.chars();
+            let first = c.next().map(|f| f.to_ascii_uppercase()).unwrap_or(' ');
+            format!("{prefix}{first}{}", c.as_str())
+        }
+    };
+    let axis = |base: &str| std::array::from_fn(|k| o.get(&format!("{}[{}]", name(base), k + 1)));
+    DisturbanceMargins {
+        capacity: o.get(&name("capacityMargin")),
+        solar_pressure: o.get(&name("solarPressureMargin")),
+        axis_plus: axis("axisMarginPositive"),
+        axis_minus: axis("axisMarginNegative"),
     }
 }
 

@@ -589,6 +589,22 @@ pub fn output_names() -> Vec<String> {
     ] {
         names.push(n.to_string());
     }
+    for prefix in ["", "min"] {
+        let name = |base: &str| {
+            if prefix.is_empty() {
+                base.to_string()
+            } else {
+                format!("{prefix}{}{}", base[..1].to_ascii_uppercase(), &base[1..])
+            }
+        };
+        names.push(name("capacityMargin"));
+        names.push(name("solarPressureMargin"));
+        for base in ["axisMarginPositive", "axisMarginNegative"] {
+            for i in 1..=3 {
+                names.push(format!("{}[{i}]", name(base)));
+            }
+        }
+    }
     names
 }
 
@@ -615,15 +631,15 @@ impl Outputs {
     }
     /// Tension of cable j (1-based).
     pub fn tension(&self, j: usize) -> f64 {
-        self.reals[18 + 3 * (j - 1) + 2]
+        self.reals[18 + 4 * (j - 1) + 2]
     }
     /// Length of cable j (1-based).
     pub fn length(&self, j: usize) -> f64 {
-        self.reals[18 + 3 * (j - 1)]
+        self.reals[18 + 4 * (j - 1)]
     }
     /// Length rate of cable j (1-based).
     pub fn length_rate(&self, j: usize) -> f64 {
-        self.reals[18 + 3 * (j - 1) + 1]
+        self.reals[18 + 4 * (j - 1) + 1]
     }
 }
 
