@@ -136,6 +136,10 @@ impl Layout {
             Layout::PerCable => CABLE_COUNT,
         }
     }
+    /// True for a layout without components (never).
+    pub const fn is_empty(self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// One entry of the output table.
