@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{5c7c9520-9bf8-8040-b05a-a48165fd17f2}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{c7b9c309-70d8-8165-b252-689aa8ca0664}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -129,8 +129,8 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="7" start="1"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="failOnInfeasible" valueReference="20" description="Return fmi2Error instead of fmi2Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact">
@@ -436,6 +436,10 @@
     <ScalarVariable name="reservedCableLength" valueReference="415" description="Running sum over cables of max_t L_j (Eq. 33)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="rateLimitHeld" valueReference="430" description="Rate-limited allocator: |F_j(t) - F_j(t_prev)| &lt;= delta1 dt/360 s held at this step (always true for the other allocators)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -501,6 +505,7 @@
       <Unknown index="94" dependencies="29 30 31 32 33 34"/>
       <Unknown index="95" dependencies="29 30 31 32 33 34"/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies="29 30 31 32 33 34"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="35" dependencies="16 17 27"/>
@@ -565,6 +570,7 @@
       <Unknown index="94" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
       <Unknown index="96" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -20,6 +20,7 @@
 //! [`time_grid`]: crate::model::time_grid
 //! [`DayRecord`]: crate::model::DayRecord
 
+pub mod compare;
 pub mod day;
 pub mod figures;
 pub mod ranking;

@@ -26,7 +26,7 @@ pub const MAGIC: [u8; 8] = *b"OMGCABLE";
 /// Version of the serialized layout and payload schema.
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 

@@ -28,6 +28,9 @@ pub struct CriteriaMonitor {
     max_step: f64,
     max_second_difference: f64,
     max_lengths: [f64; CABLE_COUNT],
+    /// Time of the last sample (s), when pushed with [`Self::push_sample`]: with `last`, the
+    /// previous tensions of the rate-limited allocator (part of the FMU state).
+    last_time: Option<f64>,
 }
 
 impl Default for CriteriaMonitor {
@@ -47,6 +50,7 @@ impl CriteriaMonitor {
             max_step: 0.0,
             max_second_difference: 0.0,
             max_lengths: [0.0; CABLE_COUNT],
+            last_time: None,
         }
     }
     /// Push the sample of one time step.
@@ -69,10 +73,17 @@ impl CriteriaMonitor {
         self.before_last = self.last;
         self.last = *tensions;
         self.samples = self.samples.saturating_add(1);
+        self.last_time = None;
     }
     /// Push a model [`Sample`] (its tensions and lengths).
     pub fn push_sample(&mut self, sample: &Sample) {
         self.push(&sample.tensions, &sample.lengths);
+        self.last_time = Some(sample.time);
+    }
+    /// Time and tensions of the last sample pushed with [`Self::push_sample`] (the previous
+    /// communication point of the rate-limited allocator); `None` before the first sample.
+    pub fn previous(&self) -> Option<(f64, [f64; CABLE_COUNT])> {
+        self.last_time.map(|t| (t, self.last))
     }
     /// Number of samples pushed so far.
     pub fn sample_count(&self) -> u64 {

@@ -50,6 +50,9 @@ pub struct DayRecord {
     pub tension_continuous: bool,
     /// Running Eq. 33 figure (m).
     pub reserved_cable_length: f64,
+    /// The rate limit of the rate-limited allocator held at this step (see
+    /// [`Sample::rate_limit_held`]).
+    pub rate_limit_held: bool,
 }
 
 impl DayRecord {
@@ -69,7 +72,7 @@ impl DayRecord {
 
     /// The record of `sample`, with the running criteria of `monitor` *after* `sample` was
     /// pushed into it, judged against the δ1, δ2 of `parameters` (the one place tunables live).
-    /// `feasible` is [`Sample::is_feasible`].
+    /// `feasible` is [`Sample::is_feasible`]; `rate_limit_held` is [`Sample::rate_limit_held`].
     pub fn from_sample(
         sample: &Sample,
         monitor: &CriteriaMonitor,
@@ -95,6 +98,7 @@ impl DayRecord {
             max_tension_second_difference: monitor.max_tension_second_difference(),
             tension_continuous: monitor.is_continuous(parameters.delta1, parameters.delta2),
             reserved_cable_length: monitor.reserved_cable_length(),
+            rate_limit_held: sample.rate_limit_held,
         }
     }
 }
@@ -246,7 +250,7 @@ use Influence::{Geometry, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 30] = [
+pub static OUTPUTS: [OutputSpec; 31] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -276,6 +280,8 @@ pub static OUTPUTS: [OutputSpec; 30] = [
         "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", (|r, _| bool_value(r.tension_continuous), |r, _, x| r.tension_continuous = x != 0.0)),
     real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
         "Running sum over cables of max_t L_j (Eq. 33)", (|r, _| r.reserved_cable_length, |r, _, x| r.reserved_cable_length = x)),
+    boolean("rateLimitHeld", "rate_limit_held", 430,
+        "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
 ];
 
 /// One entry of the input table (external wrench on concentrator + PV, SPEC §5, §9).
