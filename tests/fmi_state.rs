@@ -314,6 +314,7 @@ fn crafted_states_violating_invariants_are_rejected() {
         0.0f64,
         0.0f64,
         [0.0f64; 8],
+        None::<f64>, // time of the last sample (rate-limited allocator, state format 3)
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
