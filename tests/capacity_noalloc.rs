@@ -4,40 +4,15 @@
 
 use omega_test_support::tension_support;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use nalgebra::Vector3;
 use omega_cable::model::capacity::{WrenchNorm, WrenchZonotope};
 use omega_cable::model::tension::TensionBounds;
 use tension_support::*;
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Only allocations of the test thread are counted (the harness has its own threads).
-    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-// SAFETY: forwards to the system allocator, only counting calls.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        }
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use omega_test_support::alloc_count::{ThreadCountingAllocator, allocations};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: ThreadCountingAllocator = ThreadCountingAllocator;
 
 #[test]
 fn capacity_margin_does_not_allocate() {
@@ -68,7 +43,7 @@ fn capacity_margin_does_not_allocate() {
     ];
     let norm = WrenchNorm::new(1500.0).unwrap();
     let mut sink = 0.0;
-    COUNTING.with(|c| c.set(true));
+    let before = allocations();
     for (j, w) in j8.iter().zip(&w8) {
         let z = WrenchZonotope::new(j, b.min, b.max, norm).unwrap();
         let (m, d) = z.margins(w, &dirs).unwrap();
@@ -79,13 +54,11 @@ fn capacity_margin_does_not_allocate() {
         let z = WrenchZonotope::new(j, b.min, b.max, norm).unwrap();
         sink += z.margins(w, &dirs).unwrap().0.value;
     }
-    COUNTING.with(|c| c.set(false));
-    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    let n = allocations() - before;
     assert!(sink.is_finite());
     assert_eq!(n, 0, "the capacity margin allocated {n} times");
     // Control: the counter does see allocations.
-    COUNTING.with(|c| c.set(true));
+    let before = allocations();
     let v = std::hint::black_box(vec![1u8; 16]);
-    COUNTING.with(|c| c.set(false));
-    assert!(ALLOCATIONS.load(Ordering::SeqCst) > 0 && v.len() == 16);
+    assert!(allocations() > before && v.len() == 16);
 }

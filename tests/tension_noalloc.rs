@@ -4,41 +4,16 @@
 
 use omega_test_support::tension_support;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
-
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{
     ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
 };
 use tension_support::*;
 
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    /// Only allocations of the test thread are counted (the harness has its own threads).
-    static COUNTING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-// SAFETY: forwards to the system allocator, only counting calls.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        }
-        // SAFETY: same contract as the caller's.
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
+use omega_test_support::alloc_count::{ThreadCountingAllocator, allocations};
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: ThreadCountingAllocator = ThreadCountingAllocator;
 
 #[test]
 fn exact_allocator_does_not_allocate() {
@@ -62,8 +37,7 @@ fn exact_allocator_does_not_allocate() {
     let nan = Wrench::repeat(f64::NAN);
     let mut exact = ExactAllocator::default();
     let mut sink = 0.0;
-    COUNTING.with(|c| c.set(true));
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     for (j, w) in j8.iter().zip(&w8) {
         sink += exact.allocate(j, w, &b).tensions[0];
         sink += exact.allocate(j, &huge, &b).tensions[0];
@@ -73,7 +47,7 @@ fn exact_allocator_does_not_allocate() {
         sink += exact.allocate(j, w, &b).tensions[0];
         sink += exact.allocate(j, &Wrench::repeat(1e6), &b).tensions[0];
     }
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
     assert!(sink.is_finite());
     assert_eq!(
         after - before,
@@ -83,9 +57,6 @@ fn exact_allocator_does_not_allocate() {
     );
     // Control: the counter does see allocations (Clarabel allocates).
     let c = ClarabelAllocator::default().allocate(&j8[0], &w8[0], &b);
-    assert!(
-        ALLOCATIONS.load(Ordering::SeqCst) > after,
-        "counting allocator not active"
-    );
+    assert!(allocations() > after, "counting allocator not active");
     assert!(c.tensions[0].is_finite());
 }

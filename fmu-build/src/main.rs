@@ -4,7 +4,7 @@
 //! 1. `cargo build --release --lib -p omega-cable -p fmu-build --no-default-features` (xtask
 //!    pattern; `-p fmu-build` only unifies features with this binary's build so nothing is
 //!    compiled twice; without the default `cli` feature the FMU links only the physics and FMI
-//!    dependencies) → `target/release/libomega_cable.so`.
+//!    dependencies) → `target/release/libomega_cable_fmu.so` and `libomega_environment_fmu.so`.
 //! 2. `modelDescription.xml` = [`omega_cable::fmi::model_description::render`]; it must equal the
 //!    checked-in `modelDescription/modelDescription.xml` byte for byte (run with
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
@@ -19,7 +19,11 @@
 //! 5. ZIP (deflate, forward slashes, no prefix, no symlinks, no ZIP64), then re-read and lint it.
 //!
 //! Options: `--update-model-description` (write render() to the checked-in file first),
-//! `--skip-build` (package the existing `target/release/libomega_cable.so`).
+//! `--skip-build` (package the existing `target/release/libomega_*_fmu.so`).
+//!
+//! Longer than 800 lines because it is the whole packaging pipeline of both FMUs and the SSP
+//! (build, binary checks, XML check, archive and lint, documentation, SSD); the natural split
+//! is one module per step, left for when a third archive appears.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;

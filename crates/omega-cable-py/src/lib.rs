@@ -17,6 +17,11 @@
 //! Columns cross into Python as numpy arrays that own the Rust `Vec` (no copy); the Python layer
 //! wraps them into `pyarrow` arrays (no copy for numbers). Every computation runs with the GIL
 //! released ([`Python::detach`]).
+//!
+//! Longer than 800 lines because it is the whole Python boundary in one file: argument
+//! conversion and errors, the day and sweep column builders and the chunk/rank entry points of
+//! the distributed sweep share private helpers; split it (arguments / columns / entry points)
+//! when it grows further.
 
 use std::str::FromStr;
 
