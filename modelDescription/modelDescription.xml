@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{370e3816-2f11-8243-a3f8-0b98b1b36391}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{bf071c28-c517-8566-9bff-7687d2e7fb91}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -568,6 +568,70 @@
     <ScalarVariable name="winchEnergyDrawn" valueReference="419" description="Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)" causality="output" variability="discrete" initial="calculated">
       <Real unit="J" min="0"/>
     </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="capacityMargin" valueReference="420" description="SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="solarPressureMargin" valueReference="421" description="Largest additional external force along -s (away from the paper&apos;s Sun, SPEC 10) the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="axisMarginPositive[1]" valueReference="422" description="Largest additional external force along +X_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="axisMarginPositive[2]" valueReference="423" description="Largest additional external force along +Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="axisMarginPositive[3]" valueReference="424" description="Largest additional external force along +Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="axisMarginNegative[1]" valueReference="425" description="Largest additional external force along -X_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="axisMarginNegative[2]" valueReference="426" description="Largest additional external force along -Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="axisMarginNegative[3]" valueReference="427" description="Largest additional external force along -Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="minCapacityMargin" valueReference="430" description="Running min of capacityMargin over communication points" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="minSolarPressureMargin" valueReference="431" description="Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="minAxisMarginPositive[1]" valueReference="432" description="Running min of axisMarginPositive: largest constant force along +X_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="minAxisMarginPositive[2]" valueReference="433" description="Running min of axisMarginPositive: largest constant force along +Y_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="minAxisMarginPositive[3]" valueReference="434" description="Running min of axisMarginPositive: largest constant force along +Z_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="minAxisMarginNegative[1]" valueReference="435" description="Running min of axisMarginNegative: largest constant force along -X_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="minAxisMarginNegative[2]" valueReference="436" description="Running min of axisMarginNegative: largest constant force along -Y_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="minAxisMarginNegative[3]" valueReference="437" description="Running min of axisMarginNegative: largest constant force along -Z_b carried so far" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N" min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -653,6 +717,22 @@
       <Unknown index="124" dependencies="31 32 33 34 35 36"/>
       <Unknown index="125" dependencies="31 32 33 34 35 36"/>
       <Unknown index="126" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="127" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="128" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="129" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="130" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="131" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="132" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="133" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="134" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="135" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="136" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="137" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="138" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="139" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="140" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="141" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="142" dependencies="31 32 33 34 35 36"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="45" dependencies="16 17 27"/>
@@ -737,6 +817,22 @@
       <Unknown index="124" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
       <Unknown index="125" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
       <Unknown index="126" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="127" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="128" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="129" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="130" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="131" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="132" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="133" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="134" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="135" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="136" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="137" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="138" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="141" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="142" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -322,6 +322,10 @@ fn crafted_states_violating_invariants_are_rejected() {
         (0.0f64, 0.0f64),
         0.0f64,
         0.0f64,
+        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+        0u64,
+        0u64,
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
@@ -338,4 +342,21 @@ fn crafted_states_violating_invariants_are_rejected() {
     data.inputs[4] = f64::INFINITY;
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert_eq!(g.state(), State::Instantiated);
+    // a NaN margin in the running minima would reach minCapacityMargin: rejected
+    let nan_margin = (
+        0u64,
+        [0.0f64; 8],
+        [0.0f64; 8],
+        0.0f64,
+        0.0f64,
+        [0.0f64; 8],
+        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+        (f64::NAN, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+        1u64,
+        0u64,
+    );
+    let mut data = decode(&good).unwrap();
+    data.criteria = postcard::from_bytes(&postcard::to_stdvec(&nan_margin).unwrap()).unwrap();
+    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert!(g.sink.last().unwrap().message.contains("non-finite margin"));
 }

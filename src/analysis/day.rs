@@ -58,6 +58,9 @@ mod tests {
         assert_eq!(records.len(), samples.len());
         for (r, s) in records.iter().zip(&samples) {
             monitor.push_sample(s);
+            monitor
+                .push_margins(model.mechanism().margins(&p, s))
+                .unwrap();
             let t_ref = [p.reference_temperature; crate::model::CABLE_COUNT];
             assert_eq!(*r, DayRecord::from_sample(s, &t_ref, &monitor, &p));
         }

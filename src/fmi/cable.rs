@@ -82,7 +82,17 @@ impl FmuModel for CableFmu {
         };
         (record, outcome)
     }
-    fn running_plausible(running: &CriteriaMonitor) -> bool {
-        running.sample_count() <= MAX_SAMPLES
+    fn check_running(running: &CriteriaMonitor) -> Result<(), &'static str> {
+        if running.sample_count() > MAX_SAMPLES {
+            return Err("implausible number of criteria samples");
+        }
+        let margins = [running.margins(), running.min_margins()];
+        if margins
+            .iter()
+            .any(|m| !m.capacity.is_finite() || m.directional().iter().any(|x| !x.is_finite()))
+        {
+            return Err("non-finite margin in the running criteria");
+        }
+        Ok(())
     }
 }

@@ -290,7 +290,7 @@ impl FmuModel for EnvironmentFmu {
     ) -> (EnvironmentSample, Outcome) {
         (cache.evaluate(t), Outcome::Ok)
     }
-    fn running_plausible(_running: &()) -> bool {
-        true
+    fn check_running(_running: &()) -> Result<(), &'static str> {
+        Ok(())
     }
 }

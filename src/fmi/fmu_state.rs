@@ -30,7 +30,8 @@ pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
 /// 3: the running criteria before the current sample (direct feedthrough).
-pub const FORMAT_VERSION: u32 = 3;
+/// 4: SPEC §11 margins and their running minima in the record and the criteria monitor.
+pub const FORMAT_VERSION: u32 = 4;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
@@ -144,8 +145,8 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
     if (0..inputs.len()).any(|i| !M::input_spec(i).is_some_and(|s| s.range.contains(inputs[i]))) {
         return Err("corrupted state: input outside its declared range".to_string());
     }
-    if !M::running_plausible(&data.criteria) || !M::running_plausible(&data.criteria_before) {
-        return Err("corrupted state: implausible number of criteria samples".to_string());
+    for running in [&data.criteria, &data.criteria_before] {
+        M::check_running(running).map_err(|why| format!("corrupted state: {why}"))?;
     }
     if matches!(data.state, State::Fatal | State::StepInProgress) {
         return Err(format!(

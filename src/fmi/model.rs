@@ -100,6 +100,7 @@ pub trait FmuModel: Sized + Copy + Debug + 'static {
         inputs: &Self::Inputs,
         running: &mut Self::Running,
     ) -> (Self::Record, Outcome);
-    /// A deserialized running state is plausible (invariants of states this FMU produces).
-    fn running_plausible(running: &Self::Running) -> bool;
+    /// A deserialized running state is plausible (invariants of states this FMU produces);
+    /// else the reason, completing "corrupted state: …".
+    fn check_running(running: &Self::Running) -> Result<(), &'static str>;
 }

@@ -16,10 +16,16 @@
 //! and the running winch energies ∫ Σ_j P_j dt (signed) and ∫ Σ_j max(P_j, 0) dt (drawn) by
 //! the trapezoid rule over the actual times of the samples (variable spacing allowed). The
 //! Eq. 30/31 figures are differences between consecutive samples whatever their spacing.
+//!
+//! And the SPEC §11 margins ([`super::margins`]): the margins of the last instant whose
+//! margins could be computed, and their running minima since the start (the largest constant
+//! disturbance carried at every instant so far).
 
 use serde::{Deserialize, Serialize};
 
 use super::CABLE_COUNT;
+use super::capacity::CapacityError;
+use super::margins::DisturbanceMargins;
 use super::pipeline::Sample;
 
 /// Running design criteria over the samples pushed so far (one per communication point).
@@ -48,6 +54,14 @@ pub struct CriteriaMonitor {
     energy: f64,
     /// ∫ Σ_j max(P_j, 0) dt (J).
     energy_drawn: f64,
+    /// Margins of the last instant they were computed for (0 before any).
+    margins: DisturbanceMargins,
+    /// Running minima of the margins (0 before any).
+    min_margins: DisturbanceMargins,
+    /// Instants whose margins were computed.
+    margin_samples: u64,
+    /// Instants whose margins could not be computed (bad input; the last values were kept).
+    margin_errors: u64,
 }
 
 impl Default for CriteriaMonitor {
@@ -74,6 +88,10 @@ impl CriteriaMonitor {
             last_power: (0.0, 0.0),
             energy: 0.0,
             energy_drawn: 0.0,
+            margins: DisturbanceMargins::default(),
+            min_margins: DisturbanceMargins::default(),
+            margin_samples: 0,
+            margin_errors: 0,
         }
     }
     /// Push the sample of one time step.
@@ -144,6 +162,44 @@ impl CriteriaMonitor {
     /// regeneration draw.
     pub fn winch_energy_drawn(&self) -> f64 {
         self.energy_drawn
+    }
+    /// Push the margins of one instant: on success they become the current margins and enter
+    /// the running minima; on error the last valid values are kept and the error is counted
+    /// (the caller reports it). Returns the error back.
+    pub fn push_margins(
+        &mut self,
+        margins: Result<DisturbanceMargins, CapacityError>,
+    ) -> Result<(), CapacityError> {
+        match margins {
+            Ok(m) => {
+                self.min_margins = if self.margin_samples == 0 {
+                    m
+                } else {
+                    self.min_margins.min(&m)
+                };
+                self.margins = m;
+                self.margin_samples = self.margin_samples.saturating_add(1);
+                Ok(())
+            }
+            Err(e) => {
+                self.margin_errors = self.margin_errors.saturating_add(1);
+                Err(e)
+            }
+        }
+    }
+    /// The margins of the last instant they could be computed for (all 0 before any).
+    pub fn margins(&self) -> &DisturbanceMargins {
+        &self.margins
+    }
+    /// Running minima of the margins since the start (all 0 before any): the smallest capacity
+    /// margin, and the largest constant disturbance along each direction carried at every
+    /// instant so far.
+    pub fn min_margins(&self) -> &DisturbanceMargins {
+        &self.min_margins
+    }
+    /// Instants whose margins were computed / could not be computed.
+    pub fn margin_counts(&self) -> (u64, u64) {
+        (self.margin_samples, self.margin_errors)
     }
     /// Number of samples pushed so far.
     pub fn sample_count(&self) -> u64 {

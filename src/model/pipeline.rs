@@ -8,8 +8,10 @@
 //! 3. the required wrench W = [F; T] − W_ext ([`WrenchModel`]);
 //! 4. the tensions of Eq. 29 from the allocator selected by [`Parameters::allocator`].
 //!
-//! 5. the running design criteria (Eqs. 30–33), the winch energies, and the output record
-//!    with the winch commands and power of SPEC §12 ([`Mechanism::step`], [`super::winch`]).
+//! 5. the disturbance margins of SPEC §11 ([`Mechanism::margins`], module
+//!    [`super::margins`]), the running design criteria (Eqs. 30–33) with the running minima of
+//!    the margins, the winch energies, and the output record with the winch commands and power
+//!    of SPEC §12 ([`Mechanism::step`], [`super::winch`]).
 //!
 //! Steps 1 and 3 do not depend on the cable layout: [`Mechanism::shared_mechanics`] computes
 //! them, [`Mechanism::evaluate_with`] runs steps 2 and 4 on them, and [`Mechanism::evaluate`]
@@ -29,10 +31,12 @@
 use nalgebra::Vector6;
 
 use super::attitude::{Attitude, AttitudeModel, EulerMotion};
+use super::capacity::CapacityError;
 use super::criteria::CriteriaMonitor;
 use super::dynamics::WrenchModel;
 use super::geometry::CableGeometry;
 use super::kinematics::{CableState, StructureMatrix};
+use super::margins::{DisturbanceMargins, disturbance_margins};
 use super::record::DayRecord;
 use super::tension::{
     AllocationStatus, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
@@ -153,6 +157,8 @@ pub struct Mechanism {
     geometry: CableGeometry,
     dynamics: WrenchModel,
     allocator: Allocator,
+    /// Torque length of the margins' wrench norm, R_1 (SPEC §11).
+    margin_length: f64,
 }
 
 impl Mechanism {
@@ -164,6 +170,7 @@ impl Mechanism {
             geometry: CableGeometry::from_parameters(parameters)?,
             dynamics: WrenchModel::from_parameters(parameters),
             allocator: Allocator::new(parameters.allocator),
+            margin_length: parameters.concentrator_radius,
         })
     }
     /// The attitude law.
@@ -250,10 +257,53 @@ impl Mechanism {
         let shared = self.shared_mechanics(t, external);
         self.evaluate_with(parameters, &shared)
     }
-    /// Steps 1–5: evaluate at `t` with `inputs.external`, push the sample and the cable
-    /// temperatures into the running criteria `monitor` (design criteria, winch energies,
-    /// backward differences) and return the output record (with δ1, δ2 from `parameters`;
-    /// unstretched lengths and winch power of SPEC §12, [`super::winch`]), plus the sample.
+    /// ŝ^b(t): the unit vector to the Sun of the paper's case in body coordinates (SPEC §2,
+    /// §10: λ_s = 90° fixed, ŝ^b = (sC, −S, cC) with c, s of ω_E (t − t_0)) — the Sun the PV
+    /// array points at.
+    pub fn sun_direction(&self, t: f64) -> nalgebra::Vector3<f64> {
+        let a = &self.attitude;
+        let e = a.obliquity();
+        crate::environment::sun::sun_direction_body(
+            a.orbit_rate() * (t - a.time_origin()),
+            std::f64::consts::FRAC_PI_2,
+            e.cos(),
+            e.sin(),
+        )
+    }
+    /// The SPEC §11 margins of `sample` ([`super::margins`]) with the tension bounds of
+    /// `parameters`, the torque length R_1 and the paper's Sun at the sample's time.
+    /// Allocation free.
+    pub fn margins(
+        &self,
+        parameters: &Parameters,
+        sample: &Sample,
+    ) -> Result<DisturbanceMargins, CapacityError> {
+        self.margins_with_sun(parameters, sample, &self.sun_direction(sample.time))
+    }
+    /// [`Mechanism::margins`] with the Sun direction `sun` (ŝ^b) given (a sweep computes it
+    /// once per instant).
+    pub fn margins_with_sun(
+        &self,
+        parameters: &Parameters,
+        sample: &Sample,
+        sun: &nalgebra::Vector3<f64>,
+    ) -> Result<DisturbanceMargins, CapacityError> {
+        disturbance_margins(
+            &sample.structure,
+            &sample.wrench,
+            parameters.tension_min,
+            parameters.tension_max,
+            self.margin_length,
+            sun,
+        )
+    }
+    /// Steps 1–5: evaluate at `t` with `inputs.external`, compute the margins, push the
+    /// sample, the cable temperatures and the margins into the running criteria `monitor`
+    /// (design criteria, winch energies, backward differences, margin minima) and return the
+    /// output record (with δ1, δ2 from `parameters`; unstretched lengths and winch power of
+    /// SPEC §12, [`super::winch`]), plus the sample. When the margins cannot be computed (bad
+    /// input: [`CapacityError`]) the record keeps the last valid margins and the monitor counts
+    /// the error ([`CriteriaMonitor::margin_counts`]); never NaN.
     pub fn step(
         &mut self,
         parameters: &Parameters,
@@ -263,6 +313,7 @@ impl Mechanism {
     ) -> (DayRecord, Sample) {
         let sample = self.evaluate(parameters, t, &inputs.external);
         monitor.push_point(&sample, &inputs.cable_temperatures);
+        let _ = monitor.push_margins(self.margins(parameters, &sample));
         let record =
             DayRecord::from_sample(&sample, &inputs.cable_temperatures, monitor, parameters);
         (record, sample)

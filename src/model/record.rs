@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use super::attitude::EulerMotion;
 use super::criteria::CriteriaMonitor;
+use super::margins::DisturbanceMargins;
 use super::parameters::{Influence, Parameters};
 use super::units::{DisplayUnit, Unit};
 use super::{CABLE_COUNT, Sample};
@@ -63,6 +64,11 @@ pub struct DayRecord {
     pub winch_energy: f64,
     /// Running ∫ Σ_j max(P_j, 0) dt (J).
     pub winch_energy_drawn: f64,
+    /// SPEC §11 margins of this instant (N; [`crate::model::margins`]): the last valid ones
+    /// when they could not be computed.
+    pub margins: DisturbanceMargins,
+    /// Running minima of the margins since the start (N).
+    pub min_margins: DisturbanceMargins,
 }
 
 impl DayRecord {
@@ -83,7 +89,8 @@ impl DayRecord {
     /// The record of `sample` with the cable temperatures `temperatures` (K), with the running
     /// criteria of `monitor` *after* `sample` was pushed into it
     /// ([`CriteriaMonitor::push_point`]), judged against the δ1, δ2 of `parameters` (the one
-    /// place tunables live). `feasible` is [`Sample::is_feasible`].
+    /// place tunables live), and the margins ([`CriteriaMonitor::push_margins`]).
+    /// `feasible` is [`Sample::is_feasible`].
     pub fn from_sample(
         sample: &Sample,
         temperatures: &[f64; CABLE_COUNT],
@@ -132,6 +139,8 @@ impl DayRecord {
             winch_power_drawn,
             winch_energy: monitor.winch_energy(),
             winch_energy_drawn: monitor.winch_energy_drawn(),
+            margins: *monitor.margins(),
+            min_margins: *monitor.min_margins(),
         }
     }
 }
@@ -283,7 +292,7 @@ use Influence::{Geometry, Temperature, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 36] = [
+pub static OUTPUTS: [OutputSpec; 44] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -325,6 +334,22 @@ pub static OUTPUTS: [OutputSpec; 36] = [
         "Running signed winch energy, integral of sum_j P_j dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy, |r, _, x| r.winch_energy = x)),
     real("winchEnergyDrawn", "winch_energy_drawn", Layout::Scalar, Unit::Joule, None, Some(0.0), true, Wrench, 419, 1,
         "Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy_drawn, |r, _, x| r.winch_energy_drawn = x)),
+    real("capacityMargin", "capacity_margin", Layout::Scalar, Unit::Newton, None, None, false, Wrench, 420, 1,
+        "SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside", (|r, _| r.margins.capacity, |r, _, x| r.margins.capacity = x)),
+    real("solarPressureMargin", "solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 421, 1,
+        "Largest additional external force along -s (away from the paper's Sun, SPEC 10) the cables carry", (|r, _| r.margins.solar_pressure, |r, _, x| r.margins.solar_pressure = x)),
+    real("axisMarginPositive[#]", "axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 422, 1,
+        "Largest additional external force along +@ the cables carry", (|r, k| at(&r.margins.axis_plus, k), |r, k, x| put(&mut r.margins.axis_plus, k, x))),
+    real("axisMarginNegative[#]", "axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 425, 1,
+        "Largest additional external force along -@ the cables carry", (|r, k| at(&r.margins.axis_minus, k), |r, k, x| put(&mut r.margins.axis_minus, k, x))),
+    real("minCapacityMargin", "min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 430, 1,
+        "Running min of capacityMargin over communication points", (|r, _| r.min_margins.capacity, |r, _, x| r.min_margins.capacity = x)),
+    real("minSolarPressureMargin", "min_solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 431, 1,
+        "Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far", (|r, _| r.min_margins.solar_pressure, |r, _, x| r.min_margins.solar_pressure = x)),
+    real("minAxisMarginPositive[#]", "min_axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 432, 1,
+        "Running min of axisMarginPositive: largest constant force along +@ carried so far", (|r, k| at(&r.min_margins.axis_plus, k), |r, k, x| put(&mut r.min_margins.axis_plus, k, x))),
+    real("minAxisMarginNegative[#]", "min_axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 435, 1,
+        "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};
