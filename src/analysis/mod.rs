@@ -12,7 +12,8 @@
 //! | [`figures`] | SPEC §8 | [`DayFigures`]: every SPEC §8 figure and Eqs. 30, 31, 33 measured on a run |
 //! | [`reference`](mod@reference) | SPEC §8 | [`spec8`]: the reference figures of `reference/spec8.toml` |
 //! | [`sweep`] | Sec. 4.3, SPEC §7 | [`run_sweep`]: every layout of a (φ, θ, λ) grid over a day |
-//! | [`ranking`](mod@ranking) | Sec. 4.3, SPEC §7 | [`ranking()`], [`pareto_front`], [`SweepReport`] |
+//! | [`ranking`](mod@ranking) | Sec. 4.3, SPEC §7, §11 | [`ranking()`], [`pareto_front`], [`robust_ranking`], [`robust_pareto_front`], [`SweepReport`] |
+//! | [`robust`] | SPEC §11 | [`smallest_tension_max`]: the smallest F_max that carries a constant disturbance all day |
 //!
 //! [`Model::run`]: crate::model::Model::run
 //! [`Model::evaluate_with`]: crate::model::Model::evaluate_with
@@ -24,13 +25,18 @@ pub mod day;
 pub mod figures;
 pub mod ranking;
 pub mod reference;
+pub mod robust;
 pub mod sweep;
 
 pub use day::{DAY_S, instant_count, run_day};
 pub use figures::DayFigures;
-pub use ranking::{SweepReport, pareto_front, ranking};
+pub use ranking::{
+    RankBy, SweepReport, pareto_front, ranking, robust_pareto_front, robust_ranking, robust_score,
+};
 pub use reference::{FigureId, Reference, ReferenceFigure, spec8};
+pub use robust::{TensionMaxNeed, smallest_tension_max};
 pub use sweep::{
-    GridAxis, LayoutClass, LayoutFigures, LayoutSummary, SharedTimeline, SweepGrid,
-    evaluate_layout, layout_parameters, run_sweep,
+    Disturbance, GridAxis, LayoutClass, LayoutFigures, LayoutSummary, MarginFigures,
+    SharedTimeline, SweepGrid, SweepOptions, evaluate_layout, evaluate_layout_with,
+    layout_parameters, run_sweep, run_sweep_with,
 };

@@ -6,6 +6,20 @@
 //! ties broken by the smaller Eq. 30 figure, then grid order. [`pareto_front`] gives the
 //! layouts feasible at every step that no other such layout beats on both continuity (Eq. 30)
 //! and lightweight (Eq. 33). [`SweepReport`] gathers a finished sweep with both.
+//!
+//! **Robust ranking** ([`robust_ranking`], `--rank robust`): by the score
+//!
+//! ```text
+//!   ρ = s_min / L_res   [N/m],   s_min = min over the instants of the capacity margin (SPEC §11),
+//!                                L_res = Σ_j max_t L_j (Eq. 33),
+//! ```
+//!
+//! the worst-case capacity margin bought per metre of reserved cable, largest first; ties by the
+//! larger `s_min`, then grid order; layouts without margins (rejected, or margins not computed)
+//! last. A layout infeasible at some instant has `s_min < 0` and so ranks below every layout
+//! feasible all day. [`robust_pareto_front`]: the layouts feasible at every step that no other
+//! such layout beats on all three of lightweight (Eq. 33, smaller), worst-case margin
+//! (`s_min`, larger) and continuity (Eq. 30, smaller).
 
 use serde::Serialize;
 
@@ -60,6 +74,89 @@ pub fn pareto_front(layouts: &[LayoutSummary]) -> Vec<usize> {
     front
 }
 
+/// How `omega-cable sweep` ranks layouts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum RankBy {
+    /// Feasibility and Eq. 32 classes, then lightest ([`ranking`]).
+    #[default]
+    Lightweight,
+    /// Largest worst-case capacity margin per metre of cable ([`robust_ranking`]).
+    Robust,
+}
+
+/// The robust score ρ = s_min / L_res (N/m) of a layout, if it has margins.
+pub fn robust_score(s: &LayoutSummary) -> Option<f64> {
+    let f = s.figures?;
+    let m = f.margins?;
+    Some(m.min_capacity_margin_n / f.reserved_cable_length_m)
+}
+
+/// Indices of `layouts` by the robust score, best first (see the module doc).
+pub fn robust_ranking(layouts: &[LayoutSummary]) -> Vec<usize> {
+    let key = |i: usize| {
+        let s = &layouts[i];
+        let m = s
+            .figures
+            .and_then(|f| f.margins)
+            .map(|m| m.min_capacity_margin_n);
+        (robust_score(s), m)
+    };
+    let mut order: Vec<usize> = (0..layouts.len()).collect();
+    order.sort_by(|&a, &b| {
+        let (ra, ma) = key(a);
+        let (rb, mb) = key(b);
+        match (ra, rb) {
+            (Some(x), Some(y)) => y
+                .total_cmp(&x)
+                .then(mb.unwrap_or(0.0).total_cmp(&ma.unwrap_or(0.0))),
+            (Some(_), None) => std::cmp::Ordering::Less,
+            (None, Some(_)) => std::cmp::Ordering::Greater,
+            (None, None) => std::cmp::Ordering::Equal,
+        }
+        .then(a.cmp(&b))
+    });
+    order
+}
+
+/// Indices of the layouts feasible at every step (with margins) that are Pareto-optimal in
+/// (Eq. 33 reserved length ↓, worst-case capacity margin ↑, Eq. 30 max tension step ↓),
+/// lightest first.
+pub fn robust_pareto_front(layouts: &[LayoutSummary]) -> Vec<usize> {
+    let mut pts: Vec<(usize, f64, f64, f64)> = layouts
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| {
+            let f = s.figures.filter(|f| f.feasible)?;
+            let m = f.margins?;
+            Some((
+                i,
+                f.reserved_cable_length_m,
+                -m.min_capacity_margin_n,
+                f.max_tension_step_n,
+            ))
+        })
+        .collect();
+    pts.sort_by(|a, b| {
+        a.1.total_cmp(&b.1)
+            .then(a.2.total_cmp(&b.2))
+            .then(a.3.total_cmp(&b.3))
+            .then(a.0.cmp(&b.0))
+    });
+    let dominates = |a: &(usize, f64, f64, f64), b: &(usize, f64, f64, f64)| {
+        a.1 <= b.1 && a.2 <= b.2 && a.3 <= b.3 && (a.1 < b.1 || a.2 < b.2 || a.3 < b.3)
+    };
+    let mut front: Vec<(usize, f64, f64, f64)> = Vec::new();
+    // Sorted by the first objective: a point can only be dominated by one before it, and a
+    // dominated point's dominator is on the front or dominated by a front point.
+    for p in pts {
+        if !front.iter().any(|q| dominates(q, &p)) {
+            front.push(p);
+        }
+    }
+    front.into_iter().map(|p| p.0).collect()
+}
+
 /// Everything a sweep produced, as written to `sweep.json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SweepReport {
@@ -81,10 +178,28 @@ pub struct SweepReport {
     pub layouts_meeting_eq32: usize,
     /// Smallest Eq. 30 figure among layouts feasible at every step (N).
     pub smallest_feasible_max_tension_step_n: Option<f64>,
+    /// How [`Self::ranking`] ranks.
+    pub rank_by: RankBy,
     /// Grid indices best first.
     pub ranking: Vec<usize>,
+    /// Grid indices by the robust score ([`robust_ranking`]), best first (empty without
+    /// margins).
+    pub robust_ranking: Vec<usize>,
     /// Pareto front of continuity (Eq. 30) vs lightweight (Eq. 33), lightest first.
     pub pareto_front: Vec<usize>,
+    /// Pareto front of lightweight vs worst-case margin vs continuity ([`robust_pareto_front`]).
+    pub robust_pareto_front: Vec<usize>,
+    /// The layout carrying the largest constant Sun-following SRP force all day:
+    /// (index, force in N).
+    pub largest_solar_pressure_carried: Option<(usize, f64)>,
+    /// The disturbance applied at every instant, as given (N; SRP reaction mode or none).
+    pub disturbance_force_n: [f64; 3],
+    /// SRP reaction mode applied at every instant (1 free-flying, 2 antenna station keeping).
+    pub disturbance_srp_mode: Option<i32>,
+    /// `--carry`: the constant Sun-following force (N) whose smallest tensionMax was sought.
+    pub carry_force_n: Option<f64>,
+    /// The smallest tensionMax of the layouts it was sought for ([`super::smallest_tension_max`]).
+    pub tension_max_needs: Vec<super::TensionMaxNeed>,
     /// The paper's layout (φ, θ, λ) = (50°, 60°, 60°) if it is on the grid: (index, rank 1-based).
     pub paper_layout: Option<(usize, usize)>,
     /// Every layout, in grid order.
@@ -100,8 +215,52 @@ impl SweepReport {
         grid: SweepGrid,
         layouts: Vec<LayoutSummary>,
     ) -> Self {
-        let ranking = ranking(&layouts);
+        Self::ranked(
+            base_parameters,
+            step_s,
+            days,
+            grid,
+            layouts,
+            RankBy::Lightweight,
+        )
+    }
+
+    /// [`Self::new`] ranked by `rank_by`.
+    pub fn ranked(
+        base_parameters: Parameters,
+        step_s: f64,
+        days: f64,
+        grid: SweepGrid,
+        layouts: Vec<LayoutSummary>,
+        rank_by: RankBy,
+    ) -> Self {
+        let has_margins = layouts
+            .iter()
+            .any(|s| s.figures.is_some_and(|f| f.margins.is_some()));
+        let robust = if has_margins {
+            robust_ranking(&layouts)
+        } else {
+            Vec::new()
+        };
+        let ranking = match rank_by {
+            RankBy::Robust if has_margins => robust.clone(),
+            _ => ranking(&layouts),
+        };
+        let rank_by = if has_margins {
+            rank_by
+        } else {
+            RankBy::Lightweight
+        };
         let pareto_front = pareto_front(&layouts);
+        let robust_front = robust_pareto_front(&layouts);
+        let largest = layouts
+            .iter()
+            .enumerate()
+            .filter_map(|(i, s)| {
+                let f = s.figures.filter(|f| f.feasible)?;
+                Some((i, f.margins?.min_solar_pressure_margin_n))
+            })
+            .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.cmp(&a.0)));
         let count = |c: LayoutClass| layouts.iter().filter(|s| s.class == c).count();
         let paper_index = layouts.iter().position(|s| {
             (s.phi_deg - 50.0).abs() < 1e-9
@@ -132,8 +291,16 @@ impl SweepReport {
             layouts_meeting_eq32: count(LayoutClass::MeetsEq32),
             smallest_feasible_max_tension_step_n: smallest,
             grid,
+            rank_by,
             ranking,
+            robust_ranking: robust,
             pareto_front,
+            robust_pareto_front: robust_front,
+            largest_solar_pressure_carried: largest,
+            disturbance_force_n: [0.0; 3],
+            disturbance_srp_mode: None,
+            carry_force_n: None,
+            tension_max_needs: Vec::new(),
             paper_layout,
             layouts,
         }

@@ -11,12 +11,25 @@
 //! collects them in grid order, so results are bit-identical whatever the number of threads.
 //! Layouts that [`Model::new`] rejects are reported with the reason.
 //!
+//! With [`SweepOptions::margins`] (the default) every instant also gets the SPEC §11 margins
+//! ([`crate::model::margins`]) and each layout keeps their minima over the day
+//! ([`MarginFigures`]): the worst-case capacity margin, and — exactly, for the instants
+//! evaluated — the largest constant external force carried all day along −ŝ (Sun-following
+//! solar pressure) and along ±X_b, ±Y_b, ±Z_b. A [`Disturbance`] (constant force and/or the
+//! environment's SRP model) can be applied at every instant; the margins are then what is
+//! left on top of it.
+//!
 //! Ranking and the Pareto front of the results: [`ranking`](mod@super::ranking).
 
+use nalgebra::Vector3;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use super::DAY_S;
+use crate::environment::{
+    EnvironmentModel, EnvironmentParameterError, EnvironmentParameters, ReactionMode,
+};
+use crate::model::margins::DisturbanceMargins;
 use crate::model::{CriteriaMonitor, Model, Parameters, SharedMechanics, Wrench, time_grid};
 
 /// One axis of a sweep grid in degrees: `start`, `start + step`, … ≤ `stop`.
@@ -149,6 +162,110 @@ pub struct LayoutFigures {
     pub min_tension_n: f64,
     /// Largest tension (N).
     pub max_tension_n: f64,
+    /// SPEC §11 margins over the day (None when the sweep did not compute them).
+    pub margins: Option<MarginFigures>,
+}
+
+/// The SPEC §11 margins of one layout over the day (N): minima over the instants evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MarginFigures {
+    /// Smallest capacity margin (negative when the required wrench is not available at some
+    /// instant).
+    pub min_capacity_margin_n: f64,
+    /// Largest constant external force along −ŝ^b (Sun-following solar pressure, the paper's
+    /// Sun) carried at every instant.
+    pub min_solar_pressure_margin_n: f64,
+    /// Largest constant external force along +X_b, +Y_b, +Z_b carried at every instant.
+    pub min_axis_margin_positive_n: [f64; 3],
+    /// Largest constant external force along −X_b, −Y_b, −Z_b carried at every instant.
+    pub min_axis_margin_negative_n: [f64; 3],
+    /// Instants whose margins could not be computed (bad input; never expected).
+    pub margin_errors: usize,
+}
+
+impl MarginFigures {
+    fn from_minima(m: &DisturbanceMargins, errors: u64) -> Self {
+        Self {
+            min_capacity_margin_n: m.capacity,
+            min_solar_pressure_margin_n: m.solar_pressure,
+            min_axis_margin_positive_n: m.axis_plus,
+            min_axis_margin_negative_n: m.axis_minus,
+            margin_errors: errors as usize,
+        }
+    }
+    /// The largest constant force carried all day along the worst body axis direction (N).
+    pub fn min_axis_margin_n(&self) -> f64 {
+        self.min_axis_margin_positive_n
+            .iter()
+            .chain(&self.min_axis_margin_negative_n)
+            .fold(f64::INFINITY, |a, &b| a.min(b))
+    }
+}
+
+/// An external wrench applied at every instant of a sweep (body frame, about O_b, acting on
+/// concentrator + PV, like the FMU's inputs): a constant force plus, optionally, the
+/// solar-radiation pressure of the environment model (SPEC §10) with the paper's fixed Sun
+/// (λ_s0 = 90°, annual motion off, so it follows the same ŝ^b as the margins) and the given
+/// reaction mode; every other environment parameter at its default for the model.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Disturbance {
+    /// Constant force (N, body frame).
+    pub force: [f64; 3],
+    /// SRP model, when selected.
+    pub srp: Option<EnvironmentModel>,
+}
+
+impl Disturbance {
+    /// A constant `force` (N) and, with `srp`, the SRP wrench of that reaction mode.
+    pub fn new(
+        base: &Parameters,
+        force: [f64; 3],
+        srp: Option<ReactionMode>,
+    ) -> Result<Self, EnvironmentParameterError> {
+        let srp = match srp {
+            None => None,
+            Some(mode) => {
+                let env = EnvironmentParameters {
+                    annual_motion: false,
+                    sun_longitude_epoch: std::f64::consts::FRAC_PI_2,
+                    reaction_mode: mode,
+                    ..EnvironmentParameters::for_model(base)
+                };
+                Some(EnvironmentModel::new(base, &env)?)
+            }
+        };
+        Ok(Self { force, srp })
+    }
+    /// W_ext(t).
+    pub fn external(&self, t: f64) -> Wrench {
+        let mut w = Wrench::new(self.force[0], self.force[1], self.force[2], 0.0, 0.0, 0.0);
+        if let Some(env) = &self.srp {
+            w += env.evaluate(t).external_wrench();
+        }
+        w
+    }
+    /// No disturbance at all.
+    pub fn is_none(&self) -> bool {
+        self.srp.is_none() && self.force == [0.0; 3]
+    }
+}
+
+/// What a sweep computes besides the SPEC §7 criteria.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SweepOptions {
+    /// Compute the SPEC §11 margins at every instant ([`MarginFigures`]).
+    pub margins: bool,
+    /// External wrench applied at every instant.
+    pub disturbance: Disturbance,
+}
+
+impl Default for SweepOptions {
+    fn default() -> Self {
+        Self {
+            margins: true,
+            disturbance: Disturbance::default(),
+        }
+    }
 }
 
 /// Where a layout stands in the ranking (best class first).
@@ -192,17 +309,40 @@ pub struct LayoutSummary {
 pub struct SharedTimeline {
     /// Steps 1 and 3 at each instant t_k of the run.
     pub instants: Vec<SharedMechanics>,
+    /// ŝ^b at each instant (the paper's Sun, [`crate::model::Mechanism::sun_direction`]).
+    pub sun: Vec<Vector3<f64>>,
 }
 
 impl SharedTimeline {
     /// The instants of [`time_grid`]`(0, days · 86 400 s, step)` evaluated by `model` (any
-    /// layout of the sweep: the shared part does not depend on it).
+    /// layout of the sweep: the shared part does not depend on it), no external wrench.
     pub fn new(model: &Model, step: f64, days: f64) -> Self {
-        let zero = Wrench::zeros();
+        Self::with_disturbance(model, step, days, &Disturbance::default())
+    }
+    /// The same with the external wrench of `disturbance` at every instant.
+    pub fn with_disturbance(
+        model: &Model,
+        step: f64,
+        days: f64,
+        disturbance: &Disturbance,
+    ) -> Self {
+        let times: Vec<f64> = time_grid(0.0, days * DAY_S, step).collect();
         Self {
-            instants: time_grid(0.0, days * DAY_S, step)
-                .map(|t| model.shared_mechanics(t, &zero))
+            instants: times
+                .iter()
+                .map(|&t| model.shared_mechanics(t, &disturbance.external(t)))
                 .collect(),
+            sun: times
+                .iter()
+                .map(|&t| model.mechanism().sun_direction(t))
+                .collect(),
+        }
+    }
+    /// Empty (no instant).
+    pub fn empty() -> Self {
+        Self {
+            instants: Vec::new(),
+            sun: Vec::new(),
         }
     }
 }
@@ -229,6 +369,17 @@ pub fn evaluate_layout(
     index: usize,
     angles_deg: (f64, f64, f64),
 ) -> LayoutSummary {
+    evaluate_layout_with(timeline, base, index, angles_deg, true)
+}
+
+/// [`evaluate_layout`], with or without the SPEC §11 margins.
+pub fn evaluate_layout_with(
+    timeline: &SharedTimeline,
+    base: &Parameters,
+    index: usize,
+    angles_deg: (f64, f64, f64),
+    margins: bool,
+) -> LayoutSummary {
     let (phi_deg, theta_deg, latitude_deg) = angles_deg;
     let mut summary = LayoutSummary {
         index,
@@ -246,7 +397,7 @@ pub fn evaluate_layout(
             return summary;
         }
     };
-    let f = run_layout(timeline, &mut model);
+    let f = run_layout(timeline, &mut model, margins);
     summary.class = match (f.feasible, f.continuous) {
         (true, true) => LayoutClass::MeetsEq32,
         (true, false) => LayoutClass::Feasible,
@@ -256,7 +407,7 @@ pub fn evaluate_layout(
     summary
 }
 
-fn run_layout(timeline: &SharedTimeline, model: &mut Model) -> LayoutFigures {
+fn run_layout(timeline: &SharedTimeline, model: &mut Model, margins: bool) -> LayoutFigures {
     let mut monitor = CriteriaMonitor::new();
     let mut f = LayoutFigures {
         steps: 0,
@@ -269,10 +420,16 @@ fn run_layout(timeline: &SharedTimeline, model: &mut Model) -> LayoutFigures {
         reserved_cable_length_m: 0.0,
         min_tension_n: f64::INFINITY,
         max_tension_n: f64::NEG_INFINITY,
+        margins: None,
     };
-    for shared in &timeline.instants {
+    let p = *model.parameters();
+    for (k, shared) in timeline.instants.iter().enumerate() {
         let s = model.evaluate_with(shared);
         monitor.push_sample(&s);
+        if margins {
+            let m = model.mechanism().margins_with_sun(&p, &s, &timeline.sun[k]);
+            let _ = monitor.push_margins(m);
+        }
         f.steps += 1;
         if !s.is_feasible() {
             f.infeasible_steps += 1;
@@ -289,6 +446,10 @@ fn run_layout(timeline: &SharedTimeline, model: &mut Model) -> LayoutFigures {
     let p = model.parameters();
     f.continuous = monitor.is_continuous(p.delta1, p.delta2);
     f.reserved_cable_length_m = monitor.reserved_cable_length();
+    if margins {
+        let (_, errors) = monitor.margin_counts();
+        f.margins = Some(MarginFigures::from_minima(monitor.min_margins(), errors));
+    }
     f
 }
 
@@ -302,20 +463,29 @@ pub fn run_sweep(
     days: f64,
     progress: &(dyn Fn() + Sync),
 ) -> Vec<LayoutSummary> {
+    run_sweep_with(base, grid, step, days, &SweepOptions::default(), progress)
+}
+
+/// [`run_sweep`] with explicit [`SweepOptions`] (margins on/off, a disturbance).
+pub fn run_sweep_with(
+    base: &Parameters,
+    grid: &SweepGrid,
+    step: f64,
+    days: f64,
+    options: &SweepOptions,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<LayoutSummary> {
     // The shared part comes from the first layout the model accepts; without one, every
     // layout is rejected and nothing is shared.
     let timeline = (0..grid.len())
         .find_map(|i| Model::new(layout_parameters(base, grid.layout(i))).ok())
-        .map_or(
-            SharedTimeline {
-                instants: Vec::new(),
-            },
-            |m| SharedTimeline::new(&m, step, days),
-        );
+        .map_or(SharedTimeline::empty(), |m| {
+            SharedTimeline::with_disturbance(&m, step, days, &options.disturbance)
+        });
     (0..grid.len())
         .into_par_iter()
         .map(|i| {
-            let s = evaluate_layout(&timeline, base, i, grid.layout(i));
+            let s = evaluate_layout_with(&timeline, base, i, grid.layout(i), options.margins);
             progress();
             s
         })
@@ -366,6 +536,17 @@ mod tests {
             assert_eq!(sweep.min_tension_n, day.min_tension_n);
             assert_eq!(sweep.max_tension_n, day.max_tension_n);
             assert_eq!(sweep.max_residual_n, day.max_residual_n);
+            let m = sweep.margins.expect("margins computed by default");
+            let last = records.last().unwrap().min_margins;
+            assert_eq!(m.min_capacity_margin_n, last.capacity);
+            assert_eq!(m.min_solar_pressure_margin_n, last.solar_pressure);
+            assert_eq!(m.min_axis_margin_positive_n, last.axis_plus);
+            assert_eq!(m.min_axis_margin_negative_n, last.axis_minus);
+            let by_hand = records
+                .iter()
+                .map(|r| r.margins.capacity)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(m.min_capacity_margin_n, by_hand);
         }
     }
 }

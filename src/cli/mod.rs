@@ -4,7 +4,9 @@
 //! omega-cable day   [--phi DEG --theta DEG --latitude DEG --step S --days N
 //!                    --gravity uniform|gradient --allocator exact|clarabel --config FILE] --out DIR
 //! omega-cable sweep --phi A:B:STEP --theta A:B:STEP [--latitude A:B:STEP|DEG] [--step S]
-//!                   [--days N] [--config FILE] [--top N] [--no-plots] --out DIR
+//!                   [--days N] [--config FILE] [--top N] [--no-plots] [--rank lightweight|robust]
+//!                   [--disturbance-force FX,FY,FZ] [--srp mode1|mode2] [--no-margins]
+//!                   [--carry N] --out DIR
 //! omega-cable config            # print a config file with every key at its default
 //! ```
 //! Parameters: paper defaults (SPEC §9), overridden by `--config FILE` (see [`config`]),
@@ -23,9 +25,13 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use rayon::prelude::*;
+
 use crate::analysis::{
-    self, DAY_S, DayFigures, GridAxis, SweepGrid, SweepReport, instant_count, run_day,
+    self, DAY_S, DayFigures, Disturbance, GridAxis, RankBy, SweepGrid, SweepOptions, SweepReport,
+    instant_count, run_day,
 };
+use crate::environment::ReactionMode;
 use crate::model::DayRecord;
 use crate::model::{AllocatorKind, GravityModel, Model, Parameters};
 use crate::report::{self, sweep_heat_maps, sweep_summary, write_sweep_csv};
@@ -118,6 +124,24 @@ pub struct SweepArgs {
     /// How many top layouts to print.
     #[arg(long, default_value_t = 10, value_name = "N")]
     pub top: usize,
+    /// Ranking: `lightweight` (feasible and Eq. 32 first, then lightest) or `robust` (largest
+    /// worst-case capacity margin per metre of cable, min_t s / Σ_j max_t L_j).
+    #[arg(long, value_enum, default_value_t = RankArg::Lightweight)]
+    pub rank: RankArg,
+    /// Constant external force on concentrator + PV at every step, body frame (N): FX,FY,FZ.
+    #[arg(long, value_name = "FX,FY,FZ", allow_hyphen_values = true)]
+    pub disturbance_force: Option<String>,
+    /// Solar-radiation pressure of the environment model (SPEC §10, paper's fixed Sun) at
+    /// every step: reaction mode 1 (free-flying) or 2 (antenna station keeping).
+    #[arg(long, value_enum)]
+    pub srp: Option<SrpArg>,
+    /// Skip the SPEC §11 margins (faster; no robust ranking).
+    #[arg(long)]
+    pub no_margins: bool,
+    /// Find the smallest tensionMax with which each of the top layouts (and the paper's)
+    /// carries this constant Sun-following force (N) all day.
+    #[arg(long, value_name = "N")]
+    pub carry: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
 }
@@ -126,6 +150,36 @@ pub struct SweepArgs {
 pub enum GravityArg {
     Uniform,
     Gradient,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RankArg {
+    Lightweight,
+    Robust,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SrpArg {
+    Mode1,
+    Mode2,
+}
+
+/// `FX,FY,FZ` (N), three finite numbers.
+fn parse_force(text: &str) -> Result<[f64; 3], CliError> {
+    let bad = || CliError::Argument {
+        flag: "--disturbance-force",
+        expected: "three finite numbers FX,FY,FZ (N)",
+        actual: text.to_string(),
+    };
+    let parts: Vec<f64> = text
+        .split(',')
+        .map(|t| t.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    match parts.as_slice() {
+        [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok([*x, *y, *z]),
+        _ => Err(bad()),
+    }
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -376,16 +430,96 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     base.theta = theta0.to_radians();
     base.latitude = lat0.to_radians();
 
+    let force = match &args.disturbance_force {
+        Some(text) => parse_force(text)?,
+        None => [0.0; 3],
+    };
+    let srp = args.srp.map(|m| match m {
+        SrpArg::Mode1 => ReactionMode::FreeFlying,
+        SrpArg::Mode2 => ReactionMode::AntennaStationKeeping,
+    });
+    let disturbance =
+        Disturbance::new(&base, force, srp).map_err(|e| CliError::Parameters(e.to_string()))?;
+    if let Some(n) = args.carry {
+        if !(n.is_finite() && n >= 0.0) {
+            return Err(CliError::Argument {
+                flag: "--carry",
+                expected: "a force >= 0 N",
+                actual: n.to_string(),
+            });
+        }
+        if args.no_margins {
+            return Err(CliError::Argument {
+                flag: "--carry",
+                expected: "margins (drop --no-margins)",
+                actual: "--no-margins".to_string(),
+            });
+        }
+    }
+    let options = SweepOptions {
+        margins: !args.no_margins,
+        disturbance,
+    };
+
     let out = &args.model.out;
     std::fs::create_dir_all(out).map_err(io_error(out))?;
     let progress = Progress::new(grid.len() as u64, "sweep", quiet);
     let start = std::time::Instant::now();
-    let layouts = analysis::run_sweep(&base, &grid, args.model.step, args.model.days, &|| {
-        progress.inc()
-    });
+    let layouts = analysis::run_sweep_with(
+        &base,
+        &grid,
+        args.model.step,
+        args.model.days,
+        &options,
+        &|| progress.inc(),
+    );
     let elapsed = start.elapsed();
     progress.finish();
-    let report = SweepReport::new(base, args.model.step, args.model.days, grid, layouts);
+    let rank_by = match args.rank {
+        RankArg::Lightweight => RankBy::Lightweight,
+        RankArg::Robust => RankBy::Robust,
+    };
+    let mut report = SweepReport::ranked(
+        base,
+        args.model.step,
+        args.model.days,
+        grid,
+        layouts,
+        rank_by,
+    );
+    report.disturbance_force_n = force;
+    report.disturbance_srp_mode = srp.map(|m| m.code());
+    if let Some(n) = args.carry {
+        let model =
+            Model::new(base).map_err(|e| CliError::Parameters(describe_parameter_error(&e)))?;
+        let timeline = analysis::SharedTimeline::with_disturbance(
+            &model,
+            args.model.step,
+            args.model.days,
+            &disturbance,
+        );
+        let mut which: Vec<usize> = report.ranking.iter().copied().take(args.top).collect();
+        if let Some((i, _)) = report.paper_layout {
+            if !which.contains(&i) {
+                which.push(i);
+            }
+        }
+        report.carry_force_n = Some(n);
+        report.tension_max_needs = which
+            .par_iter()
+            .map(|&i| {
+                let s = &report.layouts[i];
+                analysis::smallest_tension_max(
+                    &timeline,
+                    &base,
+                    i,
+                    (s.phi_deg, s.theta_deg, s.latitude_deg),
+                    0,
+                    n,
+                )
+            })
+            .collect();
+    }
 
     let csv_path = out.join("sweep.csv");
     write_sweep_csv(&csv_path, &report).map_err(io_error(&csv_path))?;
@@ -407,8 +541,15 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
 
     if !quiet {
         let threads = rayon::current_num_threads();
-        let _ = std::io::stdout()
-            .write_all(sweep_summary(&report, elapsed, threads, &written, args.top).as_bytes());
+        let mut text = sweep_summary(&report, elapsed, threads, &written, args.top);
+        if let Some(n) = report.carry_force_n {
+            text.push_str(&report::describe_tension_max_needs(
+                &report.tension_max_needs,
+                n,
+                base.tension_min,
+            ));
+        }
+        let _ = std::io::stdout().write_all(text.as_bytes());
     }
     Ok(())
 }

@@ -5,10 +5,14 @@
 use std::path::{Path, PathBuf};
 
 use super::{HeatCell, plot_heat_map};
-use crate::analysis::{LayoutClass, LayoutFigures, LayoutSummary, SweepReport, instant_count};
+use crate::analysis::{
+    LayoutClass, LayoutFigures, LayoutSummary, RankBy, SweepReport, TensionMaxNeed, instant_count,
+    robust_score,
+};
 
-/// The sweep CSV header (one row per layout, grid order).
-pub const SWEEP_CSV_HEADER: [&str; 17] = [
+/// The sweep CSV header (one row per layout, grid order). The margin columns are minima over
+/// the day (SPEC §11, N); empty when the sweep did not compute margins.
+pub const SWEEP_CSV_HEADER: [&str; 27] = [
     "index",
     "phi_deg",
     "theta_deg",
@@ -25,6 +29,16 @@ pub const SWEEP_CSV_HEADER: [&str; 17] = [
     "reserved_cable_length_m",
     "min_tension_N",
     "max_tension_N",
+    "min_capacity_margin_N",
+    "min_solar_pressure_margin_N",
+    "min_axis_margin_positive_x_N",
+    "min_axis_margin_positive_y_N",
+    "min_axis_margin_positive_z_N",
+    "min_axis_margin_negative_x_N",
+    "min_axis_margin_negative_y_N",
+    "min_axis_margin_negative_z_N",
+    "robust_score_N_per_m",
+    "robust_rank",
     "rejected",
 ];
 
@@ -34,6 +48,10 @@ pub fn write_sweep_csv(path: &std::path::Path, report: &SweepReport) -> std::io:
     let mut rank = vec![0usize; report.layouts.len()];
     for (r, &i) in report.ranking.iter().enumerate() {
         rank[i] = r + 1;
+    }
+    let mut robust_rank = vec![0usize; report.layouts.len()];
+    for (r, &i) in report.robust_ranking.iter().enumerate() {
+        robust_rank[i] = r + 1;
     }
     let to_io = |e: csv::Error| std::io::Error::other(e.to_string());
     let mut w = csv::Writer::from_path(path).map_err(to_io)?;
@@ -68,6 +86,17 @@ pub fn write_sweep_csv(path: &std::path::Path, report: &SweepReport) -> std::io:
             ]),
             None => row.extend(std::iter::repeat_n(String::new(), 10)),
         }
+        match s.figures.and_then(|f| f.margins) {
+            Some(m) => {
+                row.push(m.min_capacity_margin_n.to_string());
+                row.push(m.min_solar_pressure_margin_n.to_string());
+                row.extend(m.min_axis_margin_positive_n.iter().map(|x| x.to_string()));
+                row.extend(m.min_axis_margin_negative_n.iter().map(|x| x.to_string()));
+                row.push(robust_score(s).map_or(String::new(), |x| x.to_string()));
+                row.push(robust_rank[s.index].to_string());
+            }
+            None => row.extend(std::iter::repeat_n(String::new(), 10)),
+        }
         row.push(s.rejected.clone().unwrap_or_default());
         w.write_record(&row).map_err(to_io)?;
     }
@@ -78,7 +107,7 @@ pub fn write_sweep_csv(path: &std::path::Path, report: &SweepReport) -> std::io:
 pub fn describe_layout(s: &LayoutSummary) -> String {
     match (&s.figures, &s.rejected) {
         (Some(f), _) => format!(
-            "φ = {:>6.2}°  θ = {:>6.2}°  λ = {:>6.2}°  {:<10}  Eq.33 {:>9.2} m  Eq.30 {:>8.4} N  Eq.31 {:>8.4} N  F {:>7.2}…{:>7.2} N{}",
+            "φ = {:>6.2}°  θ = {:>6.2}°  λ = {:>6.2}°  {:<10}  Eq.33 {:>9.2} m  Eq.30 {:>8.4} N  Eq.31 {:>8.4} N  F {:>7.2}…{:>7.2} N{}{}",
             s.phi_deg,
             s.theta_deg,
             s.latitude_deg,
@@ -93,6 +122,16 @@ pub fn describe_layout(s: &LayoutSummary) -> String {
             f.max_tension_second_difference_n,
             f.min_tension_n,
             f.max_tension_n,
+            match f.margins {
+                Some(m) => format!(
+                    "  margin {:>8.3} N  SRP {:>8.3} N  axis {:>7.3} N  ρ {:.3e} N/m",
+                    m.min_capacity_margin_n,
+                    m.min_solar_pressure_margin_n,
+                    m.min_axis_margin_n(),
+                    m.min_capacity_margin_n / f.reserved_cable_length_m
+                ),
+                None => String::new(),
+            },
             if f.infeasible_steps > 0 {
                 format!("  ({} infeasible steps)", f.infeasible_steps)
             } else {
@@ -147,9 +186,46 @@ pub fn sweep_summary(
             None => s.push_str("No layout is feasible at every step.\n"),
         }
     }
+    if report.disturbance_force_n != [0.0; 3] || report.disturbance_srp_mode.is_some() {
+        s.push_str(&format!(
+            "disturbance at every step: constant force {:?} N{}; margins are on top of it\n",
+            report.disturbance_force_n,
+            match report.disturbance_srp_mode {
+                Some(m) => format!(", SRP reaction mode {m} (paper's fixed Sun)"),
+                None => String::new(),
+            }
+        ));
+    }
+    if let Some((i, f)) = report.largest_solar_pressure_carried {
+        let l = &report.layouts[i];
+        s.push_str(&format!(
+            "largest constant Sun-following SRP force carried all day (min over the steps of the directional margin along −ŝ): {f:.3} N, by φ = {}°, θ = {}°, λ = {}°\n",
+            l.phi_deg, l.theta_deg, l.latitude_deg
+        ));
+        let carrying = report
+            .layouts
+            .iter()
+            .filter(|l| {
+                l.figures.is_some_and(|x| {
+                    x.feasible
+                        && x.margins.is_some_and(|m| {
+                            m.min_solar_pressure_margin_n >= SOLAR_PRESSURE_MODE2_N
+                        })
+                })
+            })
+            .count();
+        s.push_str(&format!(
+            "layouts carrying the 32.23 N solar pressure of SPEC §10 (mode 2) all day with F_min = {} N, F_max = {} N: {carrying}\n",
+            report.base_parameters.tension_min, report.base_parameters.tension_max
+        ));
+    }
     s.push_str(&format!(
-        "\ntop {} layouts (feasible and Eq. 32 first, then lightest by Eq. 33):\n",
-        report.ranking.len().min(top)
+        "\ntop {} layouts ({}):\n",
+        report.ranking.len().min(top),
+        match report.rank_by {
+            RankBy::Lightweight => "feasible and Eq. 32 first, then lightest by Eq. 33",
+            RankBy::Robust => "robust: largest worst-case capacity margin per metre of cable, ρ = min_t s / Σ_j max_t L_j",
+        }
     ));
     for (rank, &i) in report.ranking.iter().take(top).enumerate() {
         s.push_str(&format!(
@@ -169,6 +245,20 @@ pub fn sweep_summary(
     ));
     for &i in report.pareto_front.iter().take(10) {
         s.push_str(&format!("  {}\n", describe_layout(&report.layouts[i])));
+    }
+    if !report.robust_pareto_front.is_empty() {
+        s.push_str(&format!(
+            "\nPareto front, lightweight (Eq. 33) vs worst-case margin vs continuity (Eq. 30), {} layouts{}:\n",
+            report.robust_pareto_front.len(),
+            if report.robust_pareto_front.len() > 10 {
+                ", first 10"
+            } else {
+                ""
+            }
+        ));
+        for &i in report.robust_pareto_front.iter().take(10) {
+            s.push_str(&format!("  {}\n", describe_layout(&report.layouts[i])));
+        }
     }
     match report.paper_layout {
         Some((i, rank)) => s.push_str(&format!(
@@ -190,6 +280,27 @@ pub fn sweep_summary(
     s
 }
 
+/// |W_ext| of SPEC §10 reaction mode 2 with the default optics: P π R_1² (N).
+pub const SOLAR_PRESSURE_MODE2_N: f64 = 4.56e-6 * std::f64::consts::PI * 1500.0 * 1500.0;
+
+/// The smallest F_max answers as text lines.
+pub fn describe_tension_max_needs(needs: &[TensionMaxNeed], force: f64, min: f64) -> String {
+    let mut s = format!(
+        "\nsmallest tensionMax carrying a constant {force:.3} N Sun-following force all day (F_min = {min} N; the target F* plays no part in feasibility):\n"
+    );
+    for n in needs {
+        let (p, t, l) = n.angles_deg;
+        s.push_str(&format!(
+            "  φ = {p:>6.2}°  θ = {t:>6.2}°  λ = {l:>6.2}°  {}\n",
+            match n.tension_max_n {
+                Some(x) => format!("tensionMax ≥ {x:.2} N"),
+                None => "no tensionMax up to 1e9 N carries it".to_string(),
+            }
+        ));
+    }
+    s
+}
+
 /// One heat map per criterion (and per λ when the grid has several) in `out`; the paths
 /// written, or the path that failed and why.
 pub fn sweep_heat_maps(
@@ -198,7 +309,7 @@ pub fn sweep_heat_maps(
 ) -> Result<Vec<PathBuf>, (PathBuf, String)> {
     type Pick = fn(&LayoutFigures) -> f64;
     // (file stem, title, colour-bar label, value, meaningful for layouts infeasible somewhere)
-    let criteria: [(&str, &str, &str, Pick, bool); 5] = [
+    let mut criteria: Vec<(&str, &str, &str, Pick, bool)> = vec![
         (
             "lightweight",
             "lightweight (Eq. 33): reserved cable length",
@@ -235,6 +346,29 @@ pub fn sweep_heat_maps(
             true,
         ),
     ];
+    let has_margins = report
+        .layouts
+        .iter()
+        .any(|s| s.figures.is_some_and(|f| f.margins.is_some()));
+    if has_margins {
+        criteria.push((
+            "capacity_margin",
+            "worst-case capacity margin (SPEC §11) over the day",
+            "min_t s (N)",
+            |f| f.margins.map_or(f64::NAN, |m| m.min_capacity_margin_n),
+            true,
+        ));
+        criteria.push((
+            "solar_pressure_margin",
+            "largest Sun-following force carried all day",
+            "min_t margin along −ŝ (N)",
+            |f| {
+                f.margins
+                    .map_or(f64::NAN, |m| m.min_solar_pressure_margin_n)
+            },
+            false,
+        ));
+    }
     let g = &report.grid;
     let (nt, nl) = (g.theta_deg.len(), g.latitude_deg.len());
     let mut written = Vec::new();
@@ -245,7 +379,7 @@ pub fn sweep_heat_maps(
             .iter()
             .copied()
             .find(|&i| i % nl == il && report.layouts[i].figures.is_some());
-        for (name, title, desc, pick, infeasible_meaningful) in criteria {
+        for &(name, title, desc, pick, infeasible_meaningful) in &criteria {
             let file = if nl > 1 {
                 format!("sweep_{name}_lat{lat}.png")
             } else {
