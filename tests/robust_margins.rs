@@ -58,8 +58,7 @@ fn min_directional_margin_is_the_bisection_of_the_allocator() {
         let mut m = model(phi, theta, AllocatorKind::Exact);
         let step = 720.0;
         let minima = day_minima(&mut m, step).directional();
-        for k in 0..DIRECTIONS {
-            let star = minima[k];
+        for (k, &star) in minima.iter().enumerate().take(DIRECTIONS) {
             assert!(star > 0.0, "({phi}, {theta}) direction {k}: {star}");
             // bisection, independent of the margins
             let (mut lo, mut hi) = (0.0, 1.0);

@@ -499,10 +499,10 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
             &disturbance,
         );
         let mut which: Vec<usize> = report.ranking.iter().copied().take(args.top).collect();
-        if let Some((i, _)) = report.paper_layout {
-            if !which.contains(&i) {
-                which.push(i);
-            }
+        if let Some((i, _)) = report.paper_layout
+            && !which.contains(&i)
+        {
+            which.push(i);
         }
         report.carry_force_n = Some(n);
         report.tension_max_needs = which
