@@ -2,7 +2,11 @@
 //! not asserted).
 //!
 //! 1. The full 1° grid φ, θ ∈ [1°, 89°] (7 921 layouts × 241 steps of 360 s, λ = 60°) through
-//!    [`run_sweep`] on all cores — target under 5 s on the 2-core reference machine.
+//!    [`run_sweep_with`] without the SPEC §11 margins on all cores — target under 5 s on the
+//!    2-core reference machine; then the same grid **with** the margins (the default of
+//!    `omega-cable sweep`) — target ≤ 15 s — and the ratio of the two, measured in the same
+//!    run. Wall and process CPU time are printed with the load average (the machine may be
+//!    shared: CPU time / threads is what an idle machine would take).
 //! 2. A 3 × 3 sub-grid (φ ∈ {40, 50, 60}°, θ ∈ {50, 60, 70}°) through the same sweep code on a
 //!    one-thread pool, and the same sub-grid by the Python/numpy + Clarabel reference
 //!    (`benches/python/sweep_reference.py`) in the same run: per-layout ratio, target ≥ 200×. The
@@ -19,7 +23,9 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
-use omega_cable::analysis::{GridAxis, LayoutFigures, SweepGrid, SweepReport, run_sweep};
+use omega_cable::analysis::{
+    GridAxis, LayoutFigures, SweepGrid, SweepOptions, SweepReport, run_sweep_with,
+};
 use omega_cable::model::Parameters;
 
 const STEP: f64 = 360.0;
@@ -34,13 +40,18 @@ fn main() {
         step: 1.0,
     };
     let grid = SweepGrid::new(&axis, &axis, &GridAxis::single(60.0));
+    let plain = SweepOptions {
+        margins: false,
+        ..SweepOptions::default()
+    };
+    let with_margins = SweepOptions::default();
     let cpu0 = process_cpu_seconds();
     let start = Instant::now();
-    let layouts = run_sweep(&base, &grid, STEP, 1.0, &|| {});
+    let layouts = run_sweep_with(&base, &grid, STEP, 1.0, &plain, &|| {});
     let full = start.elapsed().as_secs_f64();
     let cpu = process_cpu_seconds().zip(cpu0).map(|(a, b)| a - b);
     let n = layouts.len();
-    let report = SweepReport::new(base, STEP, 1.0, grid, layouts);
+    let report = SweepReport::new(base, STEP, 1.0, grid.clone(), layouts);
     println!(
         "full sweep: {n} layouts × 241 steps in {full:.3} s on {} threads ({:.1} µs per layout, {:.2} µs per step) — target < 5 s: {}",
         rayon::current_num_threads(),
@@ -90,7 +101,46 @@ fn main() {
         );
     }
 
-    // 2. Sub-grid, the same sweep code on a one-thread pool.
+    // 1b. The same grid with the SPEC §11 margins at every instant.
+    let cpu1 = process_cpu_seconds();
+    let start = Instant::now();
+    let margin_layouts = run_sweep_with(&base, &grid, STEP, 1.0, &with_margins, &|| {});
+    let with_m = start.elapsed().as_secs_f64();
+    let cpu_m = process_cpu_seconds().zip(cpu1).map(|(a, b)| a - b);
+    println!(
+        "full sweep WITH margins (capacity + 7 directional, every step): {with_m:.3} s wall on {} threads — target ≤ 15 s: {}; ratio to the sweep without margins (same run): {:.2}×",
+        rayon::current_num_threads(),
+        if with_m <= 15.0 { "met" } else { "MISSED" },
+        with_m / full
+    );
+    if let (Some(c), Some(c0)) = (cpu_m, cpu) {
+        println!(
+            "  process CPU time {c:.3} s (without margins {c0:.3} s, ratio {:.2}×) = {:.3} s wall on {} idle cores; load average now {}",
+            c / c0,
+            c / rayon::current_num_threads() as f64,
+            rayon::current_num_threads(),
+            std::fs::read_to_string("/proc/loadavg")
+                .unwrap_or_default()
+                .trim()
+        );
+    }
+    let margin_report = SweepReport::new(base, STEP, 1.0, grid, margin_layouts);
+    if let Some((i, f)) = margin_report.largest_solar_pressure_carried {
+        let s = &margin_report.layouts[i];
+        println!(
+            "  largest Sun-following SRP carried all day: {f:.3} N by (φ {}°, θ {}°); robust rank 1: {:?}",
+            s.phi_deg,
+            s.theta_deg,
+            margin_report.robust_ranking.first().map(|&i| (
+                margin_report.layouts[i].phi_deg,
+                margin_report.layouts[i].theta_deg
+            ))
+        );
+    }
+    drop(margin_report);
+
+    // 2. Sub-grid, the same sweep code (without margins, like the reference) on a one-thread
+    // pool.
     let sub_grid = SweepGrid::new(
         &GridAxis {
             start: 40.0,
@@ -112,7 +162,7 @@ fn main() {
     let mut ours: Vec<LayoutFigures> = Vec::new();
     let start = Instant::now();
     for r in 0..repeats {
-        let layouts = pool.install(|| run_sweep(&base, &sub_grid, STEP, 1.0, &|| {}));
+        let layouts = pool.install(|| run_sweep_with(&base, &sub_grid, STEP, 1.0, &plain, &|| {}));
         if r == 0 {
             ours = layouts
                 .iter()

@@ -178,10 +178,12 @@ pub fn sweep_summary(
     if report.layouts_meeting_eq32 == 0 {
         match report.smallest_feasible_max_tension_step_n {
             Some(m) if m > delta1 => s.push_str(&format!(
-                "No layout meets Eq. 32: the smallest max tension step (Eq. 30) of a layout feasible at every step is {m:.4} N > δ1 = {delta1} N; the ranking below is by feasibility, then lightweight (Eq. 33).\n"
+                "No layout meets Eq. 32: the smallest max tension step (Eq. 30) of a layout feasible at every step is {m:.4} N > δ1 = {delta1} N; the ranking below is {}.\n",
+                ranking_words(report.rank_by)
             )),
             Some(_) => s.push_str(&format!(
-                "No layout meets Eq. 32: every layout feasible at every step with a max tension step ≤ δ1 = {delta1} N has a max second difference (Eq. 31) > δ2 = {delta2} N; the ranking below is by feasibility, then lightweight (Eq. 33).\n"
+                "No layout meets Eq. 32: every layout feasible at every step with a max tension step ≤ δ1 = {delta1} N has a max second difference (Eq. 31) > δ2 = {delta2} N; the ranking below is {}.\n",
+                ranking_words(report.rank_by)
             )),
             None => s.push_str("No layout is feasible at every step.\n"),
         }
@@ -278,6 +280,13 @@ pub fn sweep_summary(
         s.push_str(&format!("  {}\n", w.display()));
     }
     s
+}
+
+fn ranking_words(rank_by: RankBy) -> &'static str {
+    match rank_by {
+        RankBy::Lightweight => "by feasibility, then lightweight (Eq. 33)",
+        RankBy::Robust => "robust: by worst-case capacity margin per metre of cable",
+    }
 }
 
 /// |W_ext| of SPEC §10 reaction mode 2 with the default optics: P π R_1² (N).
