@@ -524,11 +524,15 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     let csv_path = out.join("sweep.csv");
     write_sweep_csv(&csv_path, &report).map_err(io_error(&csv_path))?;
     let json_path = out.join("sweep.json");
-    let json = serde_json::to_string_pretty(&report).map_err(|e| CliError::Io {
-        path: json_path.display().to_string(),
-        source: e.into(),
-    })?;
-    std::fs::write(&json_path, json).map_err(io_error(&json_path))?;
+    // Streamed to the file (no whole-document string: peak memory stays flat in the grid size).
+    let file = std::fs::File::create(&json_path).map_err(io_error(&json_path))?;
+    let mut writer = std::io::BufWriter::new(file);
+    serde_json::to_writer_pretty(&mut writer, &report)
+        .map_err(|e| CliError::Io {
+            path: json_path.display().to_string(),
+            source: e.into(),
+        })
+        .and_then(|()| writer.flush().map_err(io_error(&json_path)))?;
     let mut written = vec![csv_path, json_path];
     if !args.model.no_plots {
         written.extend(sweep_heat_maps(out, &report).map_err(|(path, message)| {
