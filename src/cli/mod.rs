@@ -140,7 +140,7 @@ pub struct SweepArgs {
     pub no_margins: bool,
     /// Find the smallest tensionMax with which each of the top layouts (and the paper's)
     /// carries this constant Sun-following force (N) all day.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub carry: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
