@@ -393,6 +393,21 @@ fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
                 ));
             }
         }
+        if let Some(last) = records.last() {
+            let m = &last.min_margins;
+            let axis = m
+                .axis_plus
+                .iter()
+                .chain(&m.axis_minus)
+                .fold(f64::INFINITY, |a, &b| a.min(b));
+            s.push_str(&format!(
+                "SPEC §11 over the {} steps: worst capacity margin {:.4} N; largest constant force carried at every step: {:.4} N away from the Sun (SRP), {:.4} N along the worst body axis (sampled minima: between steps they can be lower).\n",
+                records.len(),
+                m.capacity,
+                m.solar_pressure,
+                axis
+            ));
+        }
         if figures.infeasible_samples > 0 {
             s.push_str(&format!(
                 "WARNING: the tension problem was infeasible at {} of {} steps (max residual {:.3e} N).\n",
