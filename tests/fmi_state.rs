@@ -295,6 +295,12 @@ proptest! {
     }
 }
 
+/// The winch part of a crafted [`CriteriaMonitor`] (SPEC 12): last time, temperatures, Ḟ, Ṫ,
+/// last powers, energies.
+#[allow(clippy::type_complexity)]
+const WINCH_PART: (f64, [f64; 8], [f64; 8], [f64; 8], (f64, f64), f64, f64) =
+    (0.0, [0.0; 8], [0.0; 8], [0.0; 8], (0.0, 0.0), 0.0, 0.0);
+
 /// Regression (found by the `deserialize_state` fuzz target): a crafted payload with a valid
 /// checksum and a criteria sample count of u64::MAX made the next step overflow inside the
 /// model; such states are now rejected at deserialization.
@@ -306,26 +312,23 @@ fn crafted_states_violating_invariants_are_rejected() {
     step_n(&f, 0.0, 2, 360.0);
     let good = f.serialize();
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
-    // postcard encodes a struct as the tuple of its fields
+    // postcard encodes a struct as the tuple of its fields (nested tuples are flattened)
     let fields = (
-        u64::MAX,
-        [0.0f64; 8],
-        [0.0f64; 8],
-        0.0f64,
-        0.0f64,
-        [0.0f64; 8],
-        // winch part (SPEC 12): last time, temperatures, Ḟ, Ṫ, last powers, energies
-        0.0f64,
-        [0.0f64; 8],
-        [0.0f64; 8],
-        [0.0f64; 8],
-        (0.0f64, 0.0f64),
-        0.0f64,
-        0.0f64,
-        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
-        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
-        0u64,
-        0u64,
+        (
+            u64::MAX,
+            [0.0f64; 8],
+            [0.0f64; 8],
+            0.0f64,
+            0.0f64,
+            [0.0f64; 8],
+        ),
+        WINCH_PART,
+        (
+            (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            0u64,
+            0u64,
+        ),
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
@@ -344,19 +347,17 @@ fn crafted_states_violating_invariants_are_rejected() {
     assert_eq!(g.state(), State::Instantiated);
     // a NaN margin in the running minima would reach minCapacityMargin: rejected
     let nan_margin = (
-        0u64,
-        [0.0f64; 8],
-        [0.0f64; 8],
-        0.0f64,
-        0.0f64,
-        [0.0f64; 8],
-        (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
-        (f64::NAN, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
-        1u64,
-        0u64,
+        (0u64, [0.0f64; 8], [0.0f64; 8], 0.0f64, 0.0f64, [0.0f64; 8]),
+        WINCH_PART,
+        (
+            (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            (f64::NAN, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            1u64,
+            0u64,
+        ),
     );
-    let mut data = decode(&good).unwrap();
+    let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
     data.criteria = postcard::from_bytes(&postcard::to_stdvec(&nan_margin).unwrap()).unwrap();
-    assert_eq!(g.restore(&encode(&data).unwrap()), FMI2_ERROR);
+    assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite margin"));
 }

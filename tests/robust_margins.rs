@@ -178,9 +178,10 @@ fn bad_input_is_a_typed_error_and_the_last_values_are_kept() {
     monitor.push_sample(&s);
     let good = m.mechanism().margins(&p, &s).unwrap();
     monitor.push_margins(Ok(good)).unwrap();
-    let before = DayRecord::from_sample(&s, &monitor, &p);
+    let t_ref = [p.reference_temperature; 8];
+    let before = DayRecord::from_sample(&s, &t_ref, &monitor, &p);
     assert!(monitor.push_margins(nan).is_err());
-    let after = DayRecord::from_sample(&s, &monitor, &p);
+    let after = DayRecord::from_sample(&s, &t_ref, &monitor, &p);
     assert_eq!(before.margins, after.margins);
     assert_eq!(before.min_margins, after.min_margins);
     assert_eq!(monitor.margin_counts(), (1, 1));
@@ -192,18 +193,19 @@ fn bad_input_is_a_typed_error_and_the_last_values_are_kept() {
 #[test]
 fn fmu_outputs_the_margins_and_their_running_minimum() {
     use fmi_support::*;
+    use omega_cable::fmi::abi::Status;
     let f = Fmu::initialized("margins");
     let mut m = model(50.0, 60.0, AllocatorKind::Exact);
     let ext = Wrench::new(0.02, -0.01, 0.3, 0.0, 0.0, 0.0);
-    assert_eq!(f.set_real("externalForce[1]", ext[0]), 0);
-    assert_eq!(f.set_real("externalForce[2]", ext[1]), 0);
-    assert_eq!(f.set_real("externalForce[3]", ext[2]), 0);
+    assert_eq!(f.set_real("externalForce[1]", ext[0]), Status::Ok);
+    assert_eq!(f.set_real("externalForce[2]", ext[1]), Status::Ok);
+    assert_eq!(f.set_real("externalForce[3]", ext[2]), Status::Ok);
     let mut monitor = CriteriaMonitor::new();
     let mut running = f64::INFINITY;
     let mut t = 0.0;
     let _ = m.step(0.0, &ext, &mut monitor);
     for _ in 0..48 {
-        assert!(f.do_step(t, 1800.0) <= 1);
+        assert!(matches!(f.do_step(t, 1800.0), Status::Ok | Status::Warning));
         t += 1800.0;
         let (r, _) = m.step(t, &ext, &mut monitor);
         let c = f.get_real("capacityMargin");

@@ -144,9 +144,9 @@ def test_sweep_units_in_field_metadata():
 
 def test_numbers_cross_from_rust_without_a_copy():
     native = oc._native.sweep({"phi_deg": [45, 50], "theta_deg": [60]}, 3600.0, 1.0)
-    column = native["max_tension_N"]
+    column = native["columns"]["max_tension_N"]
     assert not column.flags.owndata, "the numpy array should own no data: it wraps the Rust Vec"
-    table = oc._sweep_table(native, native["rank"])
+    table = oc._sweep_table(native, oc._ranks_of(native))
     buf = table.column("max_tension_N").chunk(0).buffers()[1]
     assert buf.address == column.ctypes.data, "pyarrow copied the Rust buffer"
     day_names, day_arrays, _ = oc._native.day(3600.0, 1.0)

@@ -13,6 +13,7 @@
 //! | [`reference`](mod@reference) | SPEC §8 | [`spec8`]: the reference figures of `reference/spec8.toml` |
 //! | [`sweep`] | Sec. 4.3, SPEC §7 | [`run_sweep`]: every layout of a (φ, θ, λ) grid over a day |
 //! | [`ranking`](mod@ranking) | Sec. 4.3, SPEC §7, §11 | [`ranking()`], [`pareto_front`], [`robust_ranking`], [`robust_pareto_front`], [`SweepReport`] |
+//! | [`columns`] | | [`SWEEP_COLUMNS`]: the one declaration of the per-layout columns (`sweep.csv`, the Python package) |
 //! | [`robust`] | SPEC §11 | [`smallest_tension_max`]: the smallest F_max that carries a constant disturbance all day |
 //!
 //! [`Model::run`]: crate::model::Model::run
@@ -21,6 +22,7 @@
 //! [`time_grid`]: crate::model::time_grid
 //! [`DayRecord`]: crate::model::DayRecord
 
+pub mod columns;
 pub mod day;
 pub mod figures;
 pub mod ranking;
@@ -28,6 +30,7 @@ pub mod reference;
 pub mod robust;
 pub mod sweep;
 
+pub use columns::{Cell, ColumnKind, LAYOUT_CLASSES, SWEEP_COLUMNS, SweepColumn, SweepRow};
 pub use day::{DAY_S, instant_count, run_day};
 pub use figures::DayFigures;
 pub use ranking::{

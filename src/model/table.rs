@@ -544,6 +544,10 @@ impl Layout {
             Layout::PerCable => CABLE_COUNT,
         }
     }
+    /// True for a layout without components (never).
+    pub const fn is_empty(self) -> bool {
+        self.len() == 0
+    }
 }
 
 /// One entry of an output table over the record type `R` it reads from and writes to.

@@ -20,8 +20,8 @@ mod plot;
 pub mod sweep;
 
 pub use sweep::{
-    SOLAR_PRESSURE_MODE2_N, SWEEP_CSV_HEADER, describe_layout, describe_tension_max_needs,
-    sweep_heat_maps, sweep_summary, write_sweep_csv,
+    SOLAR_PRESSURE_MODE2_N, describe_layout, describe_tension_max_needs, sweep_heat_maps,
+    sweep_summary, write_sweep_csv,
 };
 
 pub use csv_out::{csv_header, write_csv};

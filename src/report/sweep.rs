@@ -5,100 +5,37 @@
 use std::path::{Path, PathBuf};
 
 use super::{HeatCell, plot_heat_map};
+use crate::analysis::columns::{Cell, SWEEP_COLUMNS, SweepRow, places};
 use crate::analysis::{
     LayoutClass, LayoutFigures, LayoutSummary, RankBy, SweepReport, TensionMaxNeed, instant_count,
-    robust_score,
 };
 
-/// The sweep CSV header (one row per layout, grid order). The margin columns are minima over
-/// the day (SPEC §11, N); empty when the sweep did not compute margins.
-pub const SWEEP_CSV_HEADER: [&str; 27] = [
-    "index",
-    "phi_deg",
-    "theta_deg",
-    "latitude_deg",
-    "rank",
-    "class",
-    "steps",
-    "infeasible_steps",
-    "feasible",
-    "max_residual_N",
-    "max_tension_step_N",
-    "max_tension_second_difference_N",
-    "meets_eq32",
-    "reserved_cable_length_m",
-    "min_tension_N",
-    "max_tension_N",
-    "min_capacity_margin_N",
-    "min_solar_pressure_margin_N",
-    "min_axis_margin_positive_x_N",
-    "min_axis_margin_positive_y_N",
-    "min_axis_margin_positive_z_N",
-    "min_axis_margin_negative_x_N",
-    "min_axis_margin_negative_y_N",
-    "min_axis_margin_negative_z_N",
-    "robust_score_N_per_m",
-    "robust_rank",
-    "rejected",
-];
-
-/// Write one row per layout in grid order (rejected layouts have empty figure cells and the
-/// reason in `rejected`).
+/// Write one row per layout in grid order, the columns of
+/// [`crate::analysis::SWEEP_COLUMNS`] (rejected layouts have empty figure cells and the reason
+/// in `rejected`; the margin columns are empty when the sweep did not compute margins).
 pub fn write_sweep_csv(path: &std::path::Path, report: &SweepReport) -> std::io::Result<()> {
-    let mut rank = vec![0usize; report.layouts.len()];
-    for (r, &i) in report.ranking.iter().enumerate() {
-        rank[i] = r + 1;
-    }
-    let mut robust_rank = vec![0usize; report.layouts.len()];
-    for (r, &i) in report.robust_ranking.iter().enumerate() {
-        robust_rank[i] = r + 1;
-    }
+    let n = report.layouts.len();
+    let rank = places(&report.ranking, n);
+    let robust_rank = places(&report.robust_ranking, n);
     let to_io = |e: csv::Error| std::io::Error::other(e.to_string());
     let mut w = csv::Writer::from_path(path).map_err(to_io)?;
-    w.write_record(SWEEP_CSV_HEADER).map_err(to_io)?;
-    for s in &report.layouts {
-        let class = match s.class {
-            LayoutClass::MeetsEq32 => "meets_eq32",
-            LayoutClass::Feasible => "feasible",
-            LayoutClass::Infeasible => "infeasible",
-            LayoutClass::Rejected => "rejected",
+    w.write_record(SWEEP_COLUMNS.iter().map(|c| c.name))
+        .map_err(to_io)?;
+    for (i, layout) in report.layouts.iter().enumerate() {
+        let row = SweepRow {
+            layout,
+            rank: rank[i],
+            robust_rank: robust_rank[i],
         };
-        let mut row = vec![
-            s.index.to_string(),
-            s.phi_deg.to_string(),
-            s.theta_deg.to_string(),
-            s.latitude_deg.to_string(),
-            rank[s.index].to_string(),
-            class.to_string(),
-        ];
-        match s.figures {
-            Some(f) => row.extend([
-                f.steps.to_string(),
-                f.infeasible_steps.to_string(),
-                f.feasible.to_string(),
-                f.max_residual_n.to_string(),
-                f.max_tension_step_n.to_string(),
-                f.max_tension_second_difference_n.to_string(),
-                f.continuous.to_string(),
-                f.reserved_cable_length_m.to_string(),
-                f.min_tension_n.to_string(),
-                f.max_tension_n.to_string(),
-            ]),
-            None => row.extend(std::iter::repeat_n(String::new(), 10)),
-        }
-        match s.figures.and_then(|f| f.margins) {
-            Some(m) => {
-                row.push(m.min_capacity_margin_n.to_string());
-                row.push(m.min_solar_pressure_margin_n.to_string());
-                row.extend(m.min_axis_margin_positive_n.iter().map(|x| x.to_string()));
-                row.extend(m.min_axis_margin_negative_n.iter().map(|x| x.to_string()));
-                row.push(robust_score(s).map_or(String::new(), |x| x.to_string()));
-                row.push(robust_rank[s.index].to_string());
-            }
-            None => row.extend(std::iter::repeat_n(String::new(), 10)),
-        }
-        row.push(s.rejected.clone().unwrap_or_default());
-        w.write_record(&row).map_err(to_io)?;
+        w.write_record(SWEEP_COLUMNS.iter().map(|c| match (c.cell)(&row) {
+            Cell::Count(x) => x.to_string(),
+            Cell::Real(x) => x.to_string(),
+            Cell::Flag(x) => x.to_string(),
+            Cell::Class(x) => x.label().to_string(),
+            Cell::Text(x) => x.to_string(),
+            Cell::Empty => String::new(),
+        }))
+        .map_err(to_io)?;
     }
     w.flush()
 }

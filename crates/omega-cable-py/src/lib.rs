@@ -12,7 +12,8 @@
 //!   ([`csv_header`], values `edge_unit().to_edge(read(record, k))` as the CSV writes them).
 //! - A sweep is [`analysis::run_sweep`] (the `sweep` command's path) or, per chunk of grid
 //!   indices, [`analysis::evaluate_layout`] on the same [`SharedTimeline`]; its columns are
-//!   `sweep.csv`'s ([`SWEEP_CSV_HEADER`]), rank from [`analysis::ranking`].
+//!   `sweep.csv`'s (generated from the one column table [`SWEEP_COLUMNS`]), ranks from
+//!   [`analysis::ranking`] and [`analysis::robust_ranking`].
 //!
 //! Columns cross into Python as numpy arrays that own the Rust `Vec` (no copy); the Python layer
 //! wraps them into `pyarrow` arrays (no copy for numbers). Every computation runs with the GIL
@@ -30,8 +31,10 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyList, PyString};
 
+use omega_cable::analysis::columns::places;
 use omega_cable::analysis::{
-    self, DAY_S, GridAxis, LayoutClass, LayoutFigures, LayoutSummary, SharedTimeline, SweepGrid,
+    self, Cell, ColumnKind, DAY_S, GridAxis, LAYOUT_CLASSES, LayoutClass, LayoutFigures,
+    LayoutSummary, MarginFigures, SWEEP_COLUMNS, SharedTimeline, SweepGrid, SweepRow,
     layout_parameters,
 };
 use omega_cable::model::parameters::{
@@ -42,7 +45,6 @@ use omega_cable::model::record::{OutputKind, csv_order};
 use omega_cable::model::units::{EdgeUnit, Unit};
 use omega_cable::model::{DayRecord, Model, PARAMETERS, Parameters, Vocabulary};
 use omega_cable::report::csv_header;
-use omega_cable::report::sweep::SWEEP_CSV_HEADER;
 
 /// The parameters exposed to Python: those with a config key (the FMU-only `failOnInfeasible`
 /// changes no result of a day run or a sweep).
@@ -287,11 +289,7 @@ fn values_of(spec: &'static ParameterSpec, v: &Bound<'_, PyAny>) -> PyResult<Vec
 fn suggestion(name: &str) -> Option<&'static str> {
     let lower = name.to_ascii_lowercase();
     by_fmi_name(name)
-        .or_else(|| {
-            PARAMETERS
-                .iter()
-                .find(|s| s.fields.iter().any(|f| *f == name))
-        })
+        .or_else(|| PARAMETERS.iter().find(|s| s.fields.contains(&name)))
         .or_else(|| {
             PARAMETERS
                 .iter()
@@ -478,33 +476,29 @@ use omega_cable::analysis::run_day;
 // ---------------------------------------------------------------------------------------------
 
 /// The ranking classes, by code (the `class` column is a dictionary of their labels).
-const CLASSES: [LayoutClass; 4] = [
-    LayoutClass::MeetsEq32,
-    LayoutClass::Feasible,
-    LayoutClass::Infeasible,
-    LayoutClass::Rejected,
-];
-
-fn class_code(c: LayoutClass) -> u8 {
-    CLASSES.iter().position(|k| *k == c).unwrap_or(3) as u8
+/// The labels of [`LAYOUT_CLASSES`] (codes 0…3) as `sweep.csv` / `sweep.json` write them.
+#[pyfunction]
+fn class_labels() -> Vec<&'static str> {
+    LAYOUT_CLASSES.iter().map(|c| c.label()).collect()
 }
 
-/// The labels of [`CLASSES`] as `sweep.csv` / `sweep.json` write them (serde's names).
+/// The columns of `sweep.csv` ([`SWEEP_COLUMNS`]): `(name, kind, description)`, kind one of
+/// `count`, `real`, `flag`, `class`, `text`.
 #[pyfunction]
-fn class_labels() -> PyResult<Vec<String>> {
-    CLASSES
+fn sweep_columns() -> Vec<(&'static str, &'static str, &'static str)> {
+    SWEEP_COLUMNS
         .iter()
-        .map(|c| match serde_json::to_value(c) {
-            Ok(serde_json::Value::String(s)) => Ok(s),
-            other => Err(PyValueError::new_err(format!("class label: {other:?}"))),
+        .map(|c| {
+            let kind = match c.kind {
+                ColumnKind::Count => "count",
+                ColumnKind::Real => "real",
+                ColumnKind::Flag => "flag",
+                ColumnKind::Class => "class",
+                ColumnKind::Text => "text",
+            };
+            (c.name, kind, c.description)
         })
         .collect()
-}
-
-/// The column names of `sweep.csv`.
-#[pyfunction]
-fn sweep_columns() -> Vec<&'static str> {
-    SWEEP_CSV_HEADER.to_vec()
 }
 
 /// The unit of a column named `…_<suffix>` (`phi_deg` → deg, `max_residual_N` → N): the unit
@@ -648,108 +642,112 @@ fn timeline_layout(base: &Parameters, grid: &SweepGrid) -> Option<usize> {
     (0..grid.len()).find(|&i| Model::new(layout_parameters(base, grid.layout(i))).is_ok())
 }
 
-/// Columns of `layouts` (and their rank if given), as numpy arrays.
+/// Places (1 = best) of each layout in the ranking in force and in the robust ranking.
+type Places<'a> = (&'a [Option<usize>], &'a [Option<usize>]);
+
+/// The columns of [`SWEEP_COLUMNS`] for `layouts`, with their places in the two rankings when
+/// known: `{"columns": {name: numpy array (u64, f64, bool, class code u8) or, for text, a list
+/// of str/None}, "missing": {name: bool array} for the columns with an empty cell, "rows": n}`.
+/// Empty cells hold 0 / NaN / false in the value array.
 fn sweep_arrays<'py>(
     py: Python<'py>,
     layouts: &[LayoutSummary],
-    rank: Option<Vec<u64>>,
+    ranks: Option<Places<'_>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let n = layouts.len();
-    let f64_col = |pick: fn(&LayoutFigures) -> f64| -> Vec<f64> {
-        layouts
-            .iter()
-            .map(|s| s.figures.as_ref().map_or(f64::NAN, pick))
-            .collect()
-    };
-    let d = PyDict::new(py);
-    d.set_item(
-        "index",
-        PyArray1::from_vec(py, layouts.iter().map(|s| s.index as u64).collect()),
-    )?;
-    d.set_item(
-        "phi_deg",
-        PyArray1::from_vec(py, layouts.iter().map(|s| s.phi_deg).collect()),
-    )?;
-    d.set_item(
-        "theta_deg",
-        PyArray1::from_vec(py, layouts.iter().map(|s| s.theta_deg).collect()),
-    )?;
-    d.set_item(
-        "latitude_deg",
-        PyArray1::from_vec(py, layouts.iter().map(|s| s.latitude_deg).collect()),
-    )?;
-    if let Some(rank) = rank {
-        d.set_item("rank", PyArray1::from_vec(py, rank))?;
-    }
-    d.set_item(
-        "class",
-        PyArray1::from_vec(py, layouts.iter().map(|s| class_code(s.class)).collect()),
-    )?;
-    d.set_item(
-        "valid",
-        PyArray1::from_vec(py, layouts.iter().map(|s| s.figures.is_some()).collect()),
-    )?;
-    let u = |pick: fn(&LayoutFigures) -> usize| -> Vec<u64> {
-        layouts
-            .iter()
-            .map(|s| s.figures.as_ref().map_or(0, |f| pick(f) as u64))
-            .collect()
-    };
-    let b = |pick: fn(&LayoutFigures) -> bool| -> Vec<bool> {
-        layouts
-            .iter()
-            .map(|s| s.figures.as_ref().is_some_and(pick))
-            .collect()
-    };
-    d.set_item("steps", PyArray1::from_vec(py, u(|f| f.steps)))?;
-    d.set_item(
-        "infeasible_steps",
-        PyArray1::from_vec(py, u(|f| f.infeasible_steps)),
-    )?;
-    d.set_item("feasible", PyArray1::from_vec(py, b(|f| f.feasible)))?;
-    d.set_item(
-        "max_residual_N",
-        PyArray1::from_vec(py, f64_col(|f| f.max_residual_n)),
-    )?;
-    d.set_item(
-        "max_tension_step_N",
-        PyArray1::from_vec(py, f64_col(|f| f.max_tension_step_n)),
-    )?;
-    d.set_item(
-        "max_tension_second_difference_N",
-        PyArray1::from_vec(py, f64_col(|f| f.max_tension_second_difference_n)),
-    )?;
-    d.set_item("meets_eq32", PyArray1::from_vec(py, b(|f| f.continuous)))?;
-    d.set_item(
-        "reserved_cable_length_m",
-        PyArray1::from_vec(py, f64_col(|f| f.reserved_cable_length_m)),
-    )?;
-    d.set_item(
-        "min_tension_N",
-        PyArray1::from_vec(py, f64_col(|f| f.min_tension_n)),
-    )?;
-    d.set_item(
-        "max_tension_N",
-        PyArray1::from_vec(py, f64_col(|f| f.max_tension_n)),
-    )?;
-    // Rejected layouts are rare: (position in this batch, reason).
-    let rejected: Vec<(usize, String)> = layouts
+    let rows: Vec<SweepRow<'_>> = layouts
         .iter()
         .enumerate()
-        .filter_map(|(i, s)| s.rejected.clone().map(|r| (i, r)))
+        .map(|(i, layout)| SweepRow {
+            layout,
+            rank: ranks.and_then(|r| r.0[i]),
+            robust_rank: ranks.and_then(|r| r.1[i]),
+        })
         .collect();
-    d.set_item("rejected", rejected)?;
+    let columns = PyDict::new(py);
+    let missing = PyDict::new(py);
+    for c in &SWEEP_COLUMNS {
+        let cells: Vec<Cell<'_>> = rows.iter().map(|r| (c.cell)(r)).collect();
+        let empty: Vec<bool> = cells.iter().map(|x| *x == Cell::Empty).collect();
+        match c.kind {
+            ColumnKind::Count => columns.set_item(
+                c.name,
+                PyArray1::from_vec(
+                    py,
+                    cells
+                        .iter()
+                        .map(|x| match x {
+                            Cell::Count(v) => *v,
+                            _ => 0,
+                        })
+                        .collect(),
+                ),
+            )?,
+            ColumnKind::Real => columns.set_item(
+                c.name,
+                PyArray1::from_vec(
+                    py,
+                    cells
+                        .iter()
+                        .map(|x| match x {
+                            Cell::Real(v) => *v,
+                            _ => f64::NAN,
+                        })
+                        .collect(),
+                ),
+            )?,
+            ColumnKind::Flag => columns.set_item(
+                c.name,
+                PyArray1::from_vec(
+                    py,
+                    cells
+                        .iter()
+                        .map(|x| matches!(x, Cell::Flag(true)))
+                        .collect(),
+                ),
+            )?,
+            ColumnKind::Class => columns.set_item(
+                c.name,
+                PyArray1::from_vec(
+                    py,
+                    cells
+                        .iter()
+                        .map(|x| match x {
+                            Cell::Class(k) => k.code(),
+                            _ => LayoutClass::Rejected.code(),
+                        })
+                        .collect(),
+                ),
+            )?,
+            ColumnKind::Text => columns.set_item(
+                c.name,
+                cells
+                    .iter()
+                    .map(|x| match x {
+                        Cell::Text(t) => Some(t.to_string()),
+                        _ => None,
+                    })
+                    .collect::<Vec<_>>(),
+            )?,
+        }
+        if c.kind != ColumnKind::Text && empty.iter().any(|&e| e) {
+            missing.set_item(c.name, PyArray1::from_vec(py, empty))?;
+        }
+    }
+    let d = PyDict::new(py);
+    d.set_item("columns", columns)?;
+    d.set_item("missing", missing)?;
     d.set_item("rows", n)?;
     Ok(d)
 }
 
-/// Rank of every layout (1 = best), [`analysis::ranking`] order.
-fn ranks(layouts: &[LayoutSummary]) -> Vec<u64> {
-    let mut rank = vec![0u64; layouts.len()];
-    for (r, &i) in analysis::ranking(layouts).iter().enumerate() {
-        rank[i] = r as u64 + 1;
-    }
-    rank
+/// Places (1 = best) of every layout in [`analysis::ranking`] and
+/// [`analysis::robust_ranking`].
+fn ranks(layouts: &[LayoutSummary]) -> (Vec<Option<usize>>, Vec<Option<usize>>) {
+    (
+        places(&analysis::ranking(layouts), layouts.len()),
+        places(&analysis::robust_ranking(layouts), layouts.len()),
+    )
 }
 
 /// Validate a sweep and describe it: `{"phi_deg", "theta_deg", "latitude_deg": value arrays,
@@ -794,12 +792,12 @@ fn sweep<'py>(
     if grid.is_empty() {
         return Err(PyValueError::new_err("grid: no layout to evaluate"));
     }
-    let (layouts, rank) = py.detach(move || {
+    let (layouts, (rank, robust_rank)) = py.detach(move || {
         let layouts = analysis::run_sweep(&base, &grid, step_s, days, &|| {});
         let rank = ranks(&layouts);
         (layouts, rank)
     });
-    sweep_arrays(py, &layouts, Some(rank))
+    sweep_arrays(py, &layouts, Some((&rank, &robust_rank)))
 }
 
 /// Layouts `start..stop` of the grid given by its axis values, single-threaded (one chunk of a
@@ -841,9 +839,7 @@ fn sweep_chunk<'py>(
                     .map_err(|e| format!("timeline layout {i}: {e}"))?;
                 SharedTimeline::new(&model, step_s, days)
             }
-            None => SharedTimeline {
-                instants: Vec::new(),
-            },
+            None => SharedTimeline::empty(),
         };
         Ok((start..stop)
             .map(|i| analysis::evaluate_layout(&timeline, &base, i, grid.layout(i)))
@@ -852,31 +848,38 @@ fn sweep_chunk<'py>(
     sweep_arrays(py, &layouts.map_err(PyValueError::new_err)?, None)
 }
 
-/// Rank (1 = best) of every layout from its class code, Eq. 33 and Eq. 30 figures: the
-/// [`analysis::ranking`] of the command line, on layouts rebuilt from these three columns (the
-/// only ones the ranking reads).
+/// Places (1 = best) of every layout in the two rankings of the command line
+/// ([`analysis::ranking`], [`analysis::robust_ranking`]), on layouts rebuilt from the only
+/// columns they read: class code, Eq. 33, Eq. 30 and the worst capacity margin (NaN: no
+/// margins). Returns `{"rank": u64 array, "robust_rank": u64 array, "robust_rank_missing": bool
+/// array}`.
 #[pyfunction]
 fn rank<'py>(
     py: Python<'py>,
     class: PyReadonlyArray1<'py, u8>,
     reserved_cable_length_m: PyReadonlyArray1<'py, f64>,
     max_tension_step_n: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray1<u64>>> {
+    min_capacity_margin_n: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyDict>> {
     let class = class.as_slice()?.to_vec();
     let length = reserved_cable_length_m.as_slice()?.to_vec();
     let step = max_tension_step_n.as_slice()?.to_vec();
-    if class.len() != length.len() || class.len() != step.len() {
+    let margin = min_capacity_margin_n.as_slice()?.to_vec();
+    let n = class.len();
+    if length.len() != n || step.len() != n || margin.len() != n {
         return Err(PyValueError::new_err("rank: columns of different lengths"));
     }
-    if let Some(c) = class.iter().find(|&&c| c as usize >= CLASSES.len()) {
-        return Err(PyValueError::new_err(format!(
-            "rank: unknown class code {c}"
-        )));
-    }
-    let rank = py.detach(move || {
-        let layouts: Vec<LayoutSummary> = (0..class.len())
+    let classes = class
+        .iter()
+        .map(|&c| {
+            LayoutClass::from_code(c)
+                .ok_or_else(|| PyValueError::new_err(format!("rank: unknown class code {c}")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let (rank, robust) = py.detach(move || {
+        let layouts: Vec<LayoutSummary> = (0..n)
             .map(|i| {
-                let c = CLASSES[class[i] as usize];
+                let c = classes[i];
                 LayoutSummary {
                     index: i,
                     phi_deg: 0.0,
@@ -894,14 +897,43 @@ fn rank<'py>(
                         reserved_cable_length_m: length[i],
                         min_tension_n: 0.0,
                         max_tension_n: 0.0,
+                        margins: (!margin[i].is_nan()).then_some(MarginFigures {
+                            min_capacity_margin_n: margin[i],
+                            min_solar_pressure_margin_n: 0.0,
+                            min_axis_margin_positive_n: [0.0; 3],
+                            min_axis_margin_negative_n: [0.0; 3],
+                            margin_errors: 0,
+                        }),
                     }),
                     rejected: None,
                 }
             })
             .collect();
-        ranks(&layouts)
+        let has_margins: Vec<bool> = layouts
+            .iter()
+            .map(|l| l.figures.and_then(|f| f.margins).is_some())
+            .collect();
+        let (rank, robust) = ranks(&layouts);
+        let robust: Vec<Option<usize>> = robust
+            .into_iter()
+            .zip(has_margins)
+            .map(|(r, m)| r.filter(|_| m))
+            .collect();
+        (rank, robust)
     });
-    Ok(PyArray1::from_vec(py, rank))
+    let d = PyDict::new(py);
+    let count = |v: &[Option<usize>]| {
+        v.iter()
+            .map(|r| r.map_or(0, |x| x as u64))
+            .collect::<Vec<_>>()
+    };
+    d.set_item("rank", PyArray1::from_vec(py, count(&rank)))?;
+    d.set_item("robust_rank", PyArray1::from_vec(py, count(&robust)))?;
+    d.set_item(
+        "robust_rank_missing",
+        PyArray1::from_vec(py, robust.iter().map(|r| r.is_none()).collect::<Vec<_>>()),
+    )?;
+    Ok(d)
 }
 
 /// Threads of the pool that `sweep` runs on (rayon's global pool; `RAYON_NUM_THREADS`).

@@ -145,49 +145,42 @@ def day(*, step_s: float = 360.0, days: float = 1.0, **parameters: Any) -> pa.Ta
 
 def sweep_columns() -> List[str]:
     """The columns of a sweep table: those of ``omega-cable sweep``'s ``sweep.csv``."""
-    return list(_native.sweep_columns())
+    return [name for name, _kind, _description in _native.sweep_columns()]
 
 
 _CLASS_TYPE = pa.dictionary(pa.uint8(), pa.string())
+_RANKS = ("rank", "robust_rank")
 
 
-def _sweep_table(chunk: Mapping[str, Any], rank: Optional[np.ndarray], metadata: Optional[Dict[bytes, bytes]] = None) -> pa.Table:
-    """A sweep table from the native column arrays (`_native.sweep` / `sweep_chunk`)."""
+def _sweep_table(chunk: Mapping[str, Any], ranks: Optional[Mapping[str, Any]], metadata: Optional[Dict[bytes, bytes]] = None) -> pa.Table:
+    """A sweep table from the native columns (`_native.sweep` / `sweep_chunk`); ``ranks``: the
+    ``rank`` and ``robust_rank`` arrays of the whole sweep (`_native.rank`), or None (null)."""
     n = int(chunk["rows"])
-    valid = chunk["valid"]
-    mask = None if bool(valid.all()) else ~valid
+    values = chunk["columns"]
+    missing = dict(chunk["missing"])
+    if ranks is not None:
+        values = dict(values, rank=ranks["rank"], robust_rank=ranks["robust_rank"])
+        missing.pop("rank", None)
+        missing.pop("robust_rank", None)
+        if bool(ranks["robust_rank_missing"].any()):
+            missing["robust_rank"] = ranks["robust_rank_missing"]
     labels = pa.array(_native.class_labels(), pa.string())
     columns = []
     fields = []
-    for name in _native.sweep_columns():
-        unit = _native.column_unit(name)
+    for name, kind, description in _native.sweep_columns():
+        unit = _native.column_unit(name) if kind == "real" else None
         meta = {"unit": unit[0], "si_unit": unit[1]} if unit else {}
-        nullable = False
-        if name == "rank":
-            if rank is None:
-                arr = pa.nulls(n, pa.uint64())
-                nullable = True
-            else:
-                arr = pa.array(rank, pa.uint64())
-            meta["description"] = "1 = best: meets Eq. 32, then feasible, infeasible, rejected; lightest first"
-        elif name == "class":
-            arr = pa.DictionaryArray.from_arrays(pa.array(chunk["class"], pa.uint8()), labels)
-        elif name == "rejected":
-            nullable = True
-            rejected = chunk["rejected"]
-            if rejected:
-                values: List[Optional[str]] = [None] * n
-                for i, reason in rejected:
-                    values[i] = reason
-                arr = pa.array(values, pa.string())
-            else:
-                arr = pa.nulls(n, pa.string())
-            meta["description"] = "why the model rejected the layout (null if evaluated)"
-        elif name in ("index", "phi_deg", "theta_deg", "latitude_deg"):
-            arr = pa.array(chunk[name])
+        meta["description"] = description
+        if kind == "class":
+            arr = pa.DictionaryArray.from_arrays(pa.array(values[name], pa.uint8()), labels)
+        elif kind == "text":
+            arr = pa.array(values[name], pa.string())
+        elif name in _RANKS and ranks is None:
+            arr = pa.nulls(n, pa.uint64())
         else:
-            nullable = mask is not None
-            arr = pa.array(chunk[name], mask=mask)
+            mask = missing.get(name)
+            arr = pa.array(values[name], mask=mask)
+        nullable = arr.null_count > 0 or kind == "text" or name in missing or (name in _RANKS and ranks is None)
         columns.append(arr)
         fields.append(_field(name, arr.type, meta, nullable))
     return pa.Table.from_arrays(columns, schema=pa.schema(fields, metadata=metadata))
@@ -210,6 +203,17 @@ def sweep(grid: Mapping[str, Axis], *, step_s: float = 360.0, days: float = 1.0,
     step_s = _number("step_s", step_s)
     days = _number("days", days)
     chunk = _native.sweep(grid, step_s, days, **parameters)
-    rank = chunk["rank"]
     meta = _run_metadata("sweep", step_s, days, parameters, layouts=int(chunk["rows"]))
-    return _sweep_table(chunk, rank, meta)
+    return _sweep_table(chunk, None if "rank" in chunk["missing"] else _ranks_of(chunk), meta)
+
+
+def _ranks_of(chunk: Mapping[str, Any]) -> Dict[str, Any]:
+    """The rank columns of a whole native sweep, in `_native.rank`'s form."""
+    robust_missing = chunk["missing"].get("robust_rank")
+    if robust_missing is None:
+        robust_missing = np.zeros(int(chunk["rows"]), dtype=bool)
+    return {
+        "rank": chunk["columns"]["rank"],
+        "robust_rank": chunk["columns"]["robust_rank"],
+        "robust_rank_missing": robust_missing,
+    }

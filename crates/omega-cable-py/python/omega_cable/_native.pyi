@@ -22,8 +22,9 @@ def day(step_s: float, days: float, **parameters: Any) -> Tuple[List[str], List[
 def class_labels() -> List[str]:
     """Labels of the ranking classes by code (`meets_eq32`, `feasible`, `infeasible`, `rejected`)."""
 
-def sweep_columns() -> List[str]:
-    """The columns of sweep.csv."""
+def sweep_columns() -> List[Tuple[str, str, str]]:
+    """The columns of sweep.csv: (name, kind, description), kind `count`, `real`, `flag`,
+    `class` or `text`."""
 
 def column_unit(name: str) -> Optional[Tuple[str, str]]:
     """(unit, SI unit) of a column named `..._<unit suffix>`, or None."""
@@ -32,8 +33,8 @@ def plan_sweep(grid: Mapping[str, Any], step_s: float, days: float, **parameters
     """Validate a sweep: axis values (`phi_deg`, `theta_deg`, `latitude_deg`), `layouts`, `timeline_layout`."""
 
 def sweep(grid: Mapping[str, Any], step_s: float, days: float, **parameters: Any) -> Dict[str, Any]:
-    """The whole sweep on rayon's pool, ranked: column arrays by sweep.csv name plus `valid`,
-    `rows`, `rejected` [(row, reason)]."""
+    """The whole sweep on rayon's pool, ranked: `columns` {sweep.csv name: array (list of
+    str/None for text)}, `missing` {name: bool array} for columns with empty cells, `rows`."""
 
 def sweep_chunk(
     phi_deg: List[float],
@@ -52,8 +53,10 @@ def rank(
     class_: npt.NDArray[np.uint8],
     reserved_cable_length_m: npt.NDArray[np.float64],
     max_tension_step_n: npt.NDArray[np.float64],
-) -> npt.NDArray[np.uint64]:
-    """Rank (1 = best) of every layout by the core's ranking."""
+    min_capacity_margin_n: npt.NDArray[np.float64],
+) -> Dict[str, npt.NDArray[Any]]:
+    """Places (1 = best) of every layout in the core's two rankings: `rank`, `robust_rank`,
+    `robust_rank_missing` (layouts without margins: NaN worst margin)."""
 
 def sweep_threads() -> int:
     """Threads of rayon's global pool (RAYON_NUM_THREADS)."""

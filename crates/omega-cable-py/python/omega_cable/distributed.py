@@ -5,8 +5,8 @@ that runs the Rust core single-threaded on a worker (``_native.sweep_chunk``: th
 per-layout evaluation and the same shared timeline as the local :func:`omega_cable.sweep`, so
 every value is bit-identical whatever the number of workers or the chunk size). Results stream
 back as the chunks finish, into one :class:`pyarrow.Table` or, for results larger than memory,
-a Parquet dataset written chunk by chunk. The rank (``sweep.csv``'s ``rank`` column) needs
-every layout and is computed at the end by the core's ranking.
+a Parquet dataset written chunk by chunk. The ranks (``sweep.csv``'s ``rank`` and
+``robust_rank`` columns) need every layout and are computed at the end by the core's rankings.
 
 Works with any ``dask.distributed`` client: ``Client(LocalCluster(n_workers=2,
 threads_per_worker=1))`` on one machine, ``Client("tcp://scheduler:8786")`` on a cluster (the
@@ -58,25 +58,28 @@ def _run_chunk(spec: Mapping[str, Any], start: int, stop: int) -> Tuple[Dict[str
     return cols, time.perf_counter() - t0
 
 
-_NUMERIC = (
-    "index", "phi_deg", "theta_deg", "latitude_deg", "class", "valid", "steps", "infeasible_steps",
-    "feasible", "max_residual_N", "max_tension_step_N", "max_tension_second_difference_N",
-    "meets_eq32", "reserved_cable_length_m", "min_tension_N", "max_tension_N",
-)
-
-
 def _merge(parts: List[Tuple[int, Dict[str, Any]]]) -> Dict[str, Any]:
-    """Concatenate chunk columns (sorted by first layout)."""
+    """Concatenate chunk columns (sorted by first layout), with their missing-cell masks."""
     parts = sorted(parts, key=lambda p: p[0])
-    out: Dict[str, Any] = {name: np.concatenate([p[1][name] for p in parts]) for name in _NUMERIC}
-    rejected = []
-    offset = 0
-    for _, cols in parts:
-        rejected.extend((offset + i, r) for i, r in cols["rejected"])
-        offset += int(cols["rows"])
-    out["rejected"] = rejected
-    out["rows"] = offset
-    return out
+    columns: Dict[str, Any] = {}
+    missing: Dict[str, Any] = {}
+    for name, kind, _description in _native.sweep_columns():
+        pieces = [p[1]["columns"][name] for p in parts]
+        if kind == "text":
+            columns[name] = [v for piece in pieces for v in piece]
+            continue
+        columns[name] = np.concatenate(pieces)
+        if any(name in p[1]["missing"] for p in parts):
+            missing[name] = np.concatenate(
+                [p[1]["missing"].get(name, np.zeros(int(p[1]["rows"]), dtype=bool)) for p in parts]
+            )
+    return {"columns": columns, "missing": missing, "rows": sum(int(p[1]["rows"]) for p in parts)}
+
+
+def _rank_keys(cols: Mapping[str, Any]) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The columns the two rankings read (`_native.rank`): class, Eq. 33, Eq. 30, worst margin."""
+    c = cols["columns"]
+    return (c["class"], c["reserved_cable_length_m"], c["max_tension_step_N"], c["min_capacity_margin_N"])
 
 
 def _chunks(n: int, first: int, size: int) -> List[Tuple[int, int]]:
@@ -125,14 +128,14 @@ def sweep(
 
     ``parquet``: a directory (created; must be empty or absent) to write the result to as a
     Parquet dataset, one file per chunk, written as each chunk arrives (memory holds only the
-    chunks in flight and the three ranking columns); returns a :class:`pyarrow.dataset.Dataset`.
+    chunks in flight and the four ranking columns); returns a :class:`pyarrow.dataset.Dataset`.
     Without it, returns one :class:`pyarrow.Table` (grid order).
 
     ``progress``: Dask's progress bar (a widget in a notebook, text on stdout otherwise).
     ``retries``: each task is retried by Dask on an exception, and a chunk lost with its worker
     (``KilledWorker``, closed connections) is submitted again by this function, up to
-    ``retries`` times. ``rank``: compute the ``rank`` column (needs every layout; with
-    ``rank=False`` it is null). ``on_chunk(first_layout, layouts, chunks_done)`` is called in
+    ``retries`` times. ``rank``: compute the ``rank`` and ``robust_rank`` columns (need every layout; with
+    ``rank=False`` they are null). ``on_chunk(first_layout, layouts, chunks_done)`` is called in
     the client after each chunk arrives.
 
     The table's columns and values are those of the local :func:`omega_cable.sweep` and of
@@ -236,7 +239,7 @@ def sweep(
         fut.release()
 
     parts: List[Tuple[int, Dict[str, Any]]] = []
-    keys: List[Tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
+    keys: List[Tuple[int, Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]] = []
     files: List[Tuple[int, Path]] = []
     chunks_done = 0
 
@@ -251,7 +254,7 @@ def sweep(
             path = out_dir / f"part-{start:012d}.parquet"
             pq.write_table(_sweep_table(cols, None), path)
             files.append((start, path))
-            keys.append((start, cols["class"], cols["reserved_cable_length_m"], cols["max_tension_step_N"]))
+            keys.append((start, _rank_keys(cols)))
         if on_chunk is not None:
             on_chunk(start, int(cols["rows"]), chunks_done)
 
@@ -293,7 +296,7 @@ def sweep(
 
     if out_dir is None:
         merged = _merge(parts)
-        ranks = _native.rank(merged["class"], merged["reserved_cable_length_m"], merged["max_tension_step_N"]) if rank else None
+        ranks = _native.rank(*_rank_keys(merged)) if rank else None
         return _sweep_table(merged, ranks, meta)
 
     import pyarrow.dataset as ds
@@ -302,19 +305,19 @@ def sweep(
     files.sort()
     if rank:
         keys.sort(key=lambda k: k[0])
-        ranks = _native.rank(
-            np.concatenate([k[1] for k in keys]),
-            np.concatenate([k[2] for k in keys]),
-            np.concatenate([k[3] for k in keys]),
-        )
+        ranks = _native.rank(*(np.concatenate([k[1][i] for k in keys]) for i in range(4)))
+        robust_nullable = bool(ranks["robust_rank_missing"].any())
         offset = 0
-        names = _native.sweep_columns()
-        at = names.index("rank")
         for _start, path in files:
             t = pq.read_table(path)
             rows = t.num_rows
+            at = t.schema.get_field_index("rank")
             field = t.schema.field("rank").with_nullable(False)
-            t = t.set_column(at, field, pa.array(ranks[offset : offset + rows], pa.uint64()))
+            t = t.set_column(at, field, pa.array(ranks["rank"][offset : offset + rows], pa.uint64()))
+            at = t.schema.get_field_index("robust_rank")
+            field = t.schema.field("robust_rank").with_nullable(robust_nullable)
+            mask = ranks["robust_rank_missing"][offset : offset + rows]
+            t = t.set_column(at, field, pa.array(ranks["robust_rank"][offset : offset + rows], pa.uint64(), mask=mask))
             offset += rows
             tmp = path.with_suffix(".tmp")
             pq.write_table(t.replace_schema_metadata(meta), tmp)
