@@ -273,7 +273,7 @@ pub fn solve_exact<const M: usize>(
 
 /// No NaN or ±∞ in `v` (branch-free: an all-ones exponent marks both).
 #[inline]
-fn all_finite(v: &[f64]) -> bool {
+pub(super) fn all_finite(v: &[f64]) -> bool {
     const EXP: u64 = 0x7FF0_0000_0000_0000;
     let mut bad = 0u64;
     for x in v {
@@ -290,7 +290,10 @@ fn particular<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
 }
 
 /// `y` with `R_{..r,..r}ᵀ y = (Πᵀ w)_{..r}` (zero beyond the rank): `g_p = Q y`.
-fn particular_coefficients<const M: usize>(qr: &ColPivQr<M, 6>, w: &[f64; 6]) -> [f64; M] {
+pub(super) fn particular_coefficients<const M: usize>(
+    qr: &ColPivQr<M, 6>,
+    w: &[f64; 6],
+) -> [f64; M] {
     let rank = qr.rank;
     let mut y = [0.0; M];
     for k in 0..rank {
@@ -381,7 +384,7 @@ fn finish<const M: usize>(
 }
 
 /// [`finish`] with the residual `|J_b F − W|` already known for these (finite) tensions.
-fn finish_with<const M: usize>(
+pub(super) fn finish_with<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
     wrench: &Wrench,
     tensions: [f64; M],

@@ -7,6 +7,9 @@
 //!   and its exact closest point to the origin by a finite dual active-set method; the same
 //!   method in the larger null space when `J_b` is rank deficient or M ≠ 8; exact bounded least
 //!   squares when infeasible. No heap allocation. See [`exact`].
+//! - [`StrategyAllocator`]: the other strategies of [`strategies`] (minimum 2-norm, polygon
+//!   area centroid, Chebyshev centre, 4-norm about the target) and [`solve_rate_limited`]
+//!   (minimum variance with the δ1 rate limit), on the same 2-D polygon.
 //! - [`ClarabelAllocator`]: the same QP by Clarabel (interior point), the independent reference.
 //!   See [`clarabel`].
 //!
@@ -25,10 +28,15 @@ mod bvls;
 pub mod clarabel;
 pub mod exact;
 pub(crate) mod qr;
+pub mod strategies;
 pub mod verify;
 
 pub use self::clarabel::solve_clarabel;
 pub use self::exact::solve_exact;
+pub use self::strategies::{
+    RATE_LIMIT_REFERENCE_STEP, RateLimitedSolution, Strategy, StrategyReport, solve_rate_limited,
+    solve_strategy,
+};
 pub use self::verify::{
     EQUALITY_FLOOR, EQUALITY_TOLERANCE, EqualityCheck, KktReport, StructureRank, equality_check,
     is_feasible, structure_rank, verify_kkt,
@@ -224,5 +232,43 @@ impl TensionAllocator for ClarabelAllocator {
         bounds: &TensionBounds,
     ) -> TensionSolution<M> {
         solve_clarabel(structure, wrench, bounds)
+    }
+}
+
+/// One of the [`Strategy`] variants as an allocator (no heap allocation per solve).
+#[derive(Debug, Clone)]
+pub struct StrategyAllocator {
+    strategy: Strategy,
+    last: StrategyReport,
+}
+
+impl StrategyAllocator {
+    /// An allocator for `strategy`.
+    pub fn new(strategy: Strategy) -> Self {
+        Self {
+            strategy,
+            last: StrategyReport::default(),
+        }
+    }
+    /// The strategy.
+    pub fn strategy(&self) -> Strategy {
+        self.strategy
+    }
+    /// Details of the last solve.
+    pub fn last_report(&self) -> StrategyReport {
+        self.last
+    }
+}
+
+impl TensionAllocator for StrategyAllocator {
+    fn allocate<const M: usize>(
+        &mut self,
+        structure: &SMatrix<f64, 6, M>,
+        wrench: &Wrench,
+        bounds: &TensionBounds,
+    ) -> TensionSolution<M> {
+        let (sol, report) = solve_strategy(self.strategy, structure, wrench, bounds);
+        self.last = report;
+        sol
     }
 }
