@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{bf071c28-c517-8566-9bff-7687d2e7fb91}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{a02903de-2202-833a-840e-491e6820cd14}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -141,8 +141,8 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="7" start="1"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="failOnInfeasible" valueReference="20" description="Return fmi2Error instead of fmi2Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact">
@@ -632,6 +632,10 @@
     <ScalarVariable name="minAxisMarginNegative[3]" valueReference="437" description="Running min of axisMarginNegative: largest constant force along -Z_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="rateLimitHeld" valueReference="438" description="Rate-limited allocator: |F_j(t) - F_j(t_prev)| &lt;= delta1 dt/360 s held at this step (always true for the other allocators)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -733,6 +737,7 @@
       <Unknown index="140" dependencies="31 32 33 34 35 36"/>
       <Unknown index="141" dependencies="31 32 33 34 35 36"/>
       <Unknown index="142" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="143" dependencies="31 32 33 34 35 36"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="45" dependencies="16 17 27"/>
@@ -833,6 +838,7 @@
       <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
       <Unknown index="141" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
       <Unknown index="142" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="143" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

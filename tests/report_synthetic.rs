@@ -45,6 +45,7 @@ fn synthetic(step: f64) -> Vec<DayRecord> {
                 max_tension_second_difference: 0.0,
                 tension_continuous: false,
                 reserved_cable_length: 0.0,
+                rate_limit_held: true,
                 ..DayRecord::default()
             }
         })

@@ -13,6 +13,8 @@
 //! - rate-limited: brute-force closest point of the tightened polygon (projections on every
 //!   line + every vertex), objective to 1e-6 relative; the limit never exceeded when held.
 
+#![allow(clippy::needless_range_loop)]
+
 mod tension_support;
 
 use nalgebra::{SMatrix, SymmetricEigen};

@@ -23,6 +23,7 @@
 //! [`DayRecord`]: crate::model::DayRecord
 
 pub mod columns;
+pub mod compare;
 pub mod day;
 pub mod figures;
 pub mod ranking;

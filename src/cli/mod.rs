@@ -2,7 +2,7 @@
 //!
 //! ```text
 //! omega-cable day   [--phi DEG --theta DEG --latitude DEG --step S --days N
-//!                    --gravity uniform|gradient --allocator exact|clarabel --config FILE] --out DIR
+//!                    --gravity uniform|gradient --allocator exact|clarabel|min-norm|centroid|chebyshev|four-norm|rate-limited --config FILE] --out DIR
 //! omega-cable sweep --phi A:B:STEP --theta A:B:STEP [--latitude A:B:STEP|DEG] [--step S]
 //!                   [--days N] [--config FILE] [--top N] [--no-plots] [--rank lightweight|robust]
 //!                   [--disturbance-force FX,FY,FZ] [--srp mode1|mode2] [--no-margins]
@@ -55,6 +55,9 @@ pub enum Command {
     Day(DayArgs),
     /// Evaluate every layout of a (φ, θ[, λ]) grid over a day and rank them (Eqs. 30–33).
     Sweep(SweepArgs),
+    /// Run the day once per tension-distribution strategy and compare them (issue 14):
+    /// compare.md (table), compare.json, compare_tensions.csv (--allocator is ignored).
+    Compare(DayArgs),
     /// Print a TOML config file with every key at its default value.
     Config,
 }
@@ -186,6 +189,11 @@ fn parse_force(text: &str) -> Result<[f64; 3], CliError> {
 pub enum AllocatorArg {
     Exact,
     Clarabel,
+    MinNorm,
+    Centroid,
+    Chebyshev,
+    FourNorm,
+    RateLimited,
 }
 
 /// A failed run.
@@ -244,6 +252,7 @@ pub fn run(cli: &Cli) -> Result<(), CliError> {
     match &cli.command {
         Command::Day(args) => day_command(args, cli.quiet),
         Command::Sweep(args) => sweep_command(args, cli.quiet),
+        Command::Compare(args) => compare_command(args, cli.quiet),
         Command::Config => {
             let text = toml::to_string(&ConfigFile::from_parameters(&Parameters::default()))
                 .map_err(|e| CliError::Parameters(e.to_string()))?;
@@ -285,6 +294,11 @@ fn parameters(
         p.allocator = match a {
             AllocatorArg::Exact => AllocatorKind::Exact,
             AllocatorArg::Clarabel => AllocatorKind::Clarabel,
+            AllocatorArg::MinNorm => AllocatorKind::MinNorm,
+            AllocatorArg::Centroid => AllocatorKind::Centroid,
+            AllocatorArg::Chebyshev => AllocatorKind::Chebyshev,
+            AllocatorArg::FourNorm => AllocatorKind::FourNorm,
+            AllocatorArg::RateLimited => AllocatorKind::RateLimited,
         };
     }
     p.validate()
@@ -313,6 +327,38 @@ fn check_time(model: &ModelArgs) -> Result<(), CliError> {
             expected: "at most 1e7 steps per run",
             actual: format!("{} s over {} days", model.step, model.days),
         });
+    }
+    Ok(())
+}
+
+fn compare_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
+    use crate::analysis::compare;
+    check_time(&args.model)?;
+    let p = parameters(&args.model, args.phi, args.theta, args.latitude)?;
+    let out = &args.model.out;
+    std::fs::create_dir_all(out).map_err(io_error(out))?;
+    let rows = compare::compare_strategies(&p, args.model.step, args.model.days)
+        .map_err(|e| CliError::Parameters(describe_parameter_error(&e)))?;
+    let table = compare::markdown_table(&rows);
+    let write = |name: &str, text: &str| {
+        let path = out.join(name);
+        std::fs::write(&path, text).map_err(io_error(&path))
+    };
+    write("compare.md", &table)?;
+    write("compare_tensions.csv", &compare::tensions_csv(&rows))?;
+    let json =
+        serde_json::to_string_pretty(&rows).map_err(|e| CliError::Parameters(e.to_string()))?;
+    write("compare.json", &json)?;
+    if !quiet {
+        print!(
+            "omega-cable compare: φ = {}°, θ = {}°, λ = {}°, step {} s, δ1 = {} N, δ2 = {} N\n\n{table}",
+            p.phi.to_degrees(),
+            p.theta.to_degrees(),
+            p.latitude.to_degrees(),
+            args.model.step,
+            p.delta1,
+            p.delta2
+        );
     }
     Ok(())
 }

@@ -31,7 +31,8 @@ pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// criteria monitor without thresholds, unstretched lengths in the record.
 /// 3: the running criteria before the current sample (direct feedthrough).
 /// 4: SPEC §11 margins and their running minima in the record and the criteria monitor.
-pub const FORMAT_VERSION: u32 = 4;
+/// 5: rateLimitHeld in the record (allocator strategies).
+pub const FORMAT_VERSION: u32 = 5;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 

@@ -144,6 +144,12 @@ impl CriteriaMonitor {
         self.last_power = power;
         self.push(&sample.tensions, &sample.lengths);
     }
+    /// Time and tensions of the last sample pushed with [`Self::push_point`] /
+    /// [`Self::push_sample`] (the previous communication point of the rate-limited allocator,
+    /// part of the FMU state); `None` before the first sample.
+    pub fn previous(&self) -> Option<(f64, [f64; CABLE_COUNT])> {
+        (self.samples >= 1).then_some((self.last_time, self.last))
+    }
     /// Ḟ_j at the last sample: (F_j(t_k) − F_j(t_{k−1}))/(t_k − t_{k−1}) (N/s); 0 after one
     /// sample.
     pub fn tension_rates(&self) -> &[f64; CABLE_COUNT] {

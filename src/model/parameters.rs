@@ -59,6 +59,19 @@ pub enum AllocatorKind {
     Exact,
     /// Clarabel interior-point solver (independent reference).
     Clarabel,
+    /// Minimum 2-norm Σ F_j² (exact 2-D QP with target 0).
+    #[serde(rename = "min-norm")]
+    MinNorm,
+    /// Area centroid of the feasible polygon (Gouttefarde et al. 2015).
+    Centroid,
+    /// Chebyshev centre of the feasible polygon (largest inscribed disc, LP).
+    Chebyshev,
+    /// Σ (F_j − F*)⁴ about the target (Gosselin & Grenier), Newton in 2-D.
+    #[serde(rename = "four-norm")]
+    FourNorm,
+    /// Minimum variance with |F_j(t) − F_j(t_prev)| ≤ δ1·Δt/360 s (issue 14).
+    #[serde(rename = "rate-limited")]
+    RateLimited,
 }
 
 /// Every parameter of the model, SI throughout (angles in rad). The documentation of each
@@ -370,6 +383,31 @@ pub const ALLOCATOR_CHOICES: &[Choice] = &[
         label: "clarabel",
         description: "Clarabel interior-point QP (reference)",
     },
+    Choice {
+        code: 3,
+        label: "min-norm",
+        description: "minimum 2-norm sum F_j^2 (exact 2-D QP)",
+    },
+    Choice {
+        code: 4,
+        label: "centroid",
+        description: "area centroid of the feasible polygon (exact)",
+    },
+    Choice {
+        code: 5,
+        label: "chebyshev",
+        description: "Chebyshev centre of the feasible polygon (exact LP)",
+    },
+    Choice {
+        code: 6,
+        label: "four-norm",
+        description: "sum (F_j - F*)^4 about the target (2-D Newton, 1e-12)",
+    },
+    Choice {
+        code: 7,
+        label: "rate-limited",
+        description: "minimum variance with |dF_j| <= delta1 dt/360 s per step (exact)",
+    },
 ];
 
 /// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
@@ -458,17 +496,27 @@ pub static PARAMETERS: [ParameterSpec; 25] = [
             exposure: Exposure::Everywhere,
             influence: Influence::Wrench,
             value_reference: 19,
-            description: "Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)",
+            description: "Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)",
         },
         get: |p, _| {
             Value::Integer(match p.allocator {
                 AllocatorKind::Exact => 1,
                 AllocatorKind::Clarabel => 2,
+                AllocatorKind::MinNorm => 3,
+                AllocatorKind::Centroid => 4,
+                AllocatorKind::Chebyshev => 5,
+                AllocatorKind::FourNorm => 6,
+                AllocatorKind::RateLimited => 7,
             })
         },
         set: |p, _, v| match v {
             Value::Integer(1) => p.allocator = AllocatorKind::Exact,
             Value::Integer(2) => p.allocator = AllocatorKind::Clarabel,
+            Value::Integer(3) => p.allocator = AllocatorKind::MinNorm,
+            Value::Integer(4) => p.allocator = AllocatorKind::Centroid,
+            Value::Integer(5) => p.allocator = AllocatorKind::Chebyshev,
+            Value::Integer(6) => p.allocator = AllocatorKind::FourNorm,
+            Value::Integer(7) => p.allocator = AllocatorKind::RateLimited,
             _ => {}
         },
     },

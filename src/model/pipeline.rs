@@ -39,8 +39,8 @@ use super::kinematics::{CableState, StructureMatrix};
 use super::margins::{DisturbanceMargins, disturbance_margins};
 use super::record::DayRecord;
 use super::tension::{
-    AllocationStatus, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
-    TensionSolution,
+    AllocationStatus, ClarabelAllocator, ExactAllocator, RATE_LIMIT_REFERENCE_STEP, Strategy,
+    StrategyAllocator, TensionAllocator, TensionBounds, TensionSolution, solve_rate_limited,
 };
 use super::{AllocatorKind, CABLE_COUNT, Inputs, ParameterError, Parameters, Wrench};
 
@@ -67,6 +67,10 @@ pub struct Sample {
     pub status: AllocationStatus,
     /// |J_b F − W| (N).
     pub residual: f64,
+    /// Rate-limited allocator: `|F_j(t) − F_j(t_prev)| ≤ δ1·Δt/360 s` held at this instant
+    /// (false: the limited polygon was empty and the unlimited optimum was returned). Always
+    /// true for the other allocators.
+    pub rate_limit_held: bool,
 }
 
 impl Sample {
@@ -113,17 +117,41 @@ pub struct SharedMechanics {
 
 /// The allocator instance selected by [`Parameters::allocator`], kept inside the model so that
 /// evaluations reuse it.
+///
+/// The rate-limited allocator keeps the time and tensions of its previous evaluation (the
+/// previous communication point): [`Mechanism::step`] sets them from the criteria monitor
+/// before each evaluation (so the FMU state, which serialises the monitor, carries them, and a
+/// fresh monitor resets them); the sweep and [`Model::run`] evaluate in time order and use the
+/// allocator's own memory. Rule for the step: `δ = δ1 · Δt / 360 s` with `Δt = t − t_prev`;
+/// no limit (unlimited optimum, flag true) at the first instant or when `Δt ≤ 0`.
 #[derive(Debug, Clone)]
 enum Allocator {
     Exact(ExactAllocator),
     Clarabel(ClarabelAllocator),
+    Strategy(StrategyAllocator),
+    RateLimited {
+        previous: Option<(f64, [f64; CABLE_COUNT])>,
+    },
 }
 
 impl Allocator {
     fn new(kind: AllocatorKind) -> Self {
+        let strategy = |s| Self::Strategy(StrategyAllocator::new(s));
         match kind {
             AllocatorKind::Exact => Self::Exact(ExactAllocator::default()),
             AllocatorKind::Clarabel => Self::Clarabel(ClarabelAllocator::default()),
+            AllocatorKind::MinNorm => strategy(Strategy::MinNorm),
+            AllocatorKind::Centroid => strategy(Strategy::Centroid),
+            AllocatorKind::Chebyshev => strategy(Strategy::Chebyshev),
+            AllocatorKind::FourNorm => strategy(Strategy::PNorm4),
+            AllocatorKind::RateLimited => Self::RateLimited { previous: None },
+        }
+    }
+
+    /// Set the previous communication point of the rate-limited allocator (no-op otherwise).
+    fn set_previous(&mut self, previous: Option<(f64, [f64; CABLE_COUNT])>) {
+        if let Self::RateLimited { previous: p } = self {
+            *p = previous;
         }
     }
 
@@ -132,10 +160,25 @@ impl Allocator {
         structure: &StructureMatrix,
         wrench: &Wrench,
         bounds: &TensionBounds,
-    ) -> TensionSolution<CABLE_COUNT> {
+        time: f64,
+        delta1: f64,
+    ) -> (TensionSolution<CABLE_COUNT>, bool) {
         match self {
-            Self::Exact(a) => a.allocate(structure, wrench, bounds),
-            Self::Clarabel(a) => a.allocate(structure, wrench, bounds),
+            Self::Exact(a) => (a.allocate(structure, wrench, bounds), true),
+            Self::Clarabel(a) => (a.allocate(structure, wrench, bounds), true),
+            Self::Strategy(a) => (a.allocate(structure, wrench, bounds), true),
+            Self::RateLimited { previous } => {
+                let limit = previous.as_ref().and_then(|(t0, f0)| {
+                    let dt = time - t0;
+                    (dt > 0.0).then(|| (f0, delta1 * dt / RATE_LIMIT_REFERENCE_STEP))
+                });
+                let r = match limit {
+                    Some((f0, d)) => solve_rate_limited(structure, wrench, bounds, Some(f0), d),
+                    None => solve_rate_limited(structure, wrench, bounds, None, 0.0),
+                };
+                *previous = Some((time, r.solution.tensions));
+                (r.solution, r.held)
+            }
         }
     }
 }
@@ -219,9 +262,13 @@ impl Mechanism {
     pub fn evaluate_with(&mut self, parameters: &Parameters, shared: &SharedMechanics) -> Sample {
         let (cables, length_rates) = self.cable_kinematics(&shared.attitude);
         let bounds = tension_bounds(parameters);
-        let solution = self
-            .allocator
-            .allocate(&cables.structure, &shared.wrench, &bounds);
+        let (solution, rate_limit_held) = self.allocator.allocate(
+            &cables.structure,
+            &shared.wrench,
+            &bounds,
+            shared.time,
+            parameters.delta1,
+        );
         Sample {
             time: shared.time,
             concentrator: shared.attitude.concentrator,
@@ -233,6 +280,7 @@ impl Mechanism {
             tensions: solution.tensions,
             status: solution.status,
             residual: solution.residual,
+            rate_limit_held,
         }
     }
     /// Step 2: L_j, l_j, J_b (Eqs. 17, 26) and L̇ = −J_bᵀ q̇ with q̇ = [0 ; ω_1/b] (the
@@ -311,6 +359,7 @@ impl Mechanism {
         inputs: &Inputs,
         monitor: &mut CriteriaMonitor,
     ) -> (DayRecord, Sample) {
+        self.allocator.set_previous(monitor.previous());
         let sample = self.evaluate(parameters, t, &inputs.external);
         monitor.push_point(&sample, &inputs.cable_temperatures);
         let _ = monitor.push_margins(self.margins(parameters, &sample));

@@ -69,6 +69,9 @@ pub struct DayRecord {
     pub margins: DisturbanceMargins,
     /// Running minima of the margins since the start (N).
     pub min_margins: DisturbanceMargins,
+    /// The rate limit of the rate-limited allocator held at this step (see
+    /// [`Sample::rate_limit_held`]).
+    pub rate_limit_held: bool,
 }
 
 impl DayRecord {
@@ -90,7 +93,7 @@ impl DayRecord {
     /// criteria of `monitor` *after* `sample` was pushed into it
     /// ([`CriteriaMonitor::push_point`]), judged against the δ1, δ2 of `parameters` (the one
     /// place tunables live), and the margins ([`CriteriaMonitor::push_margins`]).
-    /// `feasible` is [`Sample::is_feasible`].
+    /// `feasible` is [`Sample::is_feasible`]; `rate_limit_held` is [`Sample::rate_limit_held`].
     pub fn from_sample(
         sample: &Sample,
         temperatures: &[f64; CABLE_COUNT],
@@ -141,6 +144,7 @@ impl DayRecord {
             winch_energy_drawn: monitor.winch_energy_drawn(),
             margins: *monitor.margins(),
             min_margins: *monitor.min_margins(),
+            rate_limit_held: sample.rate_limit_held,
         }
     }
 }
@@ -292,7 +296,7 @@ use Influence::{Geometry, Temperature, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 44] = [
+pub static OUTPUTS: [OutputSpec; 45] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -350,6 +354,8 @@ pub static OUTPUTS: [OutputSpec; 44] = [
         "Running min of axisMarginPositive: largest constant force along +@ carried so far", (|r, k| at(&r.min_margins.axis_plus, k), |r, k, x| put(&mut r.min_margins.axis_plus, k, x))),
     real("minAxisMarginNegative[#]", "min_axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 435, 1,
         "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
+    boolean("rateLimitHeld", "rate_limit_held", 438,
+        "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

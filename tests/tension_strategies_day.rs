@@ -1,0 +1,139 @@
+//! The strategies over the OMEGA day (issue 14, item 3): every instant feasible and checked
+//! against its independent reference where cheap, continuity by step refinement (360 s → 1 s),
+//! and the rate-limited allocator through the FMU-state path (criteria monitor).
+
+use omega_cable::model::tension::{
+    AllocationStatus, Strategy, solve_clarabel, solve_rate_limited, solve_strategy,
+};
+use omega_cable::model::{AllocatorKind, CriteriaMonitor, Model, Parameters, Wrench};
+
+fn model(kind: AllocatorKind) -> Model {
+    Model::new(Parameters {
+        allocator: kind,
+        ..Parameters::default()
+    })
+    .unwrap()
+}
+
+fn max_step(a: &[f64; 8], b: &[f64; 8]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn rate_limited_day_holds_where_possible_and_never_exceeds_when_held() {
+    for target in [200.0, 60.0] {
+        rate_limited_day(target);
+    }
+}
+
+fn rate_limited_day(target: f64) {
+    let mut m = Model::new(Parameters {
+        allocator: AllocatorKind::RateLimited,
+        tension_target: target,
+        ..Parameters::default()
+    })
+    .unwrap();
+    let p = *m.parameters();
+    let mut monitor = CriteriaMonitor::new();
+    let mut prev: Option<[f64; 8]> = None;
+    let (mut held, mut not_held) = (0, 0);
+    for k in 0..=240 {
+        let t = k as f64 * 360.0;
+        let (record, s) = m.step(t, &Wrench::zeros(), &mut monitor);
+        assert!(record.feasible, "t={t}");
+        if let Some(f0) = prev {
+            if record.rate_limit_held {
+                held += 1;
+                assert!(max_step(&s.tensions, &f0) <= p.delta1, "t={t}");
+                // Same answer as the stand-alone solver.
+                let r = solve_rate_limited(
+                    &s.structure,
+                    &s.wrench,
+                    &m.tension_bounds(),
+                    Some(&f0),
+                    p.delta1,
+                );
+                assert_eq!(r.solution.tensions, s.tensions, "t={t}");
+            } else {
+                not_held += 1;
+            }
+        }
+        prev = Some(s.tensions);
+    }
+    eprintln!("rate-limited day, F* = {target} N: held at {held} steps, not held at {not_held}");
+    if target <= 60.0 {
+        assert_eq!(not_held, 0, "F* = {target} N");
+        assert!(monitor.is_continuous(p.delta1, p.delta2));
+    }
+}
+
+/// Largest step of the 360 s path and the largest 1 s sub-step inside the six largest
+/// 360 s steps (×360 refinement), per strategy. A continuous path has sub-steps ≈ jump/360;
+/// a jump keeps a sub-step of the size of the jump.
+#[test]
+fn continuity_by_step_refinement() {
+    let m = model(AllocatorKind::Exact);
+    let b = m.tension_bounds();
+    let solve = |st: Strategy, t: f64| {
+        let x = m.mechanics(t, &Wrench::zeros());
+        let (s, _) = solve_strategy(st, &x.cables.structure, &x.wrench, &b);
+        assert_eq!(s.status, AllocationStatus::Optimal, "{st:?} t={t}");
+        s.tensions
+    };
+    for st in [
+        Strategy::MinVariance,
+        Strategy::MinNorm,
+        Strategy::Centroid,
+        Strategy::Chebyshev,
+        Strategy::PNorm4,
+    ] {
+        let path: Vec<[f64; 8]> = (0..=240).map(|k| solve(st, k as f64 * 360.0)).collect();
+        let mut steps: Vec<(f64, usize)> = (0..240)
+            .map(|k| (max_step(&path[k], &path[k + 1]), k))
+            .collect();
+        steps.sort_by(|a, c| c.0.total_cmp(&a.0));
+        let mut worst_ratio = 0.0_f64;
+        let mut worst_sub = 0.0_f64;
+        for &(jump, k) in steps.iter().take(6) {
+            let t0 = k as f64 * 360.0;
+            let mut prev = path[k];
+            let mut largest = 0.0_f64;
+            for i in 1..=360 {
+                let cur = solve(st, t0 + i as f64);
+                largest = largest.max(max_step(&prev, &cur));
+                prev = cur;
+            }
+            worst_sub = worst_sub.max(largest);
+            worst_ratio = worst_ratio.max(largest / jump);
+        }
+        eprintln!(
+            "{st:?}: largest 360 s step {:.3} N; largest 1 s sub-step in the 6 largest steps {:.4} N (ratio {:.4})",
+            steps[0].0, worst_sub, worst_ratio
+        );
+        // Continuous: a 1 s sub-step is far below half the 360 s step.
+        assert!(worst_ratio < 0.5, "{st:?}: jump (ratio {worst_ratio})");
+    }
+}
+
+/// Every instant of the day against the independent reference where one is at hand
+/// (minimum 2-norm: Clarabel with target 0).
+#[test]
+fn min_norm_day_matches_clarabel() {
+    let m = model(AllocatorKind::Exact);
+    let b = m.tension_bounds();
+    for k in 0..=240 {
+        let x = m.mechanics(k as f64 * 360.0, &Wrench::zeros());
+        let (s, _) = solve_strategy(Strategy::MinNorm, &x.cables.structure, &x.wrench, &b);
+        let c = solve_clarabel(
+            &x.cables.structure,
+            &x.wrench,
+            &omega_cable::model::tension::TensionBounds { target: 0.0, ..b },
+        );
+        let fs: f64 = s.tensions.iter().map(|f| f * f).sum();
+        let fc: f64 = c.tensions.iter().map(|f| f * f).sum();
+        assert!(((fs - fc) / fc).abs() < 1e-6, "k={k}: {fs} vs {fc}");
+    }
+}
