@@ -18,7 +18,8 @@ use criterion::{Criterion, criterion_group};
 use nalgebra::SMatrix;
 use omega_cable::model::Wrench;
 use omega_cable::model::tension::{
-    ActiveBound, ClarabelAllocator, ExactAllocator, TensionAllocator, TensionBounds,
+    ActiveBound, ClarabelAllocator, ExactAllocator, Strategy, StrategyAllocator, TensionAllocator,
+    TensionBounds, solve_exact, solve_rate_limited,
 };
 use tension_support::*;
 
@@ -98,6 +99,17 @@ fn bench_tension(c: &mut Criterion) {
         let mut a = ExactAllocator::default();
         bch.iter(|| solve_all(&mut a, &fallback10))
     });
+    for st in [
+        Strategy::MinNorm,
+        Strategy::Centroid,
+        Strategy::Chebyshev,
+        Strategy::PNorm4,
+    ] {
+        g.bench_function(format!("{st:?}/feasible8 (256 solves)"), |bch| {
+            let mut a = StrategyAllocator::new(st);
+            bch.iter(|| solve_all(&mut a, &feasible8))
+        });
+    }
     g.finish();
 
     // Side-by-side summary on the same problems.
@@ -135,6 +147,66 @@ fn bench_tension(c: &mut Criterion) {
         );
     }
     println!("target: exact ≤ 500 ns on feasible8, ratio ≥ 100×");
+
+    // Strategies (issue 14): same feasible8 problems, same run, against Clarabel.
+    let clarabel_t = rows[0].2;
+    println!(
+        "\nstrategies on feasible8, median time per solve (target ≤ 2 µs; rate-limited ≤ 1 µs):"
+    );
+    println!(
+        "{:<14} {:>12} {:>18}",
+        "strategy", "time", "clarabel / this"
+    );
+    for st in [
+        Strategy::MinVariance,
+        Strategy::MinNorm,
+        Strategy::Centroid,
+        Strategy::Chebyshev,
+        Strategy::PNorm4,
+    ] {
+        let mut a = StrategyAllocator::new(st);
+        let t = median_per_solve(&mut a, &feasible8, 400);
+        println!(
+            "{:<14} {:>9.1} ns {:>17.0}×",
+            format!("{st:?}"),
+            t.as_secs_f64() * 1e9,
+            clarabel_t.as_secs_f64() / t.as_secs_f64()
+        );
+    }
+    // Rate-limited: previous tensions = optimum of a perturbed wrench, δ = 5 N.
+    let prevs: Vec<[f64; 8]> = feasible8
+        .iter()
+        .enumerate()
+        .map(|(k, (j, w, b))| {
+            let mut w2 = *w;
+            w2[k % 6] += 3.0;
+            solve_exact(j, &w2, b).0.tensions
+        })
+        .collect();
+    let run = || {
+        let mut acc = 0.0;
+        for ((j, w, b), p) in feasible8.iter().zip(&prevs) {
+            let r = solve_rate_limited(black_box(j), black_box(w), black_box(b), Some(p), 5.0);
+            acc += r.solution.tensions[0] + f64::from(u8::from(r.held));
+        }
+        acc
+    };
+    black_box(run());
+    let mut samples: Vec<Duration> = (0..400)
+        .map(|_| {
+            let t0 = Instant::now();
+            black_box(run());
+            t0.elapsed() / feasible8.len() as u32
+        })
+        .collect();
+    samples.sort();
+    let t = samples[samples.len() / 2];
+    println!(
+        "{:<14} {:>9.1} ns {:>17.0}×",
+        "RateLimited",
+        t.as_secs_f64() * 1e9,
+        clarabel_t.as_secs_f64() / t.as_secs_f64()
+    );
 }
 
 /// Profiling aid: `TENSION_PROFILE=1 cargo bench --bench tension` runs only the exact allocator
