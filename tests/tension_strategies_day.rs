@@ -137,3 +137,24 @@ fn min_norm_day_matches_clarabel() {
         assert!(((fs - fc) / fc).abs() < 1e-6, "k={k}: {fs} vs {fc}");
     }
 }
+
+/// The README's comparison table is the output of the comparison for the default parameters.
+#[test]
+fn readme_comparison_table_is_current() {
+    use omega_cable::analysis::compare::{compare_strategies, markdown_table};
+    let rows = compare_strategies(&Parameters::default(), 360.0, 1.0).unwrap();
+    let table = markdown_table(&rows);
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    assert!(
+        readme.contains(&table),
+        "README table is stale; expected:\n{table}"
+    );
+    let mut p = Parameters::default();
+    p.tension_target = 80.0;
+    let rows = compare_strategies(&p, 360.0, 1.0).unwrap();
+    assert!(
+        readme.contains(&markdown_table(&rows)),
+        "README F* = 80 N table is stale"
+    );
+}
