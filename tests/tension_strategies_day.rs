@@ -158,3 +158,44 @@ fn readme_comparison_table_is_current() {
         "README F* = 80 N table is stale"
     );
 }
+
+/// Bad input: δ1 ≤ 0 or non-finite and allocator codes outside 1…7 are rejected with the
+/// parameter named; every code 1…7 is accepted and round-trips.
+#[test]
+fn bad_rate_limit_and_allocator_values_are_rejected_by_name() {
+    use omega_cable::model::table::Value;
+    use omega_cable::model::{PARAMETERS, ParameterError};
+    for d in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let p = Parameters {
+            allocator: AllocatorKind::RateLimited,
+            delta1: d,
+            ..Parameters::default()
+        };
+        let e = Model::new(p).unwrap_err();
+        assert!(format!("{e}").contains("delta1"), "δ1 = {d}: {e}");
+    }
+    let spec = PARAMETERS
+        .iter()
+        .find(|s| s.info.fmi_name == "allocator")
+        .unwrap();
+    for code in [0, 8, -1, 99] {
+        let e = spec.check(0, Value::Integer(code)).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ParameterError::UnknownChoice {
+                    name: "allocator",
+                    ..
+                }
+            ),
+            "{code}: {e}"
+        );
+    }
+    for code in 1..=7 {
+        spec.check(0, Value::Integer(code)).unwrap();
+        let mut p = Parameters::default();
+        (spec.set)(&mut p, 0, Value::Integer(code));
+        assert_eq!((spec.get)(&p, 0), Value::Integer(code));
+        Model::new(p).unwrap();
+    }
+}
