@@ -69,7 +69,7 @@ impl Ref {
     /// Constraint c as a·x ≤ b.
     fn hp(&self, c: usize) -> ([f64; 2], f64) {
         let r = c / 2;
-        if c % 2 == 0 {
+        if c.is_multiple_of(2) {
             ([-self.n[r][0], -self.n[r][1]], -self.lo[r])
         } else {
             (self.n[r], self.hi[r])

@@ -199,3 +199,44 @@ fn bad_rate_limit_and_allocator_values_are_rejected_by_name() {
         Model::new(p).unwrap();
     }
 }
+
+/// The previous tensions of the rate limit live in the criteria monitor: a monitor saved
+/// mid-day (serialised and restored, as the FMU state does) continues the rate-limited run
+/// bit-identically in a fresh model; a fresh monitor (reset) starts without a limit.
+#[test]
+fn rate_limit_state_is_carried_by_the_criteria_monitor() {
+    let params = Parameters {
+        allocator: AllocatorKind::RateLimited,
+        tension_target: 80.0,
+        ..Parameters::default()
+    };
+    let mut a = Model::new(params).unwrap();
+    let mut monitor = CriteriaMonitor::new();
+    for k in 0..=100 {
+        a.step(k as f64 * 360.0, &Wrench::zeros(), &mut monitor);
+    }
+    let saved = serde_json::to_string(&monitor).unwrap();
+    let mut restored: CriteriaMonitor = serde_json::from_str(&saved).unwrap();
+    assert_eq!(restored, monitor);
+    let mut b = Model::new(params).unwrap(); // fresh allocator memory
+    for k in 101..=240 {
+        let t = k as f64 * 360.0;
+        let (ra, sa) = a.step(t, &Wrench::zeros(), &mut monitor);
+        let (rb, sb) = b.step(t, &Wrench::zeros(), &mut restored);
+        assert_eq!(sa.tensions, sb.tensions, "t={t}");
+        assert_eq!(ra, rb, "t={t}");
+    }
+    // Reset: a fresh monitor has no previous tensions, so the first step is unlimited.
+    let mut fresh = CriteriaMonitor::new();
+    let (r, s) = b.step(3600.0, &Wrench::zeros(), &mut fresh);
+    let mut exact = Model::new(Parameters {
+        allocator: AllocatorKind::Exact,
+        ..params
+    })
+    .unwrap();
+    assert!(r.rate_limit_held);
+    assert_eq!(
+        s.tensions,
+        exact.evaluate(3600.0, &Wrench::zeros()).tensions
+    );
+}
