@@ -15,7 +15,7 @@
 
 #![allow(clippy::needless_range_loop)]
 
-mod tension_support;
+use omega_test_support::tension_support;
 
 use nalgebra::{SMatrix, SymmetricEigen};
 use omega_cable::model::tension::{

@@ -141,7 +141,8 @@ fn min_norm_day_matches_clarabel() {
 /// The README's comparison table is the output of the comparison for the default parameters.
 #[test]
 fn readme_comparison_table_is_current() {
-    use omega_cable::analysis::compare::{compare_strategies, markdown_table};
+    use omega_cable::analysis::compare::compare_strategies;
+    use omega_cable::report::compare::markdown_table;
     let rows = compare_strategies(&Parameters::default(), 360.0, 1.0).unwrap();
     let table = markdown_table(&rows);
     let readme =

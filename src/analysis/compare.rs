@@ -6,14 +6,17 @@
 //! capacity margin is that of the wrench-feasible set, which depends on `J_b`, `W` and the
 //! bounds only — it is the same for every strategy and reported as such; what differs between
 //! strategies is the tension headroom `min_j min(F_j − F_min, F_max − F_j)`.
+//!
+//! [`compare_sweeps`] runs a layout sweep once per strategy and counts the layouts that meet
+//! Eq. 32 with it. Formatting (Markdown, CSV, plots) is [`crate::report::compare`]'s.
 
 use serde::Serialize;
 
-use crate::model::capacity::capacity_margin;
 use crate::model::pipeline::time_grid;
 use crate::model::{AllocatorKind, CriteriaMonitor, Model, ParameterError, Parameters, Wrench};
 
 use super::DAY_S;
+use super::sweep::{LayoutClass, LayoutSummary, SweepGrid, SweepOptions, run_sweep_with};
 
 /// The strategies compared, with their CLI / config labels.
 pub const COMPARED: [(AllocatorKind, &str); 6] = [
@@ -108,22 +111,12 @@ pub fn compare_strategies(
                     .min_headroom
                     .min((x - p.tension_min).min(p.tension_max - x));
             }
-            if let Ok(m) = capacity_margin(
-                &sample.structure,
-                &sample.wrench,
-                p.tension_min,
-                p.tension_max,
-                p.concentrator_radius,
-            ) {
-                f.worst_capacity_margin = Some(
-                    f.worst_capacity_margin
-                        .map_or(m.value, |w: f64| w.min(m.value)),
-                );
-            }
             f.tensions.push(sample.tensions);
             f.times.push(t);
         }
         f.rms_deviation = (sq / n.max(1) as f64).sqrt();
+        f.worst_capacity_margin =
+            (monitor.margin_counts().0 > 0).then(|| monitor.min_margins().capacity);
         f.max_step = monitor.max_tension_step();
         f.max_second_difference = monitor.max_tension_second_difference();
         f.eq32 = monitor.is_continuous(p.delta1, p.delta2);
@@ -132,50 +125,66 @@ pub fn compare_strategies(
     Ok(out)
 }
 
-/// The comparison as a Markdown table (the README's design section).
-pub fn markdown_table(rows: &[StrategyFigures]) -> String {
-    let mut s = String::from(
-        "| strategy | max \\|ΔF\\| (N) | max 2nd diff. (N) | tension range (N) | max \\|F − F*\\| (N) | RMS F − F* (N) | min headroom (N) | worst capacity margin (N) | all feasible | Eq. 32 | rate limit not held |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
-    );
-    for r in rows {
-        s.push_str(&format!(
-            "| {} | {:.3} | {:.3} | {:.2} – {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {} | {} |\n",
-            r.strategy,
-            r.max_step,
-            r.max_second_difference,
-            r.tension_min,
-            r.tension_max,
-            r.max_deviation,
-            r.rms_deviation,
-            r.min_headroom,
-            r.worst_capacity_margin
-                .map_or("n/a".to_string(), |m| format!("{m:.3}")),
-            if r.all_feasible { "yes" } else { "no" },
-            if r.eq32 { "**met**" } else { "no" },
-            r.rate_limit_failures,
-        ));
-    }
-    s
+/// The sweep of one strategy, reduced to what Eq. 32 asks (issue 14, item 4).
+#[derive(Debug, Clone, Serialize)]
+pub struct StrategySweep {
+    /// Allocator label.
+    pub strategy: &'static str,
+    /// Layouts of the grid.
+    pub layouts: usize,
+    /// Layouts feasible at every instant.
+    pub feasible: usize,
+    /// Layouts feasible at every instant that meet Eq. 32 (δ1, δ2 of the parameters).
+    pub meets_eq32: usize,
+    /// Among the layouts feasible all day, the one with the smallest Eq. 30 figure:
+    /// (φ, θ, λ in degrees, max |ΔF| in N).
+    pub smoothest: Option<(f64, f64, f64, f64)>,
+    /// Wall time of the sweep (s), measured here; the same machine runs every strategy.
+    pub seconds: f64,
 }
 
-/// Per-instant tensions of every strategy as CSV: `time_s,<strategy>_cable<j>,…`.
-pub fn tensions_csv(rows: &[StrategyFigures]) -> String {
-    let mut s = String::from("time_s");
-    for r in rows {
-        for j in 1..=8 {
-            s.push_str(&format!(",{}_cable{j}", r.strategy));
-        }
-    }
-    s.push('\n');
-    let n = rows.first().map_or(0, |r| r.times.len());
-    for k in 0..n {
-        s.push_str(&format!("{}", rows[0].times[k]));
-        for r in rows {
-            for x in &r.tensions[k] {
-                s.push_str(&format!(",{x}"));
+/// The sweep of `grid` (other parameters from `base`, no margins: they do not depend on the
+/// strategy) once per strategy of [`COMPARED`], through [`run_sweep_with`].
+pub fn compare_sweeps(
+    base: &Parameters,
+    grid: &SweepGrid,
+    step: f64,
+    days: f64,
+) -> Vec<StrategySweep> {
+    let options = SweepOptions {
+        margins: false,
+        ..SweepOptions::default()
+    };
+    COMPARED
+        .iter()
+        .map(|&(kind, label)| {
+            let p = Parameters {
+                allocator: kind,
+                ..*base
+            };
+            let t0 = std::time::Instant::now();
+            let layouts = run_sweep_with(&p, grid, step, days, &options, &|| {});
+            let seconds = t0.elapsed().as_secs_f64();
+            let feasible: Vec<&LayoutSummary> = layouts
+                .iter()
+                .filter(|l| l.figures.is_some_and(|f| f.feasible))
+                .collect();
+            let smoothest = feasible
+                .iter()
+                .filter_map(|l| l.figures.map(|f| (l, f.max_tension_step_n)))
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(l, step)| (l.phi_deg, l.theta_deg, l.latitude_deg, step));
+            StrategySweep {
+                strategy: label,
+                layouts: layouts.len(),
+                feasible: feasible.len(),
+                meets_eq32: layouts
+                    .iter()
+                    .filter(|l| l.class == LayoutClass::MeetsEq32)
+                    .count(),
+                smoothest,
+                seconds,
             }
-        }
-        s.push('\n');
-    }
-    s
+        })
+        .collect()
 }

@@ -56,8 +56,10 @@ pub enum Command {
     /// Evaluate every layout of a (φ, θ[, λ]) grid over a day and rank them (Eqs. 30–33).
     Sweep(SweepArgs),
     /// Run the day once per tension-distribution strategy and compare them (issue 14):
-    /// compare.md (table), compare.json, compare_tensions.csv (--allocator is ignored).
-    Compare(DayArgs),
+    /// compare.md (table), compare.json, compare_tensions.csv, compare_tensions.png; with
+    /// --sweep-phi and --sweep-theta also a layout sweep per strategy (compare_sweep.md,
+    /// compare_sweep.json). --allocator is ignored.
+    Compare(CompareArgs),
     /// Print a TOML config file with every key at its default value.
     Config,
 }
@@ -111,6 +113,21 @@ pub struct DayArgs {
     pub latitude: Option<f64>,
     #[command(flatten)]
     pub model: ModelArgs,
+}
+
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub day: DayArgs,
+    /// φ grid A:B:STEP (°) of the per-strategy sweep (with --sweep-theta).
+    #[arg(long, value_name = "A:B:STEP", requires = "sweep_theta")]
+    pub sweep_phi: Option<GridAxis>,
+    /// θ grid A:B:STEP (°) of the per-strategy sweep (with --sweep-phi).
+    #[arg(long, value_name = "A:B:STEP", requires = "sweep_phi")]
+    pub sweep_theta: Option<GridAxis>,
+    /// λ grid A:B:STEP or a single value (°) of the per-strategy sweep; default: the day's λ.
+    #[arg(long, value_name = "A:B:STEP|DEG")]
+    pub sweep_latitude: Option<GridAxis>,
 }
 
 #[derive(Debug, Args)]
@@ -331,34 +348,66 @@ fn check_time(model: &ModelArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn compare_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
+fn compare_command(args: &CompareArgs, quiet: bool) -> Result<(), CliError> {
     use crate::analysis::compare;
-    check_time(&args.model)?;
-    let p = parameters(&args.model, args.phi, args.theta, args.latitude)?;
-    let out = &args.model.out;
+    use crate::report::compare as text;
+    let day = &args.day;
+    check_time(&day.model)?;
+    let p = parameters(&day.model, day.phi, day.theta, day.latitude)?;
+    let out = &day.model.out;
     std::fs::create_dir_all(out).map_err(io_error(out))?;
-    let rows = compare::compare_strategies(&p, args.model.step, args.model.days)
+    let rows = compare::compare_strategies(&p, day.model.step, day.model.days)
         .map_err(|e| CliError::Parameters(describe_parameter_error(&e)))?;
-    let table = compare::markdown_table(&rows);
+    let table = text::markdown_table(&rows);
     let write = |name: &str, text: &str| {
         let path = out.join(name);
         std::fs::write(&path, text).map_err(io_error(&path))
     };
     write("compare.md", &table)?;
-    write("compare_tensions.csv", &compare::tensions_csv(&rows))?;
+    write("compare_tensions.csv", &text::tensions_csv(&rows))?;
     let json =
         serde_json::to_string_pretty(&rows).map_err(|e| CliError::Parameters(e.to_string()))?;
     write("compare.json", &json)?;
+    if !day.model.no_plots {
+        let labels: Vec<&str> = rows.iter().map(|r| r.strategy).collect();
+        let tensions: Vec<Vec<[f64; 8]>> = rows.iter().map(|r| r.tensions.clone()).collect();
+        let times = rows.first().map(|r| r.times.clone()).unwrap_or_default();
+        crate::report::plot_strategy_tensions(out, &times, &labels, &tensions).map_err(|e| {
+            CliError::Plot {
+                path: out.join("compare_tensions.png").display().to_string(),
+                message: e.to_string(),
+            }
+        })?;
+    }
+    let sweep_table = match (&args.sweep_phi, &args.sweep_theta) {
+        (Some(phi), Some(theta)) => {
+            let latitude = args
+                .sweep_latitude
+                .unwrap_or_else(|| GridAxis::single(p.latitude.to_degrees()));
+            let grid = SweepGrid::new(phi, theta, &latitude);
+            let sweeps = compare::compare_sweeps(&p, &grid, day.model.step, day.model.days);
+            let t = text::sweep_markdown_table(&sweeps);
+            write("compare_sweep.md", &t)?;
+            let json = serde_json::to_string_pretty(&sweeps)
+                .map_err(|e| CliError::Parameters(e.to_string()))?;
+            write("compare_sweep.json", &json)?;
+            Some(t)
+        }
+        _ => None,
+    };
     if !quiet {
         print!(
             "omega-cable compare: φ = {}°, θ = {}°, λ = {}°, step {} s, δ1 = {} N, δ2 = {} N\n\n{table}",
             p.phi.to_degrees(),
             p.theta.to_degrees(),
             p.latitude.to_degrees(),
-            args.model.step,
+            day.model.step,
             p.delta1,
             p.delta2
         );
+        if let Some(t) = sweep_table {
+            print!("\nper-strategy sweep:\n\n{t}");
+        }
     }
     Ok(())
 }

@@ -14,6 +14,7 @@
 //!   over a (φ, θ) grid.
 //! - [`sweep`]: a finished sweep as `sweep.csv`, heat maps and the printed summary.
 
+pub mod compare;
 mod csv_out;
 mod figures;
 mod plot;
@@ -26,7 +27,7 @@ pub use sweep::{
 
 pub use csv_out::{csv_header, write_csv};
 pub use figures::{FigureRow, reference_markdown_table};
-pub use plot::{HeatCell, plot_day, plot_heat_map, plot_system_tensions};
+pub use plot::{HeatCell, plot_day, plot_heat_map, plot_strategy_tensions, plot_system_tensions};
 
 /// Re-exported for the callers of [`DayFigures::table`] (defined in this module).
 pub use crate::analysis::DayFigures;

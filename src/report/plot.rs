@@ -651,3 +651,56 @@ fn lighten(c: RGBColor) -> RGBColor {
     let m = |x: u8| (f64::from(x) + 0.65 * (255.0 - f64::from(x))).round() as u8;
     RGBColor(m(c.0), m(c.1), m(c.2))
 }
+
+/// `compare_tensions.png`: one panel per tension-distribution strategy with the tensions of
+/// the four up cables (1–4; the down cables mirror them) over the run, on a common tension
+/// axis so the strategies' jumps and ranges compare at a glance. `times` in s;
+/// `tensions[m][i]` are the eight tensions of strategy `labels[m]` at `times[i]`.
+pub fn plot_strategy_tensions(
+    dir: &Path,
+    times: &[f64],
+    labels: &[&str],
+    tensions: &[Vec<[f64; 8]>],
+) -> Result<PathBuf, Box<dyn Error>> {
+    register_font()?;
+    std::fs::create_dir_all(dir)?;
+    let path = dir.join("compare_tensions.png");
+    let hours: Vec<f64> = times.iter().map(|t| t / 3600.0).collect();
+    let x = match (hours.first(), hours.last()) {
+        (Some(&a), Some(&b)) if b > a => a..b,
+        _ => 0.0..24.0,
+    };
+    let panel_series = |m: usize| -> Vec<Series> {
+        (0..4)
+            .map(|j| Series {
+                label: format!("F{}", j + 1),
+                color: PALETTE[j],
+                points: hours
+                    .iter()
+                    .zip(tensions.get(m).map(Vec::as_slice).unwrap_or_default())
+                    .map(|(&h, f)| (h, f[j]))
+                    .collect(),
+            })
+            .collect()
+    };
+    save_stacked(
+        &path,
+        "Cable tensions per tension-distribution strategy",
+        tensions.len().max(1),
+        |k, area| {
+            draw_panel(
+                area,
+                &format!(
+                    "({}) {}",
+                    (b'a' + (k % 26) as u8) as char,
+                    labels.get(k).unwrap_or(&"")
+                ),
+                x.clone(),
+                "tension (N)",
+                &panel_series(k),
+                None,
+            )
+        },
+    )?;
+    Ok(path)
+}
