@@ -151,8 +151,10 @@ fn readme_comparison_table_is_current() {
         readme.contains(&table),
         "README table is stale; expected:\n{table}"
     );
-    let mut p = Parameters::default();
-    p.tension_target = 80.0;
+    let p = Parameters {
+        tension_target: 80.0,
+        ..Default::default()
+    };
     let rows = compare_strategies(&p, 360.0, 1.0).unwrap();
     assert!(
         readme.contains(&markdown_table(&rows)),
