@@ -6,10 +6,10 @@
 //! time is set into OmegaCable before OmegaCable's step (with the direct feedthrough of the
 //! inputs, the tensions at t carry the solar pressure at t, no step of lag).
 //!
-//! Winch figures: until OmegaCable's winch-power outputs are merged (branch `winch`), the
-//! winch power is computed here from the outputs as Σ_j |F_j L̇_j| (W, every winch counted as
-//! doing work whichever way it turns) and its daily energy by the trapezoid rule over the
-//! communication points.
+//! Winch figures are OmegaCable's own outputs (SPEC §12): `winchPowerDrawn` = Σ_j max(P_j, 0)
+//! with P_j = −F_j L̇_j (what motors without regeneration draw) and its running integral
+//! `winchEnergyDrawn` (trapezoid rule over the communication points), read at the end of the
+//! day.
 
 use fmi_importer::Fmu;
 use std::path::Path;
@@ -23,8 +23,10 @@ pub struct StationDay {
     pub feasible: Vec<bool>,
     /// |externalForce| the cables carry (N).
     pub srp_force: Vec<f64>,
-    /// Σ_j |F_j L̇_j| (W).
+    /// `winchPowerDrawn` (W).
     pub winch_power: Vec<f64>,
+    /// `winchEnergyDrawn` at the last communication point (J).
+    pub winch_energy: f64,
 }
 
 const WRENCH: [&str; 6] = [
@@ -61,9 +63,7 @@ pub fn run_station(
     let tension_vrs: Vec<u32> = names("tension")
         .map(|n| cable.vr(&n))
         .collect::<Result<_, _>>()?;
-    let rate_vrs: Vec<u32> = names("lengthRate")
-        .map(|n| cable.vr(&n))
-        .collect::<Result<_, _>>()?;
+    let winch_vrs = [cable.vr("winchPowerDrawn")?, cable.vr("winchEnergyDrawn")?];
     let feasible_vr = [cable.vr("tensionFeasible")?];
     let mut out = StationDay {
         label: match mode {
@@ -77,6 +77,7 @@ pub fn run_station(
         feasible: Vec::new(),
         srp_force: Vec::new(),
         winch_power: Vec::new(),
+        winch_energy: 0.0,
     };
     let n = (day / step).round() as usize;
     for i in 0..=n {
@@ -94,7 +95,7 @@ pub fn run_station(
             cable.do_step(t - step, step)?;
         }
         let f = cable.get_reals(&tension_vrs)?;
-        let r = cable.get_reals(&rate_vrs)?;
+        let winch = cable.get_reals(&winch_vrs)?;
         let mut ft = [0.0; 8];
         ft.copy_from_slice(&f);
         out.times.push(t);
@@ -105,15 +106,15 @@ pub fn run_station(
             .push(cable.get_booleans(&feasible_vr)?.first() == Some(&true));
         out.srp_force
             .push(w[..3].iter().map(|x| x * x).sum::<f64>().sqrt());
-        out.winch_power
-            .push(f.iter().zip(&r).map(|(a, b)| (a * b).abs()).sum());
+        out.winch_power.push(winch[0]);
+        out.winch_energy = winch[1];
     }
     Ok(out)
 }
 
 impl StationDay {
-    /// Peak SRP force (N), % of the day feasible, peak tension (N), peak winch power (W),
-    /// daily winch energy (kJ).
+    /// Peak SRP force (N), % of the day feasible, peak tension (N), peak drawn winch power
+    /// (W), daily drawn winch energy (kJ).
     pub fn line(&self) -> String {
         let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
         let feasible = 100.0 * self.feasible.iter().filter(|f| **f).count() as f64
@@ -123,21 +124,15 @@ impl StationDay {
             .iter()
             .flat_map(|f| f.iter().copied())
             .fold(0.0, f64::max);
-        let energy: f64 = self
-            .times
-            .windows(2)
-            .zip(self.winch_power.windows(2))
-            .map(|(t, p)| 0.5 * (p[0] + p[1]) * (t[1] - t[0]))
-            .sum();
         format!(
             "{:<34} peak SRP force {:>7.3} N | feasible {:>5.1} % of the day | peak tension {:>8.2} N | \
-             peak winch power {:>7.3} W | daily winch energy {:>8.2} kJ",
+             peak winch power drawn {:>7.3} W | daily winch energy drawn {:>8.2} kJ",
             self.label,
             max(&self.srp_force),
             feasible,
             peak_tension,
             max(&self.winch_power),
-            energy / 1e3
+            self.winch_energy / 1e3
         )
     }
 }
