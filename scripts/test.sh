@@ -70,11 +70,9 @@ step python-env python_env
 step python-wheel python_wheel
 step pytest .venv/bin/python -m pytest python/tests -q
 step cosim_master cargo run --quiet --example cosim_master
-# The main job (scripts/paper-day.sh runs the same binary of paper-day/ with --release; the dev
-# build made by cargo test is used here to keep CI short: the physics runs in the release FMU
-# either way).
-step paper-day.sh-syntax bash -n scripts/paper-day.sh
-step paper_day cargo run --quiet -p paper-day -- "${CARGO_TARGET_DIR:-target}/fmu/OmegaCable.fmu" out
+# The main job, exactly as the README gives it (release: it also sweeps the 1° grid for the
+# lightest feasible layout; the FMU built above is reused).
+step paper-day.sh bash scripts/paper-day.sh
 if [ -f scripts/fuzz.sh ]; then
     step fuzz bash scripts/fuzz.sh "${FUZZ_SECONDS:-30}"
 else

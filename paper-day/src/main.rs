@@ -84,14 +84,32 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     let env_path = fmu_path.with_file_name("OmegaEnvironment.fmu");
     println!(
         "paper_day: station (OmegaEnvironment -> OmegaCable, default layout, {STEP} s steps; winch \
-         power = sum_j |F_j dL_j/dt| from the outputs, energy by the trapezoid rule):"
+         power and energy drawn = OmegaCable's winchPowerDrawn / winchEnergyDrawn):"
     );
     let runs = [None, Some(1), Some(2)]
         .into_iter()
-        .map(|m| system::run_station(&env_path, &fmu_path, m, DAY, STEP))
+        .map(|m| system::run_station(&env_path, &fmu_path, m, None, DAY, STEP))
         .collect::<Result<Vec<_>, _>>()?;
     for r in &runs {
         println!("  {}", r.line());
+    }
+    // The lightest layout feasible all day without disturbance (1° sweep of φ, θ, the model's
+    // own sweep), through the same station.
+    let lightest = lightest_feasible_layout();
+    match lightest {
+        Some((phi, theta)) => {
+            println!(
+                "paper_day: station with the lightest layout feasible all day without SRP (1° sweep): \
+                 φ = {:.0}°, θ = {:.0}°",
+                phi.to_degrees(),
+                theta.to_degrees()
+            );
+            for m in [Some(1), Some(2)] {
+                let r = system::run_station(&env_path, &fmu_path, m, lightest, DAY, STEP)?;
+                println!("  {}", r.line());
+            }
+        }
+        None => println!("paper_day: no layout of the 1° sweep is feasible all day"),
     }
     let labels: Vec<&str> = runs.iter().map(|r| r.label.as_str()).collect();
     let tensions: Vec<Vec<[f64; 8]>> = runs.iter().map(|r| r.tensions.clone()).collect();
@@ -105,6 +123,32 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
     )?;
     println!("paper_day: wrote {}", png.display());
     Ok(())
+}
+
+/// (φ, θ) in rad of the lightest layout (Eq. 33) feasible at every step of the paper's day on
+/// the 1° grid φ, θ ∈ [1°, 89°] (λ and everything else at the defaults), if any.
+fn lightest_feasible_layout() -> Option<(f64, f64)> {
+    use omega_cable::analysis::{GridAxis, SweepGrid, SweepOptions, run_sweep_with};
+    let axis = GridAxis {
+        start: 1.0,
+        stop: 89.0,
+        step: 1.0,
+    };
+    let base = omega_cable::model::Parameters::default();
+    let grid = SweepGrid::new(&axis, &axis, &GridAxis::single(base.latitude.to_degrees()));
+    let options = SweepOptions {
+        margins: false,
+        ..SweepOptions::default()
+    };
+    let layouts = run_sweep_with(&base, &grid, STEP, DAY / 86_400.0, &options, &|| {});
+    layouts
+        .iter()
+        .filter_map(|l| {
+            let f = l.figures.filter(|f| f.feasible)?;
+            Some((f.reserved_cable_length_m, l.phi_deg, l.theta_deg))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, phi, theta)| (phi.to_radians(), theta.to_radians()))
 }
 
 fn main() -> std::process::ExitCode {

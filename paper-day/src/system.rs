@@ -17,6 +17,8 @@ use std::path::Path;
 /// One day of the station at 360 s steps.
 pub struct StationDay {
     pub label: String,
+    /// (φ, θ) in degrees when not OmegaCable's default layout.
+    pub layout_deg: Option<(f64, f64)>,
     pub times: Vec<f64>,
     pub tensions: Vec<[f64; 8]>,
     pub eclipse: Vec<bool>,
@@ -38,11 +40,13 @@ const WRENCH: [&str; 6] = [
     "externalTorque[3]",
 ];
 
-/// Run the day; `mode` None = OmegaCable alone (no SRP).
+/// Run the day; `mode` None = OmegaCable alone (no SRP); `layout` (φ, θ in rad) overrides
+/// OmegaCable's default attachment angles.
 pub fn run_station(
     env_path: &Path,
     cable_path: &Path,
     mode: Option<i32>,
+    layout: Option<(f64, f64)>,
     day: f64,
     step: f64,
 ) -> Result<StationDay, Box<dyn std::error::Error>> {
@@ -56,6 +60,9 @@ pub fn run_station(
     }
     env.enter_initialization_mode()?;
     env.exit_initialization_mode()?;
+    if let Some((phi, theta)) = layout {
+        cable.set_reals(&["phi", "theta"], &[phi, theta])?;
+    }
     cable.initialize(0.0, Some(day))?;
     let wrench_vrs: Vec<u32> = WRENCH.iter().map(|n| env.vr(n)).collect::<Result<_, _>>()?;
     let eclipse_vr = [env.vr("eclipse")?];
@@ -71,6 +78,7 @@ pub fn run_station(
             Some(1) => "mode 1 (free-flying station)".to_string(),
             Some(_) => "mode 2 (antenna station keeping)".to_string(),
         },
+        layout_deg: layout.map(|(p, t)| (p.to_degrees(), t.to_degrees())),
         times: Vec::new(),
         tensions: Vec::new(),
         eclipse: Vec::new(),
@@ -124,10 +132,14 @@ impl StationDay {
             .iter()
             .flat_map(|f| f.iter().copied())
             .fold(0.0, f64::max);
+        let label = match self.layout_deg {
+            Some((phi, theta)) => format!("({phi:.0}°, {theta:.0}°) {}", self.label),
+            None => self.label.clone(),
+        };
         format!(
-            "{:<34} peak SRP force {:>7.3} N | feasible {:>5.1} % of the day | peak tension {:>8.2} N | \
+            "{:<44} peak SRP force {:>7.3} N | feasible {:>5.1} % of the day | peak tension {:>8.2} N | \
              peak winch power drawn {:>7.3} W | daily winch energy drawn {:>8.2} kJ",
-            self.label,
+            label,
             max(&self.srp_force),
             feasible,
             peak_tension,

@@ -60,7 +60,7 @@ pub fn sweep_markdown_table(rows: &[StrategySweep]) -> String {
     for r in rows {
         let (layout, step) = match r.smoothest {
             Some((phi, theta, lat, step)) => {
-                (format!("{phi}°, {theta}°, {lat}°"), format!("{step:.3}"))
+                (format!("{phi:.2}°, {theta:.2}°, {lat:.2}°"), format!("{step:.3}"))
             }
             None => ("none".to_string(), "n/a".to_string()),
         };
