@@ -1,6 +1,10 @@
 //! Misuse and semantics through the C ABI: instantiate failures, logging (environment, name
 //! copy, escaping), error messages, get/set rules, stepping checks, parameter validation,
 //! infeasible tensions, reset, start values, panic containment.
+//!
+//! Longer than 600 lines on purpose: every integration test file is its own binary linked
+//! against the whole crate, so the misuse cases share one binary (and its helpers) instead of
+//! adding link time per concern; the sections follow the list above.
 
 mod fmi_support;
 

@@ -15,6 +15,10 @@
 //! bar is drawn on stderr only when it is a terminal and the run lasts longer than a second.
 //! Exit status: 0 on success, 1 on a runtime error (bad config, rejected parameters, I/O),
 //! 2 on a usage error.
+//!
+//! Longer than 600 lines because the four commands share their argument types, the parameter
+//! assembly from flags and config, and the error type; each command's body is one function
+//! (`day`, `sweep`, `compare`): move a command to its own module when it grows.
 
 pub mod config;
 mod progress;

@@ -2,6 +2,9 @@
 //! ranges and sources in one table per value type ([`REAL_PARAMETERS`],
 //! [`INTEGER_PARAMETERS`], [`BOOLEAN_PARAMETERS`]), and [`EnvironmentParameters::validate`],
 //! which applies exactly the rules of those tables plus the optics sums.
+//!
+//! Longer than 600 lines only because the tables are: most of it is the declaration of each
+//! environment parameter (unit, range, default, source, description).
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -3,6 +3,9 @@
 //! Rendering uses plotters' bitmap backend with the `ab_glyph` text renderer and the bundled
 //! DejaVu Sans font (`fonts/DejaVuSans.ttf`, Bitstream Vera licence, `fonts/LICENSE-DejaVu.txt`),
 //! so no system font or library is needed.
+//!
+//! Longer than 600 lines because every plot of the report (Figs. 7–11, heat maps, the system
+//! and strategy panels) shares the private panel, series, palette and font helpers here.
 
 use std::error::Error;
 use std::path::{Path, PathBuf};

@@ -28,6 +28,10 @@
 //! clamped tensions and the method converged, `Degenerate` otherwise.
 //!
 //! No heap allocation: the polygon has at most 2M + 4 vertices in a stack array.
+//!
+//! Longer than 600 lines because the five strategies are short solvers on the one polygon
+//! type and share its private helpers (clipping, vertex enumeration, clamping, assembly);
+//! split per strategy when one grows.
 
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix algebra
 
