@@ -64,6 +64,9 @@ python_wheel() {
 
 rm -f "${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
 step tools need valgrind "apt-get install valgrind"
+# zig + cargo-zigbuild (pinned wheels, target/tools/venv/): fmu-build links the FMU binaries
+# against the glibc 2.17 baseline with them.
+step build-tools bash scripts/build-tools.sh
 step fmu-build cargo run --release -p fmu-build
 step cargo-test cargo test --workspace
 step python-env python_env

@@ -1,10 +1,12 @@
 //! `cargo run --release -p fmu-build`: builds the cdylib and writes `target/fmu/OmegaCable.fmu`.
 //!
 //! Steps (each one fails loudly, telling what to do):
-//! 1. `cargo build --release --lib -p omega-cable -p fmu-build --no-default-features` (xtask
-//!    pattern; `-p fmu-build` only unifies features with this binary's build so nothing is
-//!    compiled twice; without the default `cli` feature the FMU links only the physics and FMI
-//!    dependencies) → `target/release/libomega_cable_fmu.so` and `libomega_environment_fmu.so`.
+//! 1. `cargo zigbuild --release --target x86_64-unknown-linux-gnu.2.17 --lib -p omega-cable-fmu
+//!    -p omega-environment-fmu --no-default-features` (xtask pattern; zig links against the
+//!    glibc 2.17 baseline, see [`zigbuild`]; without the default `cli` feature the FMU links only
+//!    the physics and FMI dependencies) →
+//!    `target/x86_64-unknown-linux-gnu/release/libomega_cable_fmu.so` and
+//!    `libomega_environment_fmu.so`. The tools come from `scripts/build-tools.sh`.
 //! 2. `modelDescription.xml` = [`omega_cable::fmi::model_description::render`]; it must equal the
 //!    checked-in `modelDescription/modelDescription.xml` byte for byte (run with
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
@@ -13,13 +15,15 @@
 //!    co-simulation required; model-exchange stubs reported; nothing else, no test-only
 //!    symbol), the binary was built without the cargo feature `test-hooks` (its marker text is
 //!    absent), `NEEDED` only glibc/libgcc_s,
-//!    `fmi2Instantiate` accepts the XML's GUID and rejects another, maximum `GLIBC_x.y` symbol version reported.
+//!    `fmi2Instantiate` accepts the XML's GUID and rejects another, no `GLIBC_x.y` symbol
+//!    version above the 2.17 baseline needed (`.gnu.version_r` read by [`elf`]; the highest one
+//!    is reported).
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
 //!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
 //! 5. ZIP (deflate, forward slashes, no prefix, no symlinks, no ZIP64), then re-read and lint it.
 //!
 //! Options: `--update-model-description` (write render() to the checked-in file first),
-//! `--skip-build` (package the existing `target/release/libomega_*_fmu.so`).
+//! `--skip-build` (package the existing `target/x86_64-unknown-linux-gnu/release/libomega_*_fmu.so`).
 //!
 //! Longer than 800 lines because it is the whole packaging pipeline of both FMUs and the SSP
 //! (build, binary checks, XML check, archive and lint, documentation, SSD); the natural split
@@ -42,6 +46,9 @@ use quick_xml::escape::escape;
 use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
+mod elf;
+mod zigbuild;
+
 type Error = Box<dyn std::error::Error>;
 
 /// Shared libraries the FMU may depend on: glibc's own libraries and libgcc_s.
@@ -63,7 +70,7 @@ struct FmuTarget {
     id: &'static str,
     /// The cdylib crate (`-p`).
     package: &'static str,
-    /// The cdylib's file name in `target/release/`.
+    /// The cdylib's file name in `target/x86_64-unknown-linux-gnu/release/`.
     library: &'static str,
     /// The generated modelDescription.xml.
     xml: String,
@@ -127,36 +134,43 @@ fn run() -> Result<(), Error> {
         target: PathBuf::from(json_str(&metadata, "target_directory")?),
     };
 
-    // 1. Build the cdylibs (one cargo invocation: the omega-cable rlib is compiled once).
+    // 1. Build the cdylibs against the glibc baseline (one cargo invocation: the omega-cable
+    //    rlib is compiled once for both).
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let tools = zigbuild::find_tools(&paths.target)?;
+        println!("fmu-build: {}", tools.describe());
+        let args = [
+            "--lib",
+            "-p",
+            "omega-cable-fmu",
+            "-p",
+            "omega-environment-fmu",
+            // The FMU links only the physics and FMI dependencies, not the CLI's.
+            "--no-default-features",
+        ];
         println!(
-            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p fmu-build --no-default-features"
+            "fmu-build: cargo zigbuild --release --target {} {}",
+            zigbuild::zigbuild_target(),
+            args.join(" ")
         );
-        let status = Command::new(&cargo)
-            // `-p fmu-build` too: cargo then unifies features exactly as for
-            // `cargo run --release -p fmu-build`, so the dependencies already compiled for this
-            // binary are reused instead of rebuilt with another feature set (~1 min cold).
-            .args([
-                "build",
-                "--release",
-                "--lib",
-                "-p",
-                "omega-cable-fmu",
-                "-p",
-                "omega-environment-fmu",
-                "-p",
-                "fmu-build",
-                // The FMU links only the physics and FMI dependencies, not the CLI's.
-                "--no-default-features",
-            ])
+        let status = tools
+            .command(&cargo, &args)
             .current_dir(&paths.root)
             .status()
-            .map_err(|e| format!("cannot run {cargo}: {e}"))?;
+            .map_err(|e| {
+                format!(
+                    "cannot run {} ({e}); {}",
+                    tools.cargo_zigbuild.display(),
+                    zigbuild::INSTALL_HINT
+                )
+            })?;
         if !status.success() {
-            return Err(
-                format!("cargo build --release --lib of the FMU crates failed ({status})").into(),
-            );
+            return Err(format!(
+                "cargo zigbuild --release --target {} of the FMU crates failed ({status})",
+                zigbuild::zigbuild_target()
+            )
+            .into());
         }
     }
     let licenses = license_files(&metadata)?;
@@ -219,11 +233,13 @@ fn package(
     update: bool,
     licenses: &[(String, Vec<u8>)],
 ) -> Result<(), Error> {
-    let so_path = paths.target.join("release").join(t.library);
+    let so_path = zigbuild::release_dir(&paths.target).join(t.library);
     let binary = std::fs::read(&so_path).map_err(|e| {
         format!(
-            "cannot read {} ({e}); build it with `cargo build --release --lib -p {}`",
+            "cannot read {} ({e}); build it with `cargo run --release -p fmu-build` (without \
+             --skip-build), which runs `cargo zigbuild --release --target {} --lib -p {}`",
             so_path.display(),
+            zigbuild::zigbuild_target(),
             t.package
         )
     })?;
@@ -377,7 +393,7 @@ impl BinaryReport {
     fn summary(&self) -> String {
         format!(
             "fmu-build: binary exports {} dynamic symbols, all fmi2* ({} model-exchange stubs missing{})\n\
-             fmu-build: NEEDED {}\nfmu-build: highest GLIBC symbol version required: {}\n",
+             fmu-build: NEEDED {}\nfmu-build: highest GLIBC symbol version required: {} (baseline GLIBC_{})\n",
             self.exported.len(),
             self.me_stubs_missing.len(),
             if self.me_stubs_missing.is_empty() {
@@ -386,7 +402,8 @@ impl BinaryReport {
                 format!(": {}", self.me_stubs_missing.join(", "))
             },
             self.needed.join(", "),
-            self.max_glibc
+            self.max_glibc,
+            elf::GLIBC_BASELINE
         )
     }
 }
@@ -447,21 +464,11 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
         .into());
     }
 
-    // GLIBC versions of the undefined symbols.
-    let undefined = tool_output("nm", &["-D", "--undefined-only", "--format=posix"], so_path)?;
-    let mut versions: Vec<(Vec<u32>, String)> = undefined
-        .lines()
-        .filter_map(|l| l.split_whitespace().next())
-        .filter_map(|s| s.split("@GLIBC_").nth(1))
-        .filter_map(|v| {
-            let parts: Option<Vec<u32>> = v.split('.').map(|p| p.parse().ok()).collect();
-            parts.map(|p| (p, format!("GLIBC_{v}")))
-        })
-        .collect();
-    versions.sort();
-    let max_glibc = versions
-        .last()
-        .map_or_else(|| "none".to_string(), |(_, s)| s.clone());
+    // Symbol versions needed from glibc (.gnu.version_r): none above the baseline.
+    let needs = elf::version_needs(&bytes).map_err(|e| format!("binary: {e}"))?;
+    let max_glibc = elf::check_glibc_baseline(&needs, elf::GLIBC_BASELINE)
+        .map_err(|e| format!("binary {}: {e}", so_path.display()))?
+        .map_or_else(|| "none".to_string(), |(_, name)| name);
 
     // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
     instantiate_smoke_test(so_path, t.guid)?;
@@ -812,44 +819,6 @@ fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
     Ok(())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn names(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| s.to_string()).collect()
-    }
-
-    #[test]
-    fn exports_must_be_exactly_fmi2_functions() {
-        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
-        assert!(check_exports(&all).is_ok());
-        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
-        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
-        all.push("fmi2Testing_force_state".into());
-        let e = check_exports(&all).map_err(|e| e.to_string());
-        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
-        all.pop();
-        all.push("fmi2ExtraFunction".into());
-        assert!(
-            check_exports(&all).is_err(),
-            "an fmi2 name outside the standard"
-        );
-        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
-        assert!(e.is_err_and(|m| m.contains("9 are missing")));
-    }
-
-    #[test]
-    fn a_binary_with_the_test_hooks_marker_is_refused() {
-        let mut bytes = b"\x7fELF....".to_vec();
-        assert!(check_no_test_hooks(&bytes).is_ok());
-        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
-        bytes.extend_from_slice(b"\0tail");
-        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
-        assert!(e.is_err_and(|m| m.contains("test-hooks")));
-    }
-}
-
 /// Connectors of a component in the SSD: (name, kind, SSP type element, unit).
 type SsdConnector = (String, &'static str, &'static str, Option<&'static str>);
 
@@ -981,4 +950,42 @@ fn write_station_ssp(paths: &Paths) -> Result<(), Error> {
         path.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn exports_must_be_exactly_fmi2_functions() {
+        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
+        assert!(check_exports(&all).is_ok());
+        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
+        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
+        all.push("fmi2Testing_force_state".into());
+        let e = check_exports(&all).map_err(|e| e.to_string());
+        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
+        all.pop();
+        all.push("fmi2ExtraFunction".into());
+        assert!(
+            check_exports(&all).is_err(),
+            "an fmi2 name outside the standard"
+        );
+        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("9 are missing")));
+    }
+
+    #[test]
+    fn a_binary_with_the_test_hooks_marker_is_refused() {
+        let mut bytes = b"\x7fELF....".to_vec();
+        assert!(check_no_test_hooks(&bytes).is_ok());
+        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
+        bytes.extend_from_slice(b"\0tail");
+        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("test-hooks")));
+    }
 }

@@ -3,10 +3,12 @@ exiting threads; the Monte Carlo over the FMU on a Dask LocalCluster of 2 worker
 Rust core run directly (omega_cable.day)."""
 
 import json
+import re
 import shutil
 import subprocess
 import sys
 import zipfile
+from pathlib import Path
 
 import pytest
 
@@ -33,9 +35,34 @@ def _flags_1(path) -> str:
 def test_the_fmu_binary_is_linked_nodelete(fmu_path, tmp_path):
     with zipfile.ZipFile(fmu_path) as z:
         z.extract("binaries/linux64/OmegaCable.so", tmp_path)
-    for so in (tmp_path / "binaries" / "linux64" / "OmegaCable.so", TARGET / "release" / "libomega_cable_fmu.so"):
+    for so in (tmp_path / "binaries" / "linux64" / "OmegaCable.so", TARGET / "x86_64-unknown-linux-gnu" / "release" / "libomega_cable_fmu.so"):
         flags = _flags_1(so)
         assert "NODELETE" in flags, f"{so}: readelf -d shows no FLAGS_1 NODELETE ({flags!r}); see build.rs"
+
+
+def _version_needs(path) -> str:
+    """The version-needs section of `readelf -V` (an independent reader of what fmu-build's own
+    ELF check reads)."""
+    readelf = shutil.which("readelf")
+    if readelf is None:
+        pytest.fail("readelf not found: apt-get install binutils")
+    out = subprocess.run([readelf, "-V", "-W", str(path)], capture_output=True, text=True, check=True).stdout
+    parts = out.split("Version needs section", 1)
+    assert len(parts) == 2, f"{path}: readelf -V shows no version needs section"
+    return parts[1]
+
+
+@pytest.mark.parametrize("model", ["OmegaCable", "OmegaEnvironment"])
+def test_the_fmu_binaries_load_on_glibc_2_17(fmu_path, tmp_path, model):
+    with zipfile.ZipFile(Path(fmu_path).with_name(f"{model}.fmu")) as z:
+        z.extract(f"binaries/linux64/{model}.so", tmp_path)
+    so = tmp_path / "binaries" / "linux64" / f"{model}.so"
+    needs = _version_needs(so)
+    versions = sorted({tuple(int(p) for p in v.split(".")) for v in re.findall(r"Name: GLIBC_([0-9.]+)", needs)})
+    assert versions, f"{so}: needs no GLIBC version at all (not linked against glibc?)"
+    highest = ".".join(map(str, versions[-1]))
+    assert versions[-1] <= (2, 17), f"{so}: needs GLIBC_{highest}, above the 2.17 baseline (built without cargo zigbuild?)"
+    assert "GLIBC_PRIVATE" not in needs, f"{so}: needs GLIBC_PRIVATE"
 
 
 def test_load_step_free_dlclose_in_exiting_threads_many_times(fmu_path):
