@@ -259,6 +259,13 @@ fn package(
 
     // 4. Documentation and licenses.
     let index_html = documentation_index(&md, &binary_report, t.id);
+    if let Some(at) = index_html.find("{{") {
+        let rest: String = index_html[at..].chars().take(40).collect();
+        return Err(format!(
+            "documentation/index.html: expected every placeholder filled but found {rest:?}"
+        )
+        .into());
+    }
 
     // 5. The archive.
     let fmu_dir = paths.target.join("fmu");
@@ -629,6 +636,7 @@ fn documentation_index(md: &ModelDescription, binary: &BinaryReport, id: &str) -
         .replace("{{VARIABLES}}", &vars)
         .replace("{{NEEDED}}", &esc(&binary.needed.join(", ")))
         .replace("{{MAX_GLIBC}}", &esc(&binary.max_glibc))
+        .replace("{{GLIBC_BASELINE}}", &elf::GLIBC_BASELINE.to_string())
 }
 
 /// `documentation/licenses/`: `crates.txt` (every crate linked into the binary with its license,
