@@ -8,6 +8,19 @@
 //! `<target dir>/tools/venv/`. They are looked up there first, then on `PATH` (`zig`,
 //! `cargo-zigbuild`); a missing tool is an error that says how to get it.
 //!
+//! Why wheels and not `cargo install cargo-zigbuild`: both tools come as binary wheels, so a
+//! fresh machine gets them in ~15 s (venv + pip, offline mirror) with nothing compiled; `cargo
+//! install --locked cargo-zigbuild@0.24.1` compiles it (1 min 40 s wall, 1 min 27 s CPU, measured
+//! 2026-12-15 on the shared 2-core machine) and zig has no crates.io distribution anyway. The
+//! baseline build itself adds ~1 min of CPU to a cold `scripts/paper-day.sh` (the FMU's
+//! dependencies are compiled a second time, for the explicit target, and zig builds its glibc
+//! 2.17 stubs once into its cache): measured cold 225 s CPU vs 169 s for the host-glibc build.
+//! The shipped binary's cost per step is unchanged: callgrind counts 9 316 instructions per
+//! `fmi2DoStep` inside `OmegaCable.so` for both builds and 734 vs 719 in libm (the 2.17 build
+//! binds `exp`/`log`/`pow` to their GLIBC_2.2.5 versions, which add an errno wrapper): +0.15 %.
+//! zig's own libunwind is linked statically (no `libgcc_s.so.1` needed); `catch_unwind` at the
+//! FFI boundary works with it (checked on a cdylib built the same way).
+//!
 //! With an explicit `--target`, cargo puts the libraries in
 //! `<target dir>/x86_64-unknown-linux-gnu/release/` (the `.2.17` suffix is cargo-zigbuild's: it
 //! passes the plain triple to cargo and the glibc version to `zig cc`), apart from the host
