@@ -50,6 +50,23 @@ pub struct CriteriaMonitor {
     energy_drawn: f64,
 }
 
+/// Directional derivative of the running figures of one push ([`CriteriaMonitor::push_tangent`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct CriteriaTangent {
+    /// Of [`CriteriaMonitor::max_tension_step`].
+    pub max_step: f64,
+    /// Of [`CriteriaMonitor::max_tension_second_difference`].
+    pub max_second_difference: f64,
+    /// Of [`CriteriaMonitor::tension_rates`].
+    pub tension_rates: [f64; CABLE_COUNT],
+    /// Of [`CriteriaMonitor::temperature_rates`].
+    pub temperature_rates: [f64; CABLE_COUNT],
+    /// Of [`CriteriaMonitor::winch_energy`].
+    pub energy: f64,
+    /// Of [`CriteriaMonitor::winch_energy_drawn`].
+    pub energy_drawn: f64,
+}
+
 impl Default for CriteriaMonitor {
     fn default() -> Self {
         Self::new()
@@ -125,6 +142,52 @@ impl CriteriaMonitor {
         self.last_temperatures = *temperatures;
         self.last_power = power;
         self.push(&sample.tensions, &sample.lengths);
+    }
+    /// The directional derivative of the running figures [`Self::push_point`] would leave
+    /// after pushing the sample with `tensions` at `time`, along the tension direction
+    /// `d_tensions`, temperature direction `d_temperatures` and total-power direction
+    /// `d_power` (Σ dP_j, Σ_{P_j > 0} dP_j). `self` is the monitor *before* the push. The
+    /// running maxima are piecewise: their derivative is that of the current sample's term
+    /// when it is strictly the largest (ties: the current term's, one-sided), else 0.
+    pub fn push_tangent(
+        &self,
+        time: f64,
+        tensions: &[f64; CABLE_COUNT],
+        d_tensions: &[f64; CABLE_COUNT],
+        d_temperatures: &[f64; CABLE_COUNT],
+        d_power: (f64, f64),
+    ) -> CriteriaTangent {
+        let mut t = CriteriaTangent::default();
+        if self.samples >= 1 {
+            let dt = time - self.last_time;
+            if dt > 0.0 {
+                t.tension_rates = std::array::from_fn(|j| d_tensions[j] / dt);
+                t.temperature_rates = std::array::from_fn(|j| d_temperatures[j] / dt);
+                t.energy = 0.5 * dt * d_power.0;
+                t.energy_drawn = 0.5 * dt * d_power.1;
+            }
+            let (mut best, mut d_best) = (self.max_step, 0.0);
+            for j in 0..CABLE_COUNT {
+                let step = tensions[j] - self.last[j];
+                if step.abs() >= best && step.abs() > 0.0 {
+                    best = step.abs();
+                    d_best = step.signum() * d_tensions[j];
+                }
+            }
+            t.max_step = d_best;
+        }
+        if self.samples >= 2 {
+            let (mut best, mut d_best) = (self.max_second_difference, 0.0);
+            for j in 0..CABLE_COUNT {
+                let second = tensions[j] - 2.0 * self.last[j] + self.before_last[j];
+                if second.abs() >= best && second.abs() > 0.0 {
+                    best = second.abs();
+                    d_best = second.signum() * d_tensions[j];
+                }
+            }
+            t.max_second_difference = d_best;
+        }
+        t
     }
     /// Ḟ_j at the last sample: (F_j(t_k) − F_j(t_{k−1}))/(t_k − t_{k−1}) (N/s); 0 after one
     /// sample.

@@ -57,6 +57,7 @@ pub mod parameters;
 pub mod pipeline;
 pub mod record;
 pub mod table;
+pub mod tangent;
 pub mod tension;
 pub mod units;
 pub mod winch;

@@ -25,10 +25,12 @@ mod bvls;
 pub mod clarabel;
 pub mod exact;
 pub(crate) mod qr;
+pub mod sensitivity;
 pub mod verify;
 
 pub use self::clarabel::solve_clarabel;
 pub use self::exact::solve_exact;
+pub use self::sensitivity::{NotDifferentiable, TensionSensitivity, tension_sensitivity};
 pub use self::verify::{
     EQUALITY_FLOOR, EQUALITY_TOLERANCE, EqualityCheck, KktReport, StructureRank, equality_check,
     is_feasible, structure_rank, verify_kkt,
