@@ -165,6 +165,7 @@ fn every_output_derivative_matches_central_differences_over_the_omega_day() {
     let mut monitor = CriteriaMonitor::new();
     let (mut checked, mut skipped) = (0usize, 0usize);
     let mut worst: f64 = 0.0;
+    let mut worst_at = String::new();
     for (step, t) in omega_cable::model::time_grid(0.0, 86400.0, 360.0).enumerate() {
         let mut x = [0.0; INPUT_COUNT];
         // a small external wrench and cable temperatures varying over the day
@@ -185,12 +186,11 @@ fn every_output_derivative_matches_central_differences_over_the_omega_day() {
         assert_eq!(lin.sample.tensions, sample.tensions, "t = {t}");
         // directions: each input, and the target
         for dir in 0..=INPUT_COUNT {
-            let h = if dir < 6 {
-                1e-5
-            } else if dir < INPUT_COUNT {
-                1e-3
-            } else {
-                1e-3
+            // torques act through ~1500 m lever arms: a larger step for the same tension change
+            let h = match dir {
+                0..3 => 1e-4,
+                3..6 => 1e-1,
+                _ => 1e-3,
             };
             let mut seed = Seed::default();
             let mut pp = p;
@@ -236,6 +236,9 @@ fn every_output_derivative_matches_central_differences_over_the_omega_day() {
                 let y0 = spec.read(&r0, *k);
                 let terms = if name.starts_with("winch") {
                     2.0 * r0.winch_power_drawn.max(r0.winch_energy_drawn / 360.0) * 360.0
+                } else if name.contains("ension") {
+                    // the allocation's round-off is relative to the tension bounds
+                    p.tension_max
                 } else {
                     0.0
                 };
@@ -253,15 +256,16 @@ fn every_output_derivative_matches_central_differences_over_the_omega_day() {
                     "t = {t} (step {step}), d {name} / d input {dir}: exact {an:e}, central \
                      difference {fd:e}"
                 );
-                if fd.abs().max(an.abs()) > 1e3 * floor {
-                    worst = worst.max(err / fd.abs().max(an.abs()));
+                if fd.abs().max(an.abs()) > 1e3 * floor && err / fd.abs().max(an.abs()) > worst {
+                    worst = err / fd.abs().max(an.abs());
+                    worst_at = format!("t = {t}, d {name} / d {dir}: {an:e} vs {fd:e}");
                 }
                 checked += 1;
             }
         }
     }
     println!(
-        "{checked} derivatives checked over the day, {skipped} skipped (kinks); worst relative (above round-off) {worst:e}"
+        "{checked} derivatives checked over the day, {skipped} skipped (kinks); worst relative (above round-off) {worst:e} at {worst_at}"
     );
     assert!(checked > 100_000, "only {checked} checked");
 }
