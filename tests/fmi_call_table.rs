@@ -1,7 +1,9 @@
-//! Every exported instance function called in every state, compared with the FMI 2.0
-//! co-simulation table of allowed calls (FMI 2.0 §4.2.4, written out here independently of
-//! `fmi::state::FUNCTIONS`). An illegal call must return fmi2Error, log, and leave the state
-//! unchanged; a legal one returns the status the standard prescribes for this FMU.
+//! Every exported instance function called in every state of both interfaces, compared with
+//! the FMI 2.0 tables of allowed calls — co-simulation (FMI 2.0 §4.2.4) and Model Exchange
+//! (FMI 2.0 §3.2.3), written out here independently of `fmi::state::FUNCTIONS`. A function of
+//! the other interface is illegal in every state. An illegal call must return fmi2Error, log,
+//! and leave the state unchanged; a legal one returns the status the standard prescribes for
+//! this FMU.
 
 mod fmi_support;
 
@@ -57,7 +59,7 @@ const TABLE: &[(&str, &str)] = &[
     ("fmi2GetIntegerStatus", "..xxx.x.."),
     ("fmi2GetBooleanStatus", "..xxx.x.."),
     ("fmi2GetStringStatus", "..xxx.x.."),
-    // Model Exchange: not provided at all
+    // Model Exchange functions on a co-simulation instance: never
     ("fmi2EnterEventMode", "........."),
     ("fmi2NewDiscreteStates", "........."),
     ("fmi2EnterContinuousTimeMode", "........."),
@@ -69,6 +71,99 @@ const TABLE: &[(&str, &str)] = &[
     ("fmi2GetContinuousStates", "........."),
     ("fmi2GetNominalsOfContinuousStates", "........."),
 ];
+
+/// Model Exchange states, the columns of [`ME_TABLE`].
+const ME_STATES: [State; 7] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::EventMode,
+    State::ContinuousTimeMode,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
+
+/// Columns: instantiated, initializationMode, eventMode, continuousTimeMode, terminated, error,
+/// fatal, from the FMI 2.0 §3.2.3 table (+ the documented leniency: SetXXX in instantiated).
+/// fmi2SetReal in continuousTimeMode: continuous inputs (every input of this FMU).
+const ME_TABLE: &[(&str, &str)] = &[
+    ("fmi2SetDebugLogging", "xxxxxx."),
+    ("fmi2SetupExperiment", "x......"),
+    ("fmi2EnterInitializationMode", "x......"),
+    ("fmi2ExitInitializationMode", ".x....."),
+    ("fmi2Terminate", "..xx..."),
+    ("fmi2Reset", "xxxxxx."),
+    ("fmi2GetReal", ".xxxxx."),
+    ("fmi2GetInteger", ".xxxxx."),
+    ("fmi2GetBoolean", ".xxxxx."),
+    ("fmi2GetString", ".xxxxx."),
+    ("fmi2SetReal", "xxxx..."),
+    ("fmi2SetInteger", "xxx...."),
+    ("fmi2SetBoolean", "xxx...."),
+    ("fmi2SetString", "xxx...."),
+    ("fmi2GetFMUstate", "xxxxxx."),
+    ("fmi2SetFMUstate", "xxxxxx."),
+    ("fmi2FreeFMUstate", "xxxxxx."),
+    ("fmi2SerializedFMUstateSize", "xxxxxx."),
+    ("fmi2SerializeFMUstate", "xxxxxx."),
+    ("fmi2DeSerializeFMUstate", "xxxxxx."),
+    ("fmi2GetDirectionalDerivative", ".xxxxx."),
+    ("fmi2EnterEventMode", "..xx..."),
+    ("fmi2NewDiscreteStates", "..x...."),
+    ("fmi2EnterContinuousTimeMode", "..x...."),
+    ("fmi2CompletedIntegratorStep", "...x..."),
+    ("fmi2SetTime", "..xx..."),
+    ("fmi2SetContinuousStates", "...x..."),
+    ("fmi2GetDerivatives", "..xxxx."),
+    ("fmi2GetEventIndicators", ".xxxxx."),
+    ("fmi2GetContinuousStates", ".xxxxx."),
+    ("fmi2GetNominalsOfContinuousStates", "x.xxxx."),
+    // co-simulation functions on a Model Exchange instance: never
+    ("fmi2SetRealInputDerivatives", "......."),
+    ("fmi2GetRealOutputDerivatives", "......."),
+    ("fmi2DoStep", "......."),
+    ("fmi2CancelStep", "......."),
+    ("fmi2GetStatus", "......."),
+    ("fmi2GetRealStatus", "......."),
+    ("fmi2GetIntegerStatus", "......."),
+    ("fmi2GetBooleanStatus", "......."),
+    ("fmi2GetStringStatus", "......."),
+];
+
+/// Bring a fresh Model Exchange instance into `state`.
+fn me_instance_in(state: State) -> Fmu {
+    let f = Fmu::new_me("me-table");
+    let init = |f: &Fmu| {
+        assert_eq!(f.setup(0.0, Some(86400.0)), Status::Ok);
+        assert_eq!(f.enter_init(), Status::Ok);
+    };
+    match state {
+        State::Instantiated => {}
+        State::InitializationMode => init(&f),
+        State::EventMode | State::ContinuousTimeMode | State::Terminated | State::Fatal => {
+            init(&f);
+            assert_eq!(f.exit_init(), Status::Ok, "{:?}", f.sink.messages());
+            assert_eq!(f.state(), State::EventMode);
+            match state {
+                State::ContinuousTimeMode => unsafe {
+                    assert_eq!(fmi2EnterContinuousTimeMode(f.c), Status::Ok);
+                },
+                State::Terminated => assert_eq!(f.terminate(), Status::Ok),
+                // no ME entry point can panic on request: force the state
+                State::Fatal => unsafe { testing::force_state(f.c, State::Fatal) },
+                _ => {}
+            }
+        }
+        State::Error => {
+            init(&f);
+            assert_eq!(f.set_real("concentratorRadius", -1.0), Status::Ok);
+            assert_eq!(f.exit_init(), Status::Error);
+        }
+        other => panic!("{} is not a Model Exchange state", other.name()),
+    }
+    assert_eq!(f.state(), state);
+    f
+}
 
 /// Bring a fresh instance into `state`.
 fn instance_in(state: State) -> Fmu {
@@ -105,6 +200,7 @@ fn instance_in(state: State) -> Fmu {
             unsafe { testing::arm_panic_in_next_step(f.c) };
             assert_eq!(f.do_step(0.0, 360.0), Status::Fatal);
         }
+        other => panic!("{} is not a co-simulation state", other.name()),
     }
     assert_eq!(f.state(), state);
     f
@@ -230,10 +326,14 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> Status {
                 fmi2GetStringStatus(c, StatusKind::PendingStatus as c_int, &mut x)
             }
             "fmi2EnterEventMode" => fmi2EnterEventMode(c),
-            "fmi2NewDiscreteStates" => fmi2NewDiscreteStates(c, std::ptr::null_mut()),
+            "fmi2NewDiscreteStates" => {
+                let mut info = [0u64; 4]; // ≥ sizeof(fmi2EventInfo)
+                fmi2NewDiscreteStates(c, info.as_mut_ptr().cast())
+            }
             "fmi2EnterContinuousTimeMode" => fmi2EnterContinuousTimeMode(c),
             "fmi2CompletedIntegratorStep" => {
-                fmi2CompletedIntegratorStep(c, 1, std::ptr::null_mut(), std::ptr::null_mut())
+                let (mut event, mut terminate) = (0, 0);
+                fmi2CompletedIntegratorStep(c, 1, &mut event, &mut terminate)
             }
             "fmi2SetTime" => fmi2SetTime(c, 0.0),
             "fmi2SetContinuousStates" => fmi2SetContinuousStates(c, std::ptr::null(), 0),
@@ -263,11 +363,13 @@ impl TimeForStep for Fmu {
 /// What a legal call returns for this FMU.
 fn expected_when_allowed(name: &str, state: State) -> Status {
     match name {
-        // not provided / not supported: logged fmi2Error
-        "fmi2GetDirectionalDerivative"
-        | "fmi2SetRealInputDerivatives"
-        | "fmi2GetRealOutputDerivatives"
-        | "fmi2CancelStep" => Status::Error,
+        // provided, but in the error state the outputs were never computed: rejected
+        "fmi2GetDirectionalDerivative" if state == State::Error => Status::Error,
+        "fmi2GetDirectionalDerivative" => Status::Ok,
+        // not supported: logged fmi2Error
+        "fmi2SetRealInputDerivatives" | "fmi2GetRealOutputDerivatives" | "fmi2CancelStep" => {
+            Status::Error
+        }
         // synchronous FMU: no such status, fmi2Discard
         "fmi2GetStatus" | "fmi2GetIntegerStatus" | "fmi2GetStringStatus" => Status::Discard,
         // SetReal of an input is fine
@@ -278,15 +380,19 @@ fn expected_when_allowed(name: &str, state: State) -> Status {
     }
 }
 
-#[test]
-fn every_function_in_every_state_follows_the_standard_table() {
+/// Check every (function, state) cell of `table` on instances made by `make`.
+fn check_table(
+    table: &[(&str, &str)],
+    states: &[State],
+    make: fn(State) -> Fmu,
+    failures: &mut Vec<String>,
+) -> usize {
     let blob = valid_blob();
     let mut cells = 0;
-    let mut failures = Vec::new();
-    for (name, row) in TABLE {
-        assert_eq!(row.len(), STATES.len());
-        for (state, allowed) in STATES.iter().zip(row.chars()) {
-            let f = instance_in(*state);
+    for (name, row) in table {
+        assert_eq!(row.len(), states.len());
+        for (state, allowed) in states.iter().zip(row.chars()) {
+            let f = make(*state);
             f.sink.clear();
             let status = call(&f, name, &blob);
             cells += 1;
@@ -322,8 +428,29 @@ fn every_function_in_every_state_follows_the_standard_table() {
             }
         }
     }
-    eprintln!("call table: {cells} (function, state) cells checked");
+    cells
+}
+
+#[test]
+fn every_function_in_every_state_follows_the_standard_table() {
+    let mut failures = Vec::new();
+    let cells = check_table(TABLE, &STATES, instance_in, &mut failures);
+    eprintln!("co-simulation call table: {cells} (function, state) cells checked");
     assert_eq!(cells, 40 * 9);
+    assert!(
+        failures.is_empty(),
+        "{} mismatches:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn every_function_in_every_model_exchange_state_follows_the_standard_table() {
+    let mut failures = Vec::new();
+    let cells = check_table(ME_TABLE, &ME_STATES, me_instance_in, &mut failures);
+    eprintln!("Model Exchange call table: {cells} (function, state) cells checked");
+    assert_eq!(cells, 40 * 7);
     assert!(
         failures.is_empty(),
         "{} mismatches:\n{}",
@@ -344,7 +471,7 @@ fn instance_less_functions_and_symbol_names() {
         .map(|s| s.name)
         .collect();
     assert_eq!(names.len(), 44);
-    for (name, _) in TABLE {
+    for (name, _) in TABLE.iter().chain(ME_TABLE) {
         assert!(names.contains(name), "{name} in the implementation table");
     }
     for extra in [

@@ -111,6 +111,7 @@ fn model_description_satisfies_static_rules() {
     assert_eq!(
         top,
         [
+            "ModelExchange",
             "CoSimulation",
             "UnitDefinitions",
             "LogCategories",
@@ -129,6 +130,24 @@ fn model_description_satisfies_static_rules() {
     ] {
         assert_eq!(cs.attrs[flag], "true", "{flag} (SPEC §9)");
     }
+    // Model Exchange beside co-simulation: same binary, zero states, exact derivatives
+    let me = els.iter().find(|e| e.name == "ModelExchange").unwrap();
+    assert_eq!(me.attrs["modelIdentifier"], MODEL_IDENTIFIER);
+    assert_eq!(me.attrs["completedIntegratorStepNotNeeded"], "false");
+    for flag in [
+        "canGetAndSetFMUstate",
+        "canSerializeFMUstate",
+        "canNotUseMemoryManagementFunctions",
+        "providesDirectionalDerivative",
+    ] {
+        assert_eq!(me.attrs[flag], "true", "ModelExchange {flag}");
+    }
+    assert_eq!(cs.attrs["providesDirectionalDerivative"], "true");
+    assert_eq!(root.attrs["numberOfEventIndicators"], "0");
+    assert!(
+        !els.iter().any(|e| e.name == "Derivatives"),
+        "no continuous states: no Derivatives"
+    );
     let de = els.iter().find(|e| e.name == "DefaultExperiment").unwrap();
     assert_eq!(de.attrs["startTime"].parse::<f64>().unwrap(), 0.0);
     assert_eq!(de.attrs["stopTime"].parse::<f64>().unwrap(), 86400.0);

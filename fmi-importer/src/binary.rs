@@ -5,6 +5,25 @@ use std::path::Path;
 
 use crate::{CallbackFunctions, Component, Error, FMI2_COSIMULATION, Instance, LogSink, Result};
 
+/// `fmi2Type` of an instance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmuType {
+    /// `fmi2ModelExchange` (0).
+    ModelExchange,
+    /// `fmi2CoSimulation` (1).
+    CoSimulation,
+}
+
+impl FmuType {
+    /// The C value.
+    pub fn raw(self) -> c_int {
+        match self {
+            FmuType::ModelExchange => crate::FMI2_MODEL_EXCHANGE,
+            FmuType::CoSimulation => FMI2_COSIMULATION,
+        }
+    }
+}
+
 macro_rules! fmi_functions {
     ($($field:ident : $name:literal : $ty:ty;)*) => {
         /// The FMI 2.0 functions this importer calls, resolved by name (`fmi2FunctionTypes.h`
@@ -51,6 +70,17 @@ fmi_functions! {
     do_step: "fmi2DoStep": unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int;
     get_status: "fmi2GetStatus": unsafe extern "C" fn(Component, c_int, *mut c_int) -> c_int;
     get_real_status: "fmi2GetRealStatus": unsafe extern "C" fn(Component, c_int, *mut f64) -> c_int;
+    get_directional_derivative: "fmi2GetDirectionalDerivative": unsafe extern "C" fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int;
+    enter_event_mode: "fmi2EnterEventMode": unsafe extern "C" fn(Component) -> c_int;
+    new_discrete_states: "fmi2NewDiscreteStates": unsafe extern "C" fn(Component, *mut crate::EventInfo) -> c_int;
+    enter_continuous_time_mode: "fmi2EnterContinuousTimeMode": unsafe extern "C" fn(Component) -> c_int;
+    completed_integrator_step: "fmi2CompletedIntegratorStep": unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> c_int;
+    set_time: "fmi2SetTime": unsafe extern "C" fn(Component, f64) -> c_int;
+    set_continuous_states: "fmi2SetContinuousStates": unsafe extern "C" fn(Component, *const f64, usize) -> c_int;
+    get_derivatives: "fmi2GetDerivatives": unsafe extern "C" fn(Component, *mut f64, usize) -> c_int;
+    get_event_indicators: "fmi2GetEventIndicators": unsafe extern "C" fn(Component, *mut f64, usize) -> c_int;
+    get_continuous_states: "fmi2GetContinuousStates": unsafe extern "C" fn(Component, *mut f64, usize) -> c_int;
+    get_nominals_of_continuous_states: "fmi2GetNominalsOfContinuousStates": unsafe extern "C" fn(Component, *mut f64, usize) -> c_int;
 }
 
 /// The FMI 2 platform directory of this host (`linux64`, `darwin64`, `win64`, …).
@@ -103,6 +133,26 @@ impl Binary {
         logging_on: bool,
         echo: bool,
     ) -> Result<Instance<'_>> {
+        self.instantiate_as(
+            FmuType::CoSimulation,
+            name,
+            guid,
+            resource_uri,
+            logging_on,
+            echo,
+        )
+    }
+
+    /// `fmi2Instantiate` for `fmu_type` with a fresh [`LogSink`] (NULL → `Err` with the log).
+    pub fn instantiate_as(
+        &self,
+        fmu_type: FmuType,
+        name: &str,
+        guid: &str,
+        resource_uri: &str,
+        logging_on: bool,
+        echo: bool,
+    ) -> Result<Instance<'_>> {
         let sink = Box::new(LogSink::new(echo));
         let callbacks = Box::new(sink.callbacks());
         let cstr = |s: &str| CString::new(s).map_err(|e| Error::new(format!("{s:?}: {e}")));
@@ -112,7 +162,7 @@ impl Binary {
         let component = unsafe {
             (self.f.instantiate)(
                 c_name.as_ptr(),
-                FMI2_COSIMULATION,
+                fmu_type.raw(),
                 c_guid.as_ptr(),
                 c_uri.as_ptr(),
                 &*callbacks,

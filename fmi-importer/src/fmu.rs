@@ -103,6 +103,30 @@ impl Fmu {
         Ok(inst)
     }
 
+    /// Instantiate for Model Exchange (`loggingOn = true`); the FMU must declare
+    /// `<ModelExchange>` with the modelIdentifier of the loaded binary.
+    pub fn instantiate_model_exchange(&self, name: &str) -> Result<Instance<'_>> {
+        let me = self.md.model_exchange_identifier().ok_or_else(|| {
+            Error::new("modelDescription.xml declares no <ModelExchange>: not a Model Exchange FMU")
+        })?;
+        if Some(me) != self.md.model_identifier() {
+            return Err(Error::new(format!(
+                "ModelExchange/@modelIdentifier {me:?} differs from the loaded binary's {:?}",
+                self.md.model_identifier()
+            )));
+        }
+        let mut inst = self.binary.instantiate_as(
+            crate::FmuType::ModelExchange,
+            name,
+            self.md.guid(),
+            &self.resource_uri(),
+            true,
+            false,
+        )?;
+        inst.md = Some(&self.md);
+        Ok(inst)
+    }
+
     /// See [`Binary::keep_loaded`].
     pub fn keep_loaded(self) {
         self.binary.keep_loaded();

@@ -1,4 +1,4 @@
-//! One instance of a co-simulation FMU ([`Instance`]) and its calls.
+//! One instance of an FMU ([`Instance`], co-simulation or Model Exchange) and its calls.
 
 use std::ffi::{c_int, c_void};
 
@@ -129,6 +129,160 @@ impl Instance<'_> {
     pub fn do_step(&self, t: f64, h: f64) -> Result<Status> {
         let s = self.do_step_raw(t, h);
         self.check("fmi2DoStep", s)
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `(∂ unknowns / ∂ knowns) · seed` (both interfaces).
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>> {
+        if knowns.len() != seed.len() {
+            return Err(Error::new(format!(
+                "fmi2GetDirectionalDerivative: expected {} seed values but got {}",
+                knowns.len(),
+                seed.len()
+            )));
+        }
+        let mut out = vec![0.0; unknowns.len()];
+        // SAFETY: a live component; the arrays have the lengths passed.
+        let s = unsafe {
+            (self.f.get_directional_derivative)(
+                self.component,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        self.check("fmi2GetDirectionalDerivative", s)?;
+        Ok(out)
+    }
+
+    /// `fmi2EnterEventMode` (Model Exchange).
+    pub fn enter_event_mode(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.enter_event_mode)(self.component) };
+        self.check("fmi2EnterEventMode", s)
+    }
+
+    /// `fmi2NewDiscreteStates` (Model Exchange): the event info.
+    pub fn new_discrete_states(&self) -> Result<crate::EventInfo> {
+        let mut info = crate::EventInfo::default();
+        // SAFETY: a live component; `info` is a writable fmi2EventInfo.
+        let s = unsafe { (self.f.new_discrete_states)(self.component, &mut info) };
+        self.check("fmi2NewDiscreteStates", s)?;
+        Ok(info)
+    }
+
+    /// `fmi2EnterContinuousTimeMode` (Model Exchange).
+    pub fn enter_continuous_time_mode(&self) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.enter_continuous_time_mode)(self.component) };
+        self.check("fmi2EnterContinuousTimeMode", s)
+    }
+
+    /// `fmi2CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint = true)` (Model Exchange):
+    /// `(enterEventMode, terminateSimulation)`.
+    pub fn completed_integrator_step(&self) -> Result<(bool, bool)> {
+        let (mut event, mut terminate) = (0, 0);
+        // SAFETY: a live component; both out pointers are writable.
+        let s = unsafe {
+            (self.f.completed_integrator_step)(self.component, 1, &mut event, &mut terminate)
+        };
+        self.check("fmi2CompletedIntegratorStep", s)?;
+        Ok((event != 0, terminate != 0))
+    }
+
+    /// `fmi2SetTime` (Model Exchange).
+    pub fn set_time(&self, t: f64) -> Result<Status> {
+        // SAFETY: a live component of this binary.
+        let s = unsafe { (self.f.set_time)(self.component, t) };
+        self.check("fmi2SetTime", s)
+    }
+
+    /// The continuous states (`fmi2GetContinuousStates` with `nx` elements).
+    pub fn continuous_states(&self, nx: usize) -> Result<Vec<f64>> {
+        let mut x = vec![0.0; nx];
+        // SAFETY: a live component; `x` has `nx` elements.
+        let s = unsafe { (self.f.get_continuous_states)(self.component, x.as_mut_ptr(), nx) };
+        self.check("fmi2GetContinuousStates", s)?;
+        Ok(x)
+    }
+
+    /// The state derivatives (`fmi2GetDerivatives` with `nx` elements).
+    pub fn derivatives(&self, nx: usize) -> Result<Vec<f64>> {
+        let mut x = vec![0.0; nx];
+        // SAFETY: a live component; `x` has `nx` elements.
+        let s = unsafe { (self.f.get_derivatives)(self.component, x.as_mut_ptr(), nx) };
+        self.check("fmi2GetDerivatives", s)?;
+        Ok(x)
+    }
+
+    /// `fmi2SetContinuousStates`.
+    pub fn set_continuous_states(&self, x: &[f64]) -> Result<Status> {
+        // SAFETY: a live component; `x` has `x.len()` elements.
+        let s = unsafe { (self.f.set_continuous_states)(self.component, x.as_ptr(), x.len()) };
+        self.check("fmi2SetContinuousStates", s)
+    }
+
+    /// The event indicators (`fmi2GetEventIndicators` with `nz` elements).
+    pub fn event_indicators(&self, nz: usize) -> Result<Vec<f64>> {
+        let mut z = vec![0.0; nz];
+        // SAFETY: a live component; `z` has `nz` elements.
+        let s = unsafe { (self.f.get_event_indicators)(self.component, z.as_mut_ptr(), nz) };
+        self.check("fmi2GetEventIndicators", s).map(|_| z)
+    }
+
+    /// The event iteration of FMI 2.0 §3.2.4: `fmi2NewDiscreteStates` until no new discrete
+    /// states are needed; `Err` when the FMU asks to terminate. Returns the last event info.
+    pub fn event_iteration(&self) -> Result<crate::EventInfo> {
+        for _ in 0..1000 {
+            let info = self.new_discrete_states()?;
+            if info.terminate_simulation != 0 {
+                return Err(Error::new(
+                    "fmi2NewDiscreteStates: the FMU requested termination",
+                ));
+            }
+            if info.new_discrete_states_needed == 0 {
+                return Ok(info);
+            }
+        }
+        Err(Error::new(
+            "fmi2NewDiscreteStates: no convergence after 1000 event iterations",
+        ))
+    }
+
+    /// Model Exchange initialization: setup, enter/exit initialization mode, the event
+    /// iteration, continuous-time mode.
+    pub fn initialize_model_exchange(&self, start: f64, stop: Option<f64>) -> Result<()> {
+        self.initialize(start, stop)?;
+        self.event_iteration()?;
+        self.enter_continuous_time_mode()?;
+        Ok(())
+    }
+
+    /// One accepted Model Exchange step to `t` for a model with `nx` continuous states and
+    /// `nz` event indicators, whose states were already advanced by the caller's integrator:
+    /// `fmi2SetTime(t)`, `fmi2CompletedIntegratorStep`, and when the FMU requests a step
+    /// event, the event iteration and back to continuous-time mode.
+    pub fn me_step(&self, t: f64) -> Result<()> {
+        self.set_time(t)?;
+        let (event, terminate) = self.completed_integrator_step()?;
+        if terminate {
+            return Err(Error::new(
+                "fmi2CompletedIntegratorStep: the FMU requested termination",
+            ));
+        }
+        if event {
+            self.enter_event_mode()?;
+            self.event_iteration()?;
+            self.enter_continuous_time_mode()?;
+        }
+        Ok(())
     }
 
     /// `fmi2Terminate`.

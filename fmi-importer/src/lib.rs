@@ -1,4 +1,4 @@
-//! # fmi_importer — a small FMI 2.0 co-simulation importer
+//! # fmi_importer — a small FMI 2.0 co-simulation and Model Exchange importer
 //!
 //! Loads an FMU the way every importer does and knows nothing but the FMI 2.0 standard (it does
 //! not depend on the FMU it loads, so it loads any co-simulation FMU):
@@ -12,6 +12,12 @@
 //!    serialization); value references are looked up by name in the XML, never hard-coded.
 //! 4. [`OutputReader`] reads every output declared in the XML at a communication point as one
 //!    [`Sample`]; [`run_fixed`] steps with a fixed communication step size.
+//! 5. Model Exchange ([`Fmu::instantiate_model_exchange`]): [`Instance::initialize_model_exchange`]
+//!    (initialization, the event iteration, continuous-time mode), [`Instance::me_step`]
+//!    (`fmi2SetTime` + `fmi2CompletedIntegratorStep`, handling a requested step event) and
+//!    [`run_model_exchange`] for models without continuous states (the standard's calling
+//!    sequence of FMI 2.0 §3.2.4 with nx = 0: no integration, outputs at fixed points);
+//!    [`Instance::directional_derivative`] for both interfaces.
 //!
 //! [`functions`] holds the one list of FMI 2.0 function names (also used by `fmu-build` to check
 //! the exported symbols of a binary). Every failing call gives an [`Error`] that names the call,
@@ -38,12 +44,12 @@ mod outputs;
 
 use std::ffi::{c_char, c_int, c_void};
 
-pub use binary::{Binary, Functions, platform};
+pub use binary::{Binary, FmuType, Functions, platform};
 pub use fmu::{Fmu, packaged_fmu};
 pub use instance::{FmuState, Instance};
 pub use log::{LogRecord, LogSink, logger};
 pub use model_description::{ModelDescription, ScalarVariable, VariableType};
-pub use outputs::{OutputReader, Sample, run_fixed};
+pub use outputs::{OutputReader, Sample, run_fixed, run_model_exchange};
 
 /// `fmi2Status` as the importer sees it (the FMU returns a C `int`; see [`Status::from_raw`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -80,6 +86,27 @@ impl Status {
 
 /// `fmi2Type`: `fmi2CoSimulation`.
 pub const FMI2_COSIMULATION: c_int = 1;
+/// `fmi2Type`: `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: c_int = 0;
+
+/// `fmi2EventInfo` (FMI 2.0 §3.2.2, layout of `fmi2FunctionTypes.h`), returned by
+/// `fmi2NewDiscreteStates`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EventInfo {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: c_int,
+    /// `terminateSimulation`.
+    pub terminate_simulation: c_int,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_of_continuous_states_changed: c_int,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_of_continuous_states_changed: c_int,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: c_int,
+    /// `nextEventTime`.
+    pub next_event_time: f64,
+}
 
 /// `fmi2Component`.
 pub type Component = *mut c_void;

@@ -85,6 +85,8 @@ pub struct ModelDescription {
     pub root: BTreeMap<String, String>,
     /// Attributes of `<CoSimulation>` (modelIdentifier, capability flags); `None` if absent.
     pub co_simulation: Option<BTreeMap<String, String>>,
+    /// Attributes of `<ModelExchange>`, if present.
+    pub model_exchange: Option<BTreeMap<String, String>>,
     /// Attributes of `<DefaultExperiment>`.
     pub default_experiment: BTreeMap<String, String>,
     /// `<UnitDefinitions>`.
@@ -161,6 +163,7 @@ impl ModelDescription {
                     md.root = attrs;
                 }
                 ("fmiModelDescription", "CoSimulation") => md.co_simulation = Some(attrs),
+                ("fmiModelDescription", "ModelExchange") => md.model_exchange = Some(attrs),
                 ("fmiModelDescription", "DefaultExperiment") => md.default_experiment = attrs,
                 ("UnitDefinitions", "Unit") => md.units.push(UnitDefinition {
                     name: attrs.get("name").cloned().unwrap_or_default(),
@@ -276,11 +279,21 @@ impl ModelDescription {
         self.root_attr("guid")
     }
 
-    /// `CoSimulation/@modelIdentifier`: the base name of the binary.
+    /// `CoSimulation/@modelIdentifier` (else `ModelExchange/@modelIdentifier`): the base name
+    /// of the binary this importer loads.
     pub fn model_identifier(&self) -> Option<&str> {
         self.co_simulation
             .as_ref()
+            .or(self.model_exchange.as_ref())
             .and_then(|cs| cs.get("modelIdentifier"))
+            .map(String::as_str)
+    }
+
+    /// `ModelExchange/@modelIdentifier`, if the FMU supports Model Exchange.
+    pub fn model_exchange_identifier(&self) -> Option<&str> {
+        self.model_exchange
+            .as_ref()
+            .and_then(|me| me.get("modelIdentifier"))
             .map(String::as_str)
     }
 

@@ -141,6 +141,33 @@ pub fn run_fixed(
     Ok(out)
 }
 
+/// Run a Model Exchange instance without continuous states, initialized by
+/// [`Instance::initialize_model_exchange`], over `[t0, t0 + n h]`: at every point
+/// `fmi2SetTime`, `fmi2CompletedIntegratorStep` ([`Instance::me_step`]), then the outputs; the
+/// first sample is at `t0`. This importer does not integrate: an FMU with continuous states
+/// rejects the empty state vectors.
+pub fn run_model_exchange(
+    inst: &Instance<'_>,
+    reader: &OutputReader,
+    t0: f64,
+    h: f64,
+    n: usize,
+) -> Result<Vec<Sample>> {
+    // nx = 0 and nz = 0: the state and indicator vectors are empty (and the FMU checks it)
+    inst.continuous_states(0)?;
+    inst.event_indicators(0)?;
+    let mut out = Vec::with_capacity(n + 1);
+    out.push(reader.read(inst, t0)?);
+    for k in 1..=n {
+        let t = t0 + k as f64 * h;
+        inst.derivatives(0)?;
+        inst.set_continuous_states(&[])?;
+        inst.me_step(t)?;
+        out.push(reader.read(inst, t)?);
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

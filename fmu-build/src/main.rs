@@ -346,6 +346,15 @@ fn check_model_description(
         t.id,
         cs.get("modelIdentifier").map_or("", String::as_str),
     )?;
+    let me = md
+        .model_exchange
+        .as_ref()
+        .ok_or("modelDescription: no <ModelExchange> element")?;
+    expect(
+        "ModelExchange/@modelIdentifier (same binary as CoSimulation)",
+        t.id,
+        me.get("modelIdentifier").map_or("", String::as_str),
+    )?;
     let mut seen = BTreeSet::new();
     for v in &md.variables {
         if !seen.insert((v.var_type, v.value_reference)) {

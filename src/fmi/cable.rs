@@ -5,18 +5,47 @@
 use std::sync::OnceLock;
 
 use super::instance::{InvalidParameter, invalid_parameter};
-use super::model::{FmuModel, Outcome};
+use super::model::{DerivativeError, FmuModel, Known, Outcome};
 use super::variables::VariableTable;
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::inputs::{INPUT_COUNT, Inputs};
+use crate::model::parameters::TENSION_TARGET;
 use crate::model::record::InputSpec;
 use crate::model::table::{OutputSpec, ParameterSpec};
+use crate::model::tangent::{Linearization, Seed};
 use crate::model::tension::AllocationStatus;
 use crate::model::units::Unit;
 use crate::model::{DayRecord, INPUTS, Mechanism, OUTPUTS, PARAMETERS, Parameters};
 
 /// Upper bound on the criteria sample count of a plausible state (2^53, far beyond any run).
 pub const MAX_SAMPLES: u64 = 1 << 53;
+
+/// OmegaCable's cache: the [`Mechanism`] and the last linearisation (directional
+/// derivatives at one point, reused while time, inputs and tension bounds are unchanged).
+#[derive(Debug, Clone)]
+pub struct CableCache {
+    /// The mechanism of the fixed parameters.
+    pub mechanism: Mechanism,
+    linearization: Option<(LinearizationKey, Linearization)>,
+}
+
+/// Bit patterns of what a linearisation depends on besides the fixed parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct LinearizationKey {
+    time: u64,
+    inputs: [u64; INPUT_COUNT],
+    bounds: [u64; 3],
+}
+
+impl LinearizationKey {
+    fn new(p: &Parameters, t: f64, inputs: &[f64; INPUT_COUNT]) -> Self {
+        Self {
+            time: t.to_bits(),
+            inputs: inputs.map(f64::to_bits),
+            bounds: [p.tension_min, p.tension_target, p.tension_max].map(f64::to_bits),
+        }
+    }
+}
 
 /// The OmegaCable FMU (`modelIdentifier="OmegaCable"`).
 #[derive(Debug, Clone, Copy)]
@@ -26,7 +55,7 @@ impl FmuModel for CableFmu {
     type Parameters = Parameters;
     type Record = DayRecord;
     type Running = CriteriaMonitor;
-    type Cache = Mechanism;
+    type Cache = CableCache;
     type Inputs = [f64; INPUT_COUNT];
 
     const MODEL_IDENTIFIER: &'static str = "OmegaCable";
@@ -58,18 +87,21 @@ impl FmuModel for CableFmu {
     fn validate_tunables(p: &Parameters) -> Result<(), InvalidParameter> {
         p.validate_tunables().map_err(|e| invalid_parameter(&e))
     }
-    fn build(p: &Parameters) -> Result<Mechanism, InvalidParameter> {
-        Mechanism::new(p).map_err(|e| invalid_parameter(&e))
+    fn build(p: &Parameters) -> Result<CableCache, InvalidParameter> {
+        Ok(CableCache {
+            mechanism: Mechanism::new(p).map_err(|e| invalid_parameter(&e))?,
+            linearization: None,
+        })
     }
     fn evaluate(
-        cache: &mut Mechanism,
+        cache: &mut CableCache,
         p: &Parameters,
         t: f64,
         inputs: &[f64; INPUT_COUNT],
         running: &mut CriteriaMonitor,
     ) -> (DayRecord, Outcome) {
         let inputs = Inputs::from_vector(inputs);
-        let (record, sample) = cache.step(p, t, &inputs, running);
+        let (record, sample) = cache.mechanism.step(p, t, &inputs, running);
         let outcome = if !record.feasible {
             Outcome::Infeasible {
                 residual: record.residual,
@@ -81,6 +113,51 @@ impl FmuModel for CableFmu {
             Outcome::Ok
         };
         (record, outcome)
+    }
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    /// Exact derivatives ([`crate::model::tangent`]) w.r.t. the 14 inputs and the tunable
+    /// `tensionTarget`; the linearisation at a point is computed once and reused.
+    fn tangent(
+        cache: &mut CableCache,
+        p: &Parameters,
+        t: f64,
+        inputs: &[f64; INPUT_COUNT],
+        running_before: &CriteriaMonitor,
+        seed: &mut dyn Iterator<Item = (Known<Self>, f64)>,
+    ) -> Result<DayRecord, DerivativeError> {
+        let mut direction = Seed::default();
+        for (known, value) in seed {
+            match known {
+                Known::Input(i) if i < INPUT_COUNT => direction.inputs[i] += value,
+                Known::Parameter(spec, 0) if std::ptr::eq(spec, TENSION_TARGET) => {
+                    direction.tension_target += value
+                }
+                Known::Input(i) => {
+                    return Err(DerivativeError::Known(format!("input component {i}")));
+                }
+                Known::Parameter(spec, k) => {
+                    return Err(DerivativeError::Known(format!(
+                        "{} (derivatives are provided w.r.t. the inputs and {} only)",
+                        spec.fmi_component_name(k),
+                        TENSION_TARGET.fmi_name
+                    )));
+                }
+            }
+        }
+        let key = LinearizationKey::new(p, t, inputs);
+        let lin = match cache.linearization {
+            Some((k, lin)) if k == key => lin,
+            _ => {
+                let lin = cache
+                    .mechanism
+                    .linearize(p, t, &Inputs::from_vector(inputs))
+                    .map_err(|e| DerivativeError::NotDifferentiable(e.to_string()))?;
+                cache.linearization = Some((key, lin));
+                lin
+            }
+        };
+        Ok(lin.tangent(p, &Inputs::from_vector(inputs), running_before, &direction))
     }
     fn running_plausible(running: &CriteriaMonitor) -> bool {
         running.sample_count() <= MAX_SAMPLES

@@ -18,7 +18,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::model::{FmuModel, Outcome};
+use super::model::{DerivativeError, FmuModel, Known, Outcome};
 use super::state::State;
 use super::variables::{Accessor, Causality, VarType, Variability, Variable};
 use crate::model::parameters::Value;
@@ -158,6 +158,48 @@ impl<M: FmuModel> InstanceData<M> {
         }
     }
 
+    /// Model Exchange `fmi2SetTime(t)`. The sample at the current time is *committed* once
+    /// [`Self::commit`] ran there (`last_successful_time == time`); moving on from a committed
+    /// point makes it the base of the running state (`criteria_before = criteria`), moving on
+    /// from an uncommitted one (an integrator's trial point) discards that sample. `t` must be
+    /// finite and not before the last committed point; the outputs are re-evaluated at `t`
+    /// when next read. Rejected calls change nothing.
+    pub fn set_time(&mut self, t: f64) -> Result<(), String> {
+        if !t.is_finite() {
+            return Err(format!("expected a finite time but was {t}"));
+        }
+        let committed = self.last_successful_time;
+        if t.to_bits() == self.time.to_bits() {
+            return Ok(());
+        }
+        if t < committed || (t == committed && self.time != committed) {
+            return Err(format!(
+                "expected a time after the last completed integrator step or event, t = {committed}, \
+                 but was {t}"
+            ));
+        }
+        if self.time == committed {
+            self.criteria_before = self.criteria.clone();
+        }
+        self.time = t;
+        self.outputs_valid = false;
+        Ok(())
+    }
+
+    /// Model Exchange: commit the sample at the current time (`fmi2CompletedIntegratorStep`,
+    /// `fmi2NewDiscreteStates`): evaluate it if the time or the inputs changed, and mark it
+    /// committed. Pending tunable parameters are applied first (validated; on error nothing
+    /// changes). Returns the evaluation's outcome when one ran.
+    pub fn commit(&mut self) -> Result<Option<Outcome>, InvalidParameter> {
+        if self.tunables_pending {
+            self.apply_tunables()?;
+            self.outputs_valid = false;
+        }
+        let outcome = self.refresh_outputs()?;
+        self.last_successful_time = self.time;
+        Ok(outcome)
+    }
+
     /// Validate pending tunable parameters (once, at a communication point). On error
     /// nothing changes and the values stay pending.
     pub fn apply_tunables(&mut self) -> Result<(), InvalidParameter> {
@@ -203,6 +245,116 @@ impl<M: FmuModel> InstanceData<M> {
         let (record, outcome) = M::evaluate(cache, parameters, t, inputs, criteria);
         *outputs = record;
         Ok(outcome)
+    }
+
+    /// Directional derivatives of the outputs at the current point (FMI 2.0
+    /// `fmi2GetDirectionalDerivative`; FMI 3.0 `fmi3GetDirectionalDerivative` can call the same):
+    /// `sensitivity[i] = Σ_k ∂unknown_i/∂known_k · seed[k]`. Unknowns are Real outputs, knowns
+    /// inputs (or the parameters the model accepts, [`FmuModel::tangent`]); the outputs must be
+    /// current ([`Self::refresh_outputs`] first). Nothing changes but the model cache; every
+    /// argument is checked before the model is asked. Errors name the variable.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        sensitivity: &mut [f64],
+    ) -> Result<(), String> {
+        if unknowns.len() != sensitivity.len() || knowns.len() != seed.len() {
+            return Err(format!(
+                "expected as many sensitivities as unknowns ({}) and seeds as knowns ({}) but \
+                 were {} and {}",
+                unknowns.len(),
+                knowns.len(),
+                sensitivity.len(),
+                seed.len()
+            ));
+        }
+        let table = M::table();
+        for &vr in unknowns {
+            let v = table
+                .by_vr(vr)
+                .ok_or_else(|| format!("unknown value reference {vr} (vUnknown_ref)"))?;
+            if v.causality != Causality::Output || v.var_type != VarType::Real {
+                return Err(format!(
+                    "unknown {} (vr = {vr}) must be a Real output but is a {} {}",
+                    v.name,
+                    v.var_type.xml_name(),
+                    v.causality.xml_name()
+                ));
+            }
+        }
+        for (&vr, &x) in knowns.iter().zip(seed) {
+            let v = table
+                .by_vr(vr)
+                .ok_or_else(|| format!("unknown value reference {vr} (vKnown_ref)"))?;
+            if known_of(v).is_none() {
+                return Err(format!(
+                    "known {} (vr = {vr}) must be a Real input or parameter but is a {} {}",
+                    v.name,
+                    v.var_type.xml_name(),
+                    v.causality.xml_name()
+                ));
+            }
+            if !x.is_finite() {
+                return Err(format!(
+                    "seed of {} (vr = {vr}) must be finite but was {x}",
+                    v.name
+                ));
+            }
+        }
+        if self.tunables_pending {
+            return Err(
+                "tunable parameters changed since the outputs were computed; derivatives are \
+                 available again after the next step"
+                    .to_string(),
+            );
+        }
+        if !self.outputs_valid {
+            return Err("the outputs are not computed yet".to_string());
+        }
+        self.ensure_model().map_err(|e| e.to_string())?;
+        let Self {
+            model,
+            parameters,
+            criteria_before,
+            inputs,
+            time,
+            ..
+        } = self;
+        let Some(cache) = model.as_mut() else {
+            return Err("internal: model missing".to_string());
+        };
+        let mut pairs = knowns.iter().zip(seed).filter_map(|(&vr, &x)| {
+            let v = table.by_vr(vr)?;
+            Some((known_of(v)?, x))
+        });
+        let tangent = M::tangent(
+            cache,
+            parameters,
+            *time,
+            inputs,
+            criteria_before,
+            &mut pairs,
+        )
+        .map_err(|e| match e {
+            DerivativeError::NotProvided => "directional derivatives are not provided \
+                     (providesDirectionalDerivative = false)"
+                .to_string(),
+            DerivativeError::Known(what) => {
+                format!("no derivative with respect to {what}")
+            }
+            DerivativeError::NotDifferentiable(why) => {
+                format!("no derivative at t = {}: {why}", self.time)
+            }
+        })?;
+        for (&vr, out) in unknowns.iter().zip(sensitivity.iter_mut()) {
+            *out = match table.by_vr(vr).map(|v| v.accessor) {
+                Some(Accessor::Output(spec, k)) => spec.read(&tangent, k),
+                _ => return Err(format!("unknown value reference {vr} (vUnknown_ref)")),
+            };
+        }
+        Ok(())
     }
 
     fn value(&self, v: &Variable<M>) -> Option<Value> {
@@ -266,7 +418,7 @@ impl<M: FmuModel> InstanceData<M> {
             Causality::Input => Ok(()),
             Causality::Parameter => match (v.variability, self.state) {
                 (_, State::Instantiated | State::InitializationMode) => Ok(()),
-                (Variability::Tunable, State::StepComplete) => Ok(()),
+                (Variability::Tunable, State::StepComplete | State::EventMode) => Ok(()),
                 (Variability::Tunable, s) => Err(format!(
                     "tunable parameter {} (vr = {}) cannot be set in state {}",
                     v.name,
@@ -383,6 +535,18 @@ impl<M: FmuModel> InstanceData<M> {
     /// Store a Boolean.
     pub fn set_boolean(&mut self, v: &Variable<M>, value: bool) -> Result<(), String> {
         self.set(v, Value::Boolean(value))
+    }
+}
+
+/// The known of a directional derivative behind a Real input or parameter.
+fn known_of<M: FmuModel>(v: &Variable<M>) -> Option<Known<M>> {
+    if v.var_type != VarType::Real {
+        return None;
+    }
+    match v.accessor {
+        Accessor::Input(i) => Some(Known::Input(i)),
+        Accessor::Parameter(spec, k) => Some(Known::Parameter(spec, k)),
+        _ => None,
     }
 }
 

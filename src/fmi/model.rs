@@ -29,6 +29,27 @@ pub enum Outcome {
     Infeasible { residual: f64, fail: bool },
 }
 
+/// A known of a directional derivative (FMI 2.0 `vKnown_ref`, FMI 3.0 `knowns`), resolved from
+/// its value reference by the FMI layer: an input component or a parameter component.
+#[derive(Debug, Clone, Copy)]
+pub enum Known<M: FmuModel> {
+    /// Flat input component `i` (the layout of [`FmuModel::inputs`]).
+    Input(usize),
+    /// Component `k` of a parameter table entry.
+    Parameter(&'static ParameterSpec<M::Parameters>, usize),
+}
+
+/// Why [`FmuModel::tangent`] gives no derivative.
+#[derive(Debug, Clone, PartialEq)]
+pub enum DerivativeError {
+    /// The model provides no directional derivatives (`providesDirectionalDerivative="false"`).
+    NotProvided,
+    /// Not with respect to this known (the message names it).
+    Known(String),
+    /// Not at this point (a kink in every direction, an infeasible allocation …).
+    NotDifferentiable(String),
+}
+
 /// A model exported as an FMI 2.0 co-simulation FMU.
 ///
 /// Semantics the layer implements for every model: outputs at a communication point are the
@@ -100,6 +121,29 @@ pub trait FmuModel: Sized + Copy + Debug + 'static {
         inputs: &Self::Inputs,
         running: &mut Self::Running,
     ) -> (Self::Record, Outcome);
+    /// `providesDirectionalDerivative` in `modelDescription.xml`: whether [`Self::tangent`] is
+    /// implemented.
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
+
+    /// Directional derivatives of the outputs at `t` with `inputs` along `seed` (pairs of a
+    /// known and its seed value, a known may repeat: the seeds add; every other known is held), as a record whose fields are the
+    /// derivatives of the output record of [`Self::evaluate`] — read by the same output table.
+    /// `running_before` is the running state before the current point's sample (as
+    /// [`Self::evaluate`] would receive it). One implementation serves FMI 2.0
+    /// `fmi2GetDirectionalDerivative` and FMI 3.0 `fmi3GetDirectionalDerivative`
+    /// (see `InstanceData::directional_derivative`: unknown VRs, known VRs, seed,
+    /// sensitivity). Default: not provided.
+    fn tangent(
+        cache: &mut Self::Cache,
+        p: &Self::Parameters,
+        t: f64,
+        inputs: &Self::Inputs,
+        running_before: &Self::Running,
+        seed: &mut dyn Iterator<Item = (Known<Self>, f64)>,
+    ) -> Result<Self::Record, DerivativeError> {
+        let _ = (cache, p, t, inputs, running_before, seed);
+        Err(DerivativeError::NotProvided)
+    }
     /// A deserialized running state is plausible (invariants of states this FMU produces).
     fn running_plausible(running: &Self::Running) -> bool;
 }

@@ -189,7 +189,24 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
         ))
         .with_attribute(("variableNamingConvention", "structured"))
         .with_attribute(("numberOfEventIndicators", "0"));
+    let derivatives = if M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+        "true"
+    } else {
+        "false"
+    };
     root.write_inner_content(|w| {
+        // Model Exchange and co-simulation from the same binary and instance core (zero
+        // continuous states, zero event indicators: numberOfEventIndicators="0", no Derivatives)
+        w.create_element("ModelExchange")
+            .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))
+            .with_attribute(("needsExecutionTool", "false"))
+            .with_attribute(("completedIntegratorStepNotNeeded", "false"))
+            .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+            .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
+            .with_attribute(("canGetAndSetFMUstate", "true"))
+            .with_attribute(("canSerializeFMUstate", "true"))
+            .with_attribute(("providesDirectionalDerivative", derivatives))
+            .write_empty()?;
         w.create_element("CoSimulation")
             .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))
             .with_attribute(("needsExecutionTool", "false"))
@@ -201,7 +218,7 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
             .with_attribute(("canNotUseMemoryManagementFunctions", "true"))
             .with_attribute(("canGetAndSetFMUstate", "true"))
             .with_attribute(("canSerializeFMUstate", "true"))
-            .with_attribute(("providesDirectionalDerivative", "false"))
+            .with_attribute(("providesDirectionalDerivative", derivatives))
             .write_empty()?;
         w.create_element("UnitDefinitions")
             .write_inner_content(|w| {

@@ -1,7 +1,12 @@
-//! The co-simulation state machine in one place (FMI 2.0 §4.2.4 "allowed function calls",
-//! fmi2-rules §3.5): the [`State`] enum and ONE table, [`FUNCTIONS`], that says for every
-//! exported function in which states it may be called. Every entry point consults it through
-//! the guard in `abi`.
+//! The state machines of both interfaces in one place — co-simulation (FMI 2.0 §4.2.4
+//! "allowed function calls", fmi2-rules §3.5) and Model Exchange (FMI 2.0 §3.2.3): the
+//! [`State`] enum (the union of both machines' states) and ONE table, [`FUNCTIONS`], that says
+//! for every exported function to which interface it belongs ([`Interface`]) and in which
+//! states it may be called. Every entry point consults it through the guard in `abi`: a
+//! function of the other interface than the instance's (`fmuType` of `fmi2Instantiate`) is
+//! refused like a call in a wrong state. An instance of one interface never reaches a state
+//! of the other (co-simulation: stepComplete … stepCanceled; Model Exchange: eventMode,
+//! continuousTimeMode), so each common function has one mask for both.
 //!
 //! Deliberate leniency (documented in fmi2-rules §3.5): `fmi2SetReal/Integer/Boolean` are
 //! allowed in `Instantiated` (the Compliance Checker and FMPy set inputs there).
@@ -22,11 +27,15 @@ pub enum State {
     Terminated,
     Error,
     Fatal,
+    /// Model Exchange: event mode (after `fmi2ExitInitializationMode`, `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: continuous-time mode (`fmi2EnterContinuousTimeMode`).
+    ContinuousTimeMode,
 }
 
 impl State {
     /// Every state, in table order.
-    pub const ALL: [State; 9] = [
+    pub const ALL: [State; 11] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
@@ -36,7 +45,21 @@ impl State {
         State::Terminated,
         State::Error,
         State::Fatal,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
+
+    /// Can an instance of `interface` be in this state?
+    pub fn belongs_to(self, interface: Interface) -> bool {
+        match self {
+            State::StepComplete
+            | State::StepInProgress
+            | State::StepFailed
+            | State::StepCanceled => interface != Interface::ModelExchange,
+            State::EventMode | State::ContinuousTimeMode => interface != Interface::CoSimulation,
+            _ => true,
+        }
+    }
 
     /// The standard's name of the state.
     pub fn name(self) -> &'static str {
@@ -50,6 +73,8 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         }
     }
 
@@ -91,6 +116,8 @@ const ALIVE: StateMask = mask(&[
     StepCanceled,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
 /// Reset, FMU-state functions: not stepInProgress, not fatal.
 const RESTORABLE: StateMask = mask(&[
@@ -101,6 +128,8 @@ const RESTORABLE: StateMask = mask(&[
     StepCanceled,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
 /// GetXXX (stepFailed/stepCanceled/error "for debugging only").
 const GETTABLE: StateMask = mask(&[
@@ -110,12 +139,31 @@ const GETTABLE: StateMask = mask(&[
     StepCanceled,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
 ]);
-/// SetXXX (instantiated: leniency for inputs, see module docs).
-const SETTABLE: StateMask = mask(&[Instantiated, InitializationMode, StepComplete]);
+/// fmi2SetReal (instantiated: leniency for inputs, see module docs; continuousTimeMode:
+/// continuous inputs only, which every input of these FMUs is).
+const SETTABLE_REAL: StateMask = mask(&[
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    EventMode,
+    ContinuousTimeMode,
+]);
+/// fmi2SetInteger/Boolean/String: discrete variables, not in continuousTimeMode.
+const SETTABLE: StateMask = mask(&[Instantiated, InitializationMode, StepComplete, EventMode]);
 const STATUS: StateMask = mask(&[StepComplete, StepInProgress, StepFailed, Terminated]);
+/// fmi2GetEventIndicators, fmi2GetContinuousStates.
+const ME_GETTABLE: StateMask = mask(&[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
 
-/// Every exported function (FMI 2.0 common, co-simulation, model-exchange stubs).
+/// Every exported function (FMI 2.0 common, co-simulation, Model Exchange).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Function {
     // common (25)
@@ -154,7 +202,7 @@ pub enum Function {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
-    // model exchange (10, stubs)
+    // model exchange (10)
     EnterEventMode,
     NewDiscreteStates,
     EnterContinuousTimeMode,
@@ -167,6 +215,28 @@ pub enum Function {
     GetNominalsOfContinuousStates,
 }
 
+/// The interface a function (or an instance) belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interface {
+    /// Functions of both interfaces (FMI 2.0 §2.1).
+    Common,
+    /// Co-simulation (`fmuType = fmi2CoSimulation`).
+    CoSimulation,
+    /// Model Exchange (`fmuType = fmi2ModelExchange`).
+    ModelExchange,
+}
+
+impl Interface {
+    /// The standard's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::Common => "common",
+            Interface::CoSimulation => "co-simulation",
+            Interface::ModelExchange => "Model Exchange",
+        }
+    }
+}
+
 /// One row of the call table.
 #[derive(Debug, Clone, Copy)]
 pub struct FunctionSpec {
@@ -176,8 +246,8 @@ pub struct FunctionSpec {
     /// States in which the call is legal. Instance-less functions (`fmi2GetTypesPlatform`,
     /// `fmi2GetVersion`, `fmi2Instantiate`) have no state to check and list all live states / none.
     pub allowed: StateMask,
-    /// Model Exchange function: this FMU implements co-simulation only.
-    pub model_exchange: bool,
+    /// The interface it belongs to; an instance of the other interface refuses it.
+    pub interface: Interface,
 }
 
 const fn row(function: Function, name: &'static str, allowed: StateMask) -> FunctionSpec {
@@ -185,16 +255,25 @@ const fn row(function: Function, name: &'static str, allowed: StateMask) -> Func
         function,
         name,
         allowed,
-        model_exchange: false,
+        interface: Interface::Common,
     }
 }
 
-const fn me(function: Function, name: &'static str) -> FunctionSpec {
+const fn cs(function: Function, name: &'static str, allowed: StateMask) -> FunctionSpec {
     FunctionSpec {
         function,
         name,
-        allowed: NONE,
-        model_exchange: true,
+        allowed,
+        interface: Interface::CoSimulation,
+    }
+}
+
+const fn me(function: Function, name: &'static str, allowed: StateMask) -> FunctionSpec {
+    FunctionSpec {
+        function,
+        name,
+        allowed,
+        interface: Interface::ModelExchange,
     }
 }
 
@@ -209,13 +288,13 @@ pub const FUNCTIONS: [FunctionSpec; 44] = [
     row(Function::SetupExperiment, "fmi2SetupExperiment", mask(&[Instantiated])),
     row(Function::EnterInitializationMode, "fmi2EnterInitializationMode", mask(&[Instantiated])),
     row(Function::ExitInitializationMode, "fmi2ExitInitializationMode", mask(&[InitializationMode])),
-    row(Function::Terminate, "fmi2Terminate", mask(&[StepComplete, StepFailed])),
+    row(Function::Terminate, "fmi2Terminate", mask(&[StepComplete, StepFailed, EventMode, ContinuousTimeMode])),
     row(Function::Reset, "fmi2Reset", RESTORABLE),
     row(Function::GetReal, "fmi2GetReal", GETTABLE),
     row(Function::GetInteger, "fmi2GetInteger", GETTABLE),
     row(Function::GetBoolean, "fmi2GetBoolean", GETTABLE),
     row(Function::GetString, "fmi2GetString", GETTABLE),
-    row(Function::SetReal, "fmi2SetReal", SETTABLE),
+    row(Function::SetReal, "fmi2SetReal", SETTABLE_REAL),
     row(Function::SetInteger, "fmi2SetInteger", SETTABLE),
     row(Function::SetBoolean, "fmi2SetBoolean", SETTABLE),
     row(Function::SetString, "fmi2SetString", SETTABLE),
@@ -226,25 +305,25 @@ pub const FUNCTIONS: [FunctionSpec; 44] = [
     row(Function::SerializeFMUstate, "fmi2SerializeFMUstate", RESTORABLE),
     row(Function::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", RESTORABLE),
     row(Function::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", GETTABLE),
-    row(Function::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", SETTABLE),
-    row(Function::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])),
-    row(Function::DoStep, "fmi2DoStep", mask(&[StepComplete])),
-    row(Function::CancelStep, "fmi2CancelStep", mask(&[StepInProgress])),
-    row(Function::GetStatus, "fmi2GetStatus", STATUS),
-    row(Function::GetRealStatus, "fmi2GetRealStatus", STATUS),
-    row(Function::GetIntegerStatus, "fmi2GetIntegerStatus", STATUS),
-    row(Function::GetBooleanStatus, "fmi2GetBooleanStatus", STATUS),
-    row(Function::GetStringStatus, "fmi2GetStringStatus", STATUS),
-    me(Function::EnterEventMode, "fmi2EnterEventMode"),
-    me(Function::NewDiscreteStates, "fmi2NewDiscreteStates"),
-    me(Function::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode"),
-    me(Function::CompletedIntegratorStep, "fmi2CompletedIntegratorStep"),
-    me(Function::SetTime, "fmi2SetTime"),
-    me(Function::SetContinuousStates, "fmi2SetContinuousStates"),
-    me(Function::GetDerivatives, "fmi2GetDerivatives"),
-    me(Function::GetEventIndicators, "fmi2GetEventIndicators"),
-    me(Function::GetContinuousStates, "fmi2GetContinuousStates"),
-    me(Function::GetNominalsOfContinuousStates, "fmi2GetNominalsOfContinuousStates"),
+    cs(Function::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", mask(&[Instantiated, InitializationMode, StepComplete])),
+    cs(Function::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", mask(&[StepComplete, StepFailed, StepCanceled, Terminated, Error])),
+    cs(Function::DoStep, "fmi2DoStep", mask(&[StepComplete])),
+    cs(Function::CancelStep, "fmi2CancelStep", mask(&[StepInProgress])),
+    cs(Function::GetStatus, "fmi2GetStatus", STATUS),
+    cs(Function::GetRealStatus, "fmi2GetRealStatus", STATUS),
+    cs(Function::GetIntegerStatus, "fmi2GetIntegerStatus", STATUS),
+    cs(Function::GetBooleanStatus, "fmi2GetBooleanStatus", STATUS),
+    cs(Function::GetStringStatus, "fmi2GetStringStatus", STATUS),
+    me(Function::EnterEventMode, "fmi2EnterEventMode", mask(&[EventMode, ContinuousTimeMode])),
+    me(Function::NewDiscreteStates, "fmi2NewDiscreteStates", mask(&[EventMode])),
+    me(Function::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode", mask(&[EventMode])),
+    me(Function::CompletedIntegratorStep, "fmi2CompletedIntegratorStep", mask(&[ContinuousTimeMode])),
+    me(Function::SetTime, "fmi2SetTime", mask(&[EventMode, ContinuousTimeMode])),
+    me(Function::SetContinuousStates, "fmi2SetContinuousStates", mask(&[ContinuousTimeMode])),
+    me(Function::GetDerivatives, "fmi2GetDerivatives", mask(&[EventMode, ContinuousTimeMode, Terminated, Error])),
+    me(Function::GetEventIndicators, "fmi2GetEventIndicators", ME_GETTABLE),
+    me(Function::GetContinuousStates, "fmi2GetContinuousStates", ME_GETTABLE),
+    me(Function::GetNominalsOfContinuousStates, "fmi2GetNominalsOfContinuousStates", mask(&[Instantiated, EventMode, ContinuousTimeMode, Terminated, Error])),
 ];
 
 impl Function {
@@ -261,6 +340,12 @@ impl Function {
 /// Is `f` callable in state `s`?
 pub fn is_allowed(f: Function, s: State) -> bool {
     f.spec().allowed.contains(s)
+}
+
+/// Does `f` belong to an instance of `interface` (common functions belong to both)?
+pub fn is_available(f: Function, interface: Interface) -> bool {
+    let own = f.spec().interface;
+    own == Interface::Common || own == interface
 }
 
 #[cfg(test)]

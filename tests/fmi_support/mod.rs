@@ -41,6 +41,25 @@ impl Fmu {
     }
 
     pub fn try_new(name: &str, logging_on: bool) -> Option<Fmu> {
+        Self::try_new_as(name, logging_on, FmuType::CoSimulation)
+    }
+
+    /// A Model Exchange instance (same binary, same instance core).
+    pub fn new_me(name: &str) -> Fmu {
+        Self::try_new_as(name, false, FmuType::ModelExchange)
+            .expect("fmi2Instantiate returned NULL")
+    }
+
+    /// Model Exchange: instantiated → initialization → event mode at t = 0.
+    pub fn initialized_me(name: &str) -> Fmu {
+        let f = Fmu::new_me(name);
+        assert_eq!(f.setup(0.0, None), Status::Ok);
+        assert_eq!(f.enter_init(), Status::Ok);
+        assert_eq!(f.exit_init(), Status::Ok, "{:?}", f.sink.messages());
+        f
+    }
+
+    pub fn try_new_as(name: &str, logging_on: bool, fmu_type: FmuType) -> Option<Fmu> {
         let sink = Box::new(LogSink::new(false));
         let cb = callbacks(&sink);
         let name = CString::new(name).unwrap();
@@ -48,7 +67,7 @@ impl Fmu {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                FmuType::CoSimulation as c_int,
+                fmu_type as c_int,
                 g.as_ptr(),
                 c"file:///tmp/resources".as_ptr(),
                 &cb,

@@ -87,6 +87,15 @@ pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuSt
         guard::<M, _>(c, Function::SetFMUstate, |inst| {
             // SAFETY: caller contract.
             let snap = snapshot::<M>(FMUstate)?;
+            let state = snap.data.state;
+            if !state.belongs_to(inst.interface) {
+                return Err(reject(format!(
+                    "the FMU state was taken in state {} of the other interface; this instance \
+                     was instantiated for {}",
+                    state.name(),
+                    inst.interface.name()
+                )));
+            }
             inst.data = snap.data.clone();
             Ok(Status::Ok)
         })

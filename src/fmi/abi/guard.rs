@@ -1,7 +1,8 @@
 //! The single entry-point guard every instance function goes through, and the checked
 //! conversions of C arguments (arrays, value references) it hands to the function bodies.
 //!
-//! [`guard`]: NULL check, a tag check against foreign pointers, Model Exchange refusal, the
+//! [`guard`]: NULL check, a tag check against foreign pointers, the interface check (a
+//! co-simulation function on a Model Exchange instance and vice versa is refused), the
 //! state check against [`crate::fmi::state::FUNCTIONS`], the `logFmiCalls` trace,
 //! `catch_unwind` (a panic is logged and becomes `fmi2Fatal`; no panic crosses the C boundary)
 //! and status escalation (a failed call moves the instance to `error`, `fmi2Fatal` to `fatal`).
@@ -11,7 +12,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use super::{Fmi2Component, Fmi2ValueReference, Instance};
 use crate::fmi::logging::Category;
 use crate::fmi::model::FmuModel;
-use crate::fmi::state::{Function, State, is_allowed};
+use crate::fmi::state::{Function, State, is_allowed, is_available};
 use crate::fmi::status::Status;
 use crate::fmi::variables::Variable;
 
@@ -95,11 +96,13 @@ where
         return Status::Error;
     };
     let name = f.name();
-    if f.spec().model_exchange {
+    if !is_available(f, instance.interface) {
         instance.log(
             Status::Error,
             &format!(
-                "{name}: Model Exchange is not supported; this FMU implements co-simulation only"
+                "{name}: illegal call: a {} function, but the instance was instantiated for {}",
+                f.spec().interface.name(),
+                instance.interface.name()
             ),
         );
         return Status::Error;

@@ -17,7 +17,7 @@ use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger};
 use crate::fmi::model::Outcome;
 use crate::fmi::model_description::guid_of;
-use crate::fmi::state::{Function, State};
+use crate::fmi::state::{Function, Interface, State};
 use crate::fmi::status::{FmuType, Status};
 
 /// `fmi2GetTypesPlatform`: `"default"`.
@@ -78,7 +78,8 @@ fn is_blank(s: &CStr) -> bool {
 }
 
 /// `fmi2Instantiate`: returns NULL (after logging when a logger exists) for a NULL/empty
-/// name, a NULL or wrong GUID, NULL callbacks or logger, or a Model Exchange request.
+/// name, a NULL or wrong GUID, NULL callbacks or logger, or an unknown `fmuType`. Both
+/// interfaces (`fmi2ModelExchange`, `fmi2CoSimulation`) share the binary and the instance core.
 ///
 /// # Safety
 /// String arguments NULL or NUL-terminated; `functions` NULL or a valid
@@ -126,20 +127,15 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
             }
             Some(_) => {}
         }
-        match FmuType::from_raw(fmuType) {
-            Some(FmuType::CoSimulation) => {}
-            Some(FmuType::ModelExchange) => {
-                return refuse(
-                    "fmuType fmi2ModelExchange requested but this FMU implements co-simulation only"
-                        .to_string(),
-                );
-            }
+        let interface = match FmuType::from_raw(fmuType) {
+            Some(FmuType::CoSimulation) => Interface::CoSimulation,
+            Some(FmuType::ModelExchange) => Interface::ModelExchange,
             None => {
                 return refuse(format!(
-                    "unknown fmuType {fmuType} (expected 1 = fmi2CoSimulation)"
+                    "expected fmuType 0 = fmi2ModelExchange or 1 = fmi2CoSimulation but was {fmuType}"
                 ));
             }
-        }
+        };
         if fmuGUID.is_null() {
             return refuse("fmuGUID is NULL".to_string());
         }
@@ -158,6 +154,7 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
         let instance = Box::new(Instance {
             tag: M::INSTANCE_TAG,
             data: InstanceData::<M>::instantiated(),
+            interface,
             logger,
             resource_location,
             #[cfg(feature = "test-hooks")]
@@ -297,7 +294,11 @@ pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Statu
                 .data
                 .compute_initial_outputs()
                 .map_err(|e| fail(e.to_string()))?;
-            inst.data.state = State::StepComplete;
+            // Model Exchange: event mode (the start sample is the first committed point)
+            inst.data.state = match inst.interface {
+                Interface::ModelExchange => State::EventMode,
+                _ => State::StepComplete,
+            };
             inst.data.last_successful_time = inst.data.time;
             let t = inst.data.time;
             evaluation_outcome(inst, outcome, t)

@@ -1,6 +1,6 @@
-//! The exported C ABI: every FMI 2.0 common (25) and co-simulation (9) function, plus the
-//! Model Exchange functions as stubs that log and return `fmi2Error`. The only place of the FMI
-//! layer with `unsafe` code; every other module is `#[forbid(unsafe_code)]`.
+//! The exported C ABI: every FMI 2.0 common (25), co-simulation (9) and Model Exchange (10)
+//! function. The only place of the FMI layer with `unsafe` code; every other module is
+//! `#[forbid(unsafe_code)]`.
 //!
 //! Split by concern:
 //! - `guard`: the one entry-point guard (NULL check, tag check against foreign pointers, the
@@ -12,7 +12,11 @@
 //! - `values`: `fmi2Get/Set{Real,Integer,Boolean,String}` through one generic helper;
 //! - `fmu_state`: `fmi2Get/Set/FreeFMUstate` and (de)serialization;
 //! - `status`: `fmi2Get*Status` and `fmi2CancelStep`;
-//! - `unsupported`: what this FMU does not provide (Model Exchange, derivatives);
+//! - `derivatives`: `fmi2GetDirectionalDerivative` (the model's [`super::model::FmuModel::tangent`]);
+//! - `model_exchange`: the Model Exchange functions (zero continuous states, zero event
+//!   indicators; the running criteria commit at `fmi2CompletedIntegratorStep` and
+//!   `fmi2NewDiscreteStates`);
+//! - `unsupported`: what this FMU does not provide (co-simulation input/output derivatives);
 //! - `testing` (cargo feature `test-hooks`, never enabled by `fmu-build`): Rust-only hooks for
 //!   the tests (panic injection, forced states).
 //!
@@ -32,12 +36,15 @@ use std::ffi::{CString, c_void};
 use super::instance::InstanceData;
 use super::logging::{Category, Logger};
 use super::model::FmuModel;
+use super::state::Interface;
 
 mod callbacks;
+mod derivatives;
 mod export;
 mod fmu_state;
 mod guard;
 mod lifecycle;
+mod model_exchange;
 mod status;
 #[cfg(feature = "test-hooks")]
 pub mod testing;
@@ -50,8 +57,10 @@ pub use callbacks::{CallbackFunctions, LoggerFn};
 /// The C ABI generic over the model: every `fmi2*` function as `fmi2X::<M>`, called by the
 /// `extern "C"` functions that [`crate::export_fmi2!`] generates per cdylib.
 pub mod generic {
+    pub use super::derivatives::*;
     pub use super::fmu_state::*;
     pub use super::lifecycle::*;
+    pub use super::model_exchange::*;
     pub use super::status::*;
     pub use super::unsupported::*;
     pub use super::values::*;
@@ -81,6 +90,8 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 struct Instance<M: FmuModel> {
     tag: u64,
     data: InstanceData<M>,
+    /// Co-simulation or Model Exchange (`fmuType` of `fmi2Instantiate`), fixed for its life.
+    interface: Interface,
     logger: Logger,
     /// The copied `fmuResourceLocation` (fmi2-rules I2); this FMU ships no resources.
     #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]

@@ -111,14 +111,18 @@ impl BaseType for Text {
 /// Before outputs are read: recompute them once if inputs or parameters changed since they
 /// were computed (initialization: lazily, G4; at a communication point: direct feedthrough
 /// of the inputs, see `instance`). Returns the status of that evaluation (OK when none).
-fn refresh_for_get<M: FmuModel>(
+pub(super) fn refresh_for_get<M: FmuModel>(
     inst: &mut Instance<M>,
     vrs: &[Fmi2ValueReference],
 ) -> Result<Status, Failure> {
     if inst.data.outputs_valid
         || !matches!(
             inst.data.state,
-            State::InitializationMode | State::Instantiated | State::StepComplete
+            State::InitializationMode
+                | State::Instantiated
+                | State::StepComplete
+                | State::EventMode
+                | State::ContinuousTimeMode
         )
         || !vrs.iter().any(|&vr| {
             M::table()
@@ -128,7 +132,10 @@ fn refresh_for_get<M: FmuModel>(
     {
         return Ok(Status::Ok);
     }
-    let initializing = inst.data.state != State::StepComplete;
+    let initializing = matches!(
+        inst.data.state,
+        State::InitializationMode | State::Instantiated
+    );
     match inst.data.refresh_outputs() {
         Ok(Some(outcome)) if !initializing => {
             let t = inst.data.time;
