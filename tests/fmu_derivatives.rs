@@ -205,7 +205,10 @@ fn tension_target_derivative_in_initialization_mode() {
         }
     }
     assert_eq!(checked, 8);
-    assert!(moved > 0.5, "the target moves the free cables: Σ|dF/dF*| = {moved}");
+    assert!(
+        moved > 0.5,
+        "the target moves the free cables: Σ|dF/dF*| = {moved}"
+    );
 }
 
 #[test]

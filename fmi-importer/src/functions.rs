@@ -43,7 +43,7 @@ pub const CS_FUNCTIONS: [&str; 9] = [
     "fmi2GetStringStatus",
 ];
 
-/// The 10 model-exchange functions (stubs in a CS-only FMU).
+/// The 10 Model Exchange functions.
 pub const ME_FUNCTIONS: [&str; 10] = [
     "fmi2EnterEventMode",
     "fmi2NewDiscreteStates",

@@ -10,8 +10,8 @@
 //!    `--update-model-description` to accept a change) and carry the binary's GUID and
 //!    `modelIdentifier`.
 //! 3. Binary checks: exported dynamic symbols are exactly FMI 2 functions (all 25 common + 9
-//!    co-simulation required; model-exchange stubs reported; nothing else, no test-only
-//!    symbol), the binary was built without the cargo feature `test-hooks` (its marker text is
+//!    co-simulation + 10 Model Exchange required: the XML declares both interfaces; nothing
+//!    else, no test-only symbol), the binary was built without the cargo feature `test-hooks` (its marker text is
 //!    absent), `NEEDED` only glibc/libgcc_s,
 //!    `fmi2Instantiate` accepts the XML's GUID and rejects another, maximum `GLIBC_x.y` symbol version reported.
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
@@ -385,7 +385,7 @@ struct BinaryReport {
 impl BinaryReport {
     fn summary(&self) -> String {
         format!(
-            "fmu-build: binary exports {} dynamic symbols, all fmi2* ({} model-exchange stubs missing{})\n\
+            "fmu-build: binary exports {} dynamic symbols, all fmi2* ({} Model Exchange functions missing{})\n\
              fmu-build: NEEDED {}\nfmu-build: highest GLIBC symbol version required: {}\n",
             self.exported.len(),
             self.me_stubs_missing.len(),
@@ -486,8 +486,8 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
 const TEST_ONLY_WORDS: [&str; 3] = ["testing", "test_hook", "test-hook"];
 
 /// The exported dynamic symbols must be exactly FMI 2 functions: all 25 common + 9
-/// co-simulation ones, optionally the 10 model-exchange stubs, nothing else (in particular no
-/// test-only symbol).
+/// co-simulation + 10 Model Exchange ones (both interfaces are declared), nothing else (in
+/// particular no test-only symbol).
 fn check_exports(exported: &[String]) -> Result<(), Error> {
     let test_only: Vec<&String> = exported
         .iter()
@@ -517,12 +517,13 @@ fn check_exports(exported: &[String]) -> Result<(), Error> {
     let missing: Vec<&str> = COMMON_FUNCTIONS
         .iter()
         .chain(CS_FUNCTIONS.iter())
+        .chain(ME_FUNCTIONS.iter())
         .copied()
         .filter(|f| !set.contains(f))
         .collect();
     if !missing.is_empty() {
         return Err(format!(
-            "binary: expected all 25 common + 9 co-simulation FMI 2 functions but {} are missing: {missing:?}",
+            "binary: expected all 25 common + 9 co-simulation + 10 Model Exchange FMI 2 functions but {} are missing: {missing:?}",
             missing.len()
         )
         .into());
@@ -834,7 +835,10 @@ mod tests {
         let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
         assert!(check_exports(&all).is_ok());
         let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
-        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
+        assert!(
+            check_exports(&cs_only).is_err(),
+            "the XML declares Model Exchange: its functions are required"
+        );
         all.push("fmi2Testing_force_state".into());
         let e = check_exports(&all).map_err(|e| e.to_string());
         assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");

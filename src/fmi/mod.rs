@@ -1,10 +1,12 @@
-//! FMI 2.0 co-simulation interface through our own C ABI. Translates between C and
-//! [`crate::model`]; dependencies point fmi → model only.
+//! FMI 2.0 co-simulation and Model Exchange through our own C ABI, one binary and one
+//! instance core for both. Translates between C and [`crate::model`]; dependencies point
+//! fmi → model only.
 //!
 //! - [`variables`]: the variable table, single source of truth for value references, the XML
 //!   and get/set dispatch.
 //! - [`model_description`]: `modelDescription.xml` and the GUID generated from the table.
-//! - [`state`]: the state machine and the one table of allowed calls.
+//! - [`state`]: both state machines (co-simulation, Model Exchange) and the one table of
+//!   allowed calls, with the interface each function belongs to.
 //! - [`instance`]: instance data (what an FMU state captures) and co-simulation semantics.
 //! - [`abi`]: the exported `fmi2*` functions, split by concern, and the one guard every call
 //!   goes through; the only module with `unsafe` (every other one is `#[forbid(unsafe_code)]`).
@@ -47,6 +49,22 @@
 //!   output re-evaluates the model once at the current time with the new input (direct
 //!   feedthrough, as `ModelStructure` declares), replacing the current point's sample in the
 //!   running criteria.
+//! - **Model Exchange** (`fmuType = fmi2ModelExchange`, `<ModelExchange>` beside
+//!   `<CoSimulation>`, same `modelIdentifier`): zero continuous states and event indicators;
+//!   outputs are the model at the time of the last `fmi2SetTime` with the current inputs; the
+//!   running criteria take one sample per *committed* point — the start, every
+//!   `fmi2CompletedIntegratorStep` and every `fmi2NewDiscreteStates` (at one instant it
+//!   replaces that instant's sample) — so completing integrator steps at a co-simulation run's
+//!   communication points reproduces its outputs; integrator trial points leave no trace.
+//!   Time may not go back before the last committed point. Tunables set in event mode apply at
+//!   `fmi2NewDiscreteStates`. See `abi::model_exchange`.
+//! - **Directional derivatives** (`providesDirectionalDerivative="true"` for OmegaCable, both
+//!   interfaces): exact, [`model::FmuModel::tangent`] (the cable FMU: [`crate::model::tangent`],
+//!   the tension allocation differentiated on its active set, one-sided at kinks); unknowns are
+//!   Real outputs, knowns the inputs and the tunable `tensionTarget`; at points where the
+//!   allocation is not differentiable (infeasible, degenerate, fewer than six free cables) the
+//!   call is rejected with the reason. While tunables are pending (set in stepComplete/event
+//!   mode, not yet applied) it is rejected too. OmegaEnvironment says "not provided".
 //! - **Models**: the layer is generic over [`model::FmuModel`]; [`cable::CableFmu`] and
 //!   [`environment::EnvironmentFmu`] are the two FMUs, each exported from its own cdylib crate
 //!   by [`crate::export_fmi2!`].
