@@ -1,5 +1,7 @@
-//! `cycles <fmu> <n>`: n instantiate → initialise → step (with inputs) → state get/serialize/
-//! free → terminate → free cycles on the packaged FMU. Run under
+//! `cycles <fmu> <n>`: n instantiate → initialise → step (with inputs) → directional
+//! derivative → state get/serialize/free → terminate → free cycles on the packaged FMU, each
+//! with a co-simulation and a Model Exchange instance (set time, completed integrator steps,
+//! an event iteration, a directional derivative, FMU state). Run under
 //! `valgrind --error-exitcode=1 --leak-check=full` by `tests/fmu_valgrind.rs`.
 
 use fmi_importer::{Fmu, OutputReader};
@@ -31,7 +33,26 @@ fn run() -> Result<(), Box<dyn std::error::Error>> {
             .read(&inst, 1080.0)?
             .real("cable[1].tension")
             .ok_or("no output cable[1].tension")?;
+        let tension = fmu.vr("cable[1].tension")?;
+        let force = fmu.vr("externalForce[2]")?;
+        checksum += inst.directional_derivative(&[tension], &[force], &[1.0])?[0];
         inst.terminate()?;
+
+        let me = fmu.instantiate_model_exchange(&format!("me{cycle}"))?;
+        me.initialize_model_exchange(0.0, None)?;
+        for k in 1..=3 {
+            me.set_reals(&["externalForce[2]"], &[0.01 * (cycle % 5) as f64])?;
+            me.me_step(k as f64 * 360.0)?;
+        }
+        me.enter_event_mode()?;
+        me.event_iteration()?;
+        me.enter_continuous_time_mode()?;
+        let state = me.get_state()?;
+        me.me_step(1440.0)?;
+        me.set_state(&state)?;
+        me.free_state(state)?;
+        checksum += me.directional_derivative(&[tension], &[force], &[1.0])?[0];
+        me.terminate()?;
     }
     drop(reader);
     // Keep the binary mapped until exit (see Fmu::keep_loaded) so that valgrind separates the

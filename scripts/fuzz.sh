@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Run the cargo-fuzz target `deserialize_state` (fuzz/) for a bounded time.
+# Run the cargo-fuzz targets `deserialize_state` and `model_exchange_calls` (fuzz/) for a
+# bounded time each.
 #
 #   scripts/fuzz.sh [seconds]        (default 60; CI-friendly)
 #
@@ -27,3 +28,12 @@ cargo fuzz run --sanitizer none deserialize_state "$CORPUS" -- \
     -max_total_time="$SECONDS_TO_RUN" -print_final_stats=1 2>&1 | tee "$LOG"
 # libFuzzer exits non-zero on a crash (and set -o pipefail propagates it); report the count
 grep -E "stat::number_of_executed_units" "$LOG" || true
+
+# The Model Exchange entry points and fmi2GetDirectionalDerivative: call programs on one
+# instance (fuzz/fuzz_targets/model_exchange_calls.rs), same time budget, empty seed corpus.
+CORPUS_ME=fuzz/corpus/model_exchange_calls
+mkdir -p "$CORPUS_ME"
+LOG_ME="${CARGO_TARGET_DIR:-target}/fuzz-model_exchange_calls.log"
+cargo fuzz run --sanitizer none model_exchange_calls "$CORPUS_ME" -- \
+    -max_total_time="$SECONDS_TO_RUN" -print_final_stats=1 2>&1 | tee "$LOG_ME"
+grep -E "stat::number_of_executed_units" "$LOG_ME" || true
