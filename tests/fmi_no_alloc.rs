@@ -1,5 +1,6 @@
 //! `fmi2DoStep` performs no heap allocation in steady state (exact allocator, feasible path),
-//! measured with a counting global allocator in this test binary.
+//! nor do the Model Exchange steps and `fmi2GetDirectionalDerivative`, measured with a
+//! counting global allocator in this test binary (one test: the counter is global).
 
 mod fmi_support;
 
@@ -78,4 +79,62 @@ fn do_step_does_not_allocate_in_steady_state() {
         "{n} heap allocations in 235 x (SetReal + DoStep + GetReal)"
     );
     assert!(values.iter().all(|x| x.is_finite() && *x > 0.0));
+
+    // Model Exchange steps and directional derivatives, same rule
+    let me = Fmu::initialized_me("noalloc-me");
+    let inputs: Vec<u32> = ["externalForce", "externalTorque"]
+        .iter()
+        .flat_map(|n| (1..=3).map(move |k| vr(&format!("{n}[{k}]"))))
+        .collect();
+    let seed = [0.3, -0.2, 0.1, 0.05, 0.02, -0.04];
+    let mut d = vec![0.0; outputs.len()];
+    let mut info = [0u64; 4];
+    unsafe {
+        assert_eq!(
+            fmi2NewDiscreteStates(me.c, info.as_mut_ptr().cast()),
+            Status::Ok
+        );
+        assert_eq!(fmi2EnterContinuousTimeMode(me.c), Status::Ok);
+    }
+    let mut calls = |t: f64, x: f64| unsafe {
+        let (mut event, mut terminate) = (0, 0);
+        [
+            fmi2SetTime(me.c, t),
+            fmi2SetReal(me.c, &input, 1, &x),
+            fmi2CompletedIntegratorStep(me.c, 1, &mut event, &mut terminate),
+            fmi2GetReal(me.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()),
+            fmi2GetDirectionalDerivative(
+                me.c,
+                outputs.as_ptr(),
+                outputs.len(),
+                inputs.as_ptr(),
+                inputs.len(),
+                seed.as_ptr(),
+                d.as_mut_ptr(),
+            ),
+            fmi2GetContinuousStates(me.c, std::ptr::null_mut(), 0),
+            fmi2GetDerivatives(me.c, std::ptr::null_mut(), 0),
+        ]
+    };
+    for k in 1..=5 {
+        assert!(calls(k as f64 * h, 0.0).iter().all(|s| *s == Status::Ok));
+    }
+    ALLOCATIONS.store(0, Ordering::SeqCst);
+    COUNTING.store(true, Ordering::SeqCst);
+    let mut failed = None;
+    for k in 6..200 {
+        let st = calls(k as f64 * h, 1e-3 * k as f64);
+        if st.iter().any(|s| *s != Status::Ok) {
+            failed = Some((k, st));
+            break;
+        }
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    assert!(failed.is_none(), "{failed:?}: {:?}", me.sink.messages());
+    let n = ALLOCATIONS.load(Ordering::SeqCst);
+    assert_eq!(
+        n, 0,
+        "{n} heap allocations in Model Exchange steps + fmi2GetDirectionalDerivative"
+    );
+    assert!(d.iter().all(|x| x.is_finite()));
 }
