@@ -102,8 +102,8 @@ fn benches(c: &mut Criterion) {
 
     // Central differences through the C ABI: inputs ±h, get the tensions, restore.
     let zero = [0.0; 6];
-    let (mut yp, mut ym) = ([0.0; 8], [0.0; 8]);
     let h = 1e-3;
+    let (mut yp, mut ym) = ([0.0; 8], [0.0; 8]);
     let mut fd_directional = || {
         let xp: Vec<f64> = seed.iter().map(|s| h * s).collect();
         let xm: Vec<f64> = seed.iter().map(|s| -h * s).collect();
@@ -117,39 +117,53 @@ fn benches(c: &mut Criterion) {
         }
         black_box((&yp, &ym));
     };
+    let (mut jp, mut jm) = ([0.0; 8], [0.0; 8]);
     let mut fd_jacobian = || {
         for k in 0..6 {
             // SAFETY: as above.
             unsafe {
                 assert_eq!(set_real(c_, &inputs[k], 1, &h), 0);
-                assert_eq!(get_real(c_, tensions.as_ptr(), 8, yp.as_mut_ptr()), 0);
+                assert_eq!(get_real(c_, tensions.as_ptr(), 8, jp.as_mut_ptr()), 0);
                 assert_eq!(set_real(c_, &inputs[k], 1, &-h), 0);
-                assert_eq!(get_real(c_, tensions.as_ptr(), 8, ym.as_mut_ptr()), 0);
+                assert_eq!(get_real(c_, tensions.as_ptr(), 8, jm.as_mut_ptr()), 0);
                 assert_eq!(set_real(c_, &inputs[k], 1, &0.0), 0);
             }
         }
-        black_box((&yp, &ym));
+        black_box((&jp, &jm));
     };
     // First derivative at a new point: change an input (re-evaluation on the get), then the
     // derivative (linearisation computed), minus the set + get alone.
     let mut flip = 0.0;
+    let (mut fy, mut fo) = ([0.0; 8], [0.0; 8]);
     let mut fresh_point = || {
         flip = if flip == 0.0 { 1e-6 } else { 0.0 };
         // SAFETY: as above.
         unsafe {
             assert_eq!(set_real(c_, &inputs[0], 1, &flip), 0);
-            assert_eq!(get_real(c_, tensions.as_ptr(), 8, yp.as_mut_ptr()), 0);
+            assert_eq!(get_real(c_, tensions.as_ptr(), 8, fy.as_mut_ptr()), 0);
+            let s = dd(
+                c_,
+                tensions.as_ptr(),
+                8,
+                inputs.as_ptr(),
+                6,
+                seed.as_ptr(),
+                fo.as_mut_ptr(),
+            );
+            assert_eq!(s, 0);
         }
-        directional();
+        black_box((&fy, &fo));
     };
     let mut flip2 = 0.0;
+    let mut sy = [0.0; 8];
     let mut set_get = || {
         flip2 = if flip2 == 0.0 { 1e-6 } else { 0.0 };
         // SAFETY: as above.
         unsafe {
             assert_eq!(set_real(c_, &inputs[0], 1, &flip2), 0);
-            assert_eq!(get_real(c_, tensions.as_ptr(), 8, yp.as_mut_ptr()), 0);
+            assert_eq!(get_real(c_, tensions.as_ptr(), 8, sy.as_mut_ptr()), 0);
         }
+        black_box(&sy);
     };
 
     let n = 100_000;

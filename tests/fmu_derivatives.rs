@@ -21,8 +21,11 @@ fn ok<T>(r: fmi_importer::Result<T>) -> T {
     r.unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// Variables by (name, value reference).
+type Named = Vec<(String, u32)>;
+
 /// Real outputs (names, vrs) and the inputs (names, vrs) of the XML.
-fn variables(fmu: &Fmu) -> (Vec<(String, u32)>, Vec<(String, u32)>) {
+fn variables(fmu: &Fmu) -> (Named, Named) {
     let outputs = fmu
         .md
         .variables
@@ -219,7 +222,8 @@ fn misuse_is_rejected_naming_the_variable_and_leaves_the_instance_unchanged() {
     let tension = ok(fmu.vr("cable[1].tension"));
     let force = ok(fmu.vr("externalForce[1]"));
     let before = ok(inst.get_reals(&[tension]));
-    let cases: Vec<(Vec<u32>, Vec<u32>, Vec<f64>, &str)> = vec![
+    type Case<'a> = (Vec<u32>, Vec<u32>, Vec<f64>, &'a str);
+    let cases: Vec<Case> = vec![
         (
             vec![tension],
             vec![999_999],

@@ -116,8 +116,8 @@ impl Linearization {
             ..DayRecord::default()
         };
         let powers = winch::winch_powers(&s.tensions, &s.length_rates);
-        for j in 0..CABLE_COUNT {
-            r.winch_powers[j] = -s.length_rates[j] * df[j];
+        for ((p, l), d) in r.winch_powers.iter_mut().zip(&s.length_rates).zip(&df) {
+            *p = -l * d;
         }
         let d_power = (
             r.winch_powers.iter().sum::<f64>(),

@@ -149,7 +149,10 @@ pub fn sensitivity_for_active_set<const M: usize>(
     }
     let (q, r) = thin_qr(&at);
     // rank test: what Gram–Schmidt leaves of each row of J_Fr, relative to the row's norm
-    let lost = (0..6).any(|k| !(r[(k, k)] > RANK_TOLERANCE * at.column(k).norm()));
+    let lost = (0..6).any(|k| {
+        let d = r[(k, k)];
+        d.is_nan() || d <= RANK_TOLERANCE * at.column(k).norm()
+    });
     if lost {
         return Err(NotDifferentiable::RankDeficient { free });
     }
