@@ -18,6 +18,8 @@
 //! - The state-vector functions accept only `nx = 0` and `ni = 0` (other sizes are rejected
 //!   naming expected and actual); `fmi2GetDerivatives`/`…Nominals…` with `nx = 0` write
 //!   nothing.
+//! - `stopTime` of `fmi2SetupExperiment` is not enforced in Model Exchange (integrators
+//!   evaluate trial points beyond the end; CVode does).
 //! - The running figures declared `discrete` (maxima, energies) change at the commits, which
 //!   include accepted integrator steps that are not events: a documented departure from the
 //!   strict FMI reading of discrete variables, needed to keep one sample per accepted point.
