@@ -166,6 +166,45 @@ fn benches(c: &mut Criterion) {
         black_box(&sy);
     };
 
+    // Reference of the machine's current speed: a plain fmi2GetReal of the 8 tensions.
+    let mut gy = [0.0; 8];
+    let mut get8 = || {
+        // SAFETY: as above.
+        let g = unsafe { get_real(c_, tensions.as_ptr(), 8, gy.as_mut_ptr()) };
+        assert_eq!(g, 0);
+        black_box(&gy);
+    };
+    // In process, without the C boundary: the FMI layer's instance data, and the model's
+    // tangent alone (linearisation given).
+    use omega_cable::fmi::cable::CableFmu;
+    use omega_cable::fmi::instance::InstanceData;
+    let mut data = InstanceData::<CableFmu>::instantiated();
+    data.compute_initial_outputs().expect("initial outputs");
+    data.advance(3600.0).expect("advance");
+    let mut io = [0.0; 8];
+    let mut in_process = || {
+        data.directional_derivative(&tensions, &inputs, &seed, &mut io)
+            .expect("derivative");
+        black_box(&io);
+    };
+    let p = omega_cable::model::Parameters::default();
+    let mech = omega_cable::model::Mechanism::new(&p).expect("mechanism");
+    let ins = omega_cable::model::Inputs::at_reference(&p, omega_cable::model::Wrench::zeros());
+    let lin = mech.linearize(&p, 3600.0, &ins).expect("linearisation");
+    let mut monitor = omega_cable::model::CriteriaMonitor::new();
+    let _ = mech.clone().step(&p, 0.0, &ins, &mut monitor);
+    let mut dir = omega_cable::model::tangent::Seed::default();
+    dir.inputs[..6].copy_from_slice(&seed);
+    let mut tangent = || {
+        black_box(lin.tangent(&p, &ins, &monitor, &dir));
+    };
+    let mut linearize = || {
+        black_box(
+            mech.linearize(&p, black_box(3600.0), &ins)
+                .expect("linearisation"),
+        );
+    };
+
     let n = 100_000;
     let (mut d, mut j, mut fdd, mut fdj, mut fr, mut sg) = (
         f64::INFINITY,
@@ -175,7 +214,13 @@ fn benches(c: &mut Criterion) {
         f64::INFINITY,
         f64::INFINITY,
     );
+    let (mut g8, mut ip, mut tg, mut li) =
+        (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for _ in 0..5 {
+        g8 = g8.min(per_call(n, &mut get8));
+        ip = ip.min(per_call(n, &mut in_process));
+        tg = tg.min(per_call(n, &mut tangent));
+        li = li.min(per_call(n / 4, &mut linearize));
         d = d.min(per_call(n, &mut directional));
         j = j.min(per_call(n / 4, &mut jacobian));
         fdd = fdd.min(per_call(n / 4, &mut fd_directional));
@@ -206,6 +251,18 @@ fn benches(c: &mut Criterion) {
         fr * 1e6,
         sg * 1e6,
         (fr - sg) * 1e6
+    );
+    println!(
+        "  in process: InstanceData::directional_derivative {:.3} µs, Linearization::tangent {:.3} µs, \
+         Mechanism::linearize {:.3} µs",
+        ip * 1e6,
+        tg * 1e6,
+        li * 1e6
+    );
+    println!(
+        "  machine speed reference: fmi2GetReal(8 tensions) {:.3} µs; derivative / get = {:.1}×",
+        g8 * 1e6,
+        d / g8
     );
 }
 

@@ -127,13 +127,11 @@ impl CriteriaMonitor {
     pub fn push_point(&mut self, sample: &Sample, temperatures: &[f64; CABLE_COUNT]) {
         let powers = super::winch::winch_powers(&sample.tensions, &sample.length_rates);
         let power = super::winch::power_totals(&powers);
+        (self.tension_rates, self.temperature_rates) =
+            self.rates_after(sample.time, &sample.tensions, temperatures);
         if self.samples >= 1 {
             let dt = sample.time - self.last_time;
             if dt > 0.0 {
-                self.tension_rates =
-                    std::array::from_fn(|j| (sample.tensions[j] - self.last[j]) / dt);
-                self.temperature_rates =
-                    std::array::from_fn(|j| (temperatures[j] - self.last_temperatures[j]) / dt);
                 self.energy += 0.5 * dt * (self.last_power.0 + power.0);
                 self.energy_drawn += 0.5 * dt * (self.last_power.1 + power.1);
             }
@@ -142,6 +140,25 @@ impl CriteriaMonitor {
         self.last_temperatures = *temperatures;
         self.last_power = power;
         self.push(&sample.tensions, &sample.lengths);
+    }
+    /// The backward differences (Ḟ_j, Ṫ_j) [`Self::push_point`] leaves after pushing `tensions`
+    /// and `temperatures` at `time` (the previous ones when there is no earlier sample or no
+    /// time has passed).
+    pub fn rates_after(
+        &self,
+        time: f64,
+        tensions: &[f64; CABLE_COUNT],
+        temperatures: &[f64; CABLE_COUNT],
+    ) -> ([f64; CABLE_COUNT], [f64; CABLE_COUNT]) {
+        let dt = time - self.last_time;
+        if self.samples >= 1 && dt > 0.0 {
+            (
+                std::array::from_fn(|j| (tensions[j] - self.last[j]) / dt),
+                std::array::from_fn(|j| (temperatures[j] - self.last_temperatures[j]) / dt),
+            )
+        } else {
+            (self.tension_rates, self.temperature_rates)
+        }
     }
     /// The directional derivative of the running figures [`Self::push_point`] would leave
     /// after pushing the sample with `tensions` at `time`, along the tension direction

@@ -105,8 +105,8 @@ impl Linearization {
         d_temp.copy_from_slice(&seed.inputs[6..]);
         let df = self.sensitivity.apply(&dw, seed.tension_target);
 
-        let mut after = before.clone();
-        after.push_point(s, &inputs.cable_temperatures);
+        let (f_rates, t_rates) =
+            before.rates_after(s.time, &s.tensions, &inputs.cable_temperatures);
 
         let ea = parameters.cable_stiffness;
         let alpha = parameters.thermal_expansion;
@@ -141,7 +141,7 @@ impl Linearization {
             let dl0 = -l0 * rel;
             r.unstretched_lengths[j] = dl0;
             // rate = L̇/(s_E s_T) − L0 [(Ḟ/EA)/s_E + α_T Ṫ/s_T]
-            let (f_rate, t_rate) = (after.tension_rates()[j], after.temperature_rates()[j]);
+            let (f_rate, t_rate) = (f_rates[j], t_rates[j]);
             let bracket = (f_rate / ea) / s_e + alpha * t_rate / s_t;
             let d_bracket = (c.tension_rates[j] / ea) / s_e - (f_rate / ea) * ds_e / (s_e * s_e)
                 + alpha * c.temperature_rates[j] / s_t
