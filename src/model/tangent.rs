@@ -11,7 +11,9 @@
 //! Chain rule, per output (W_req = W_dyn − W_ext, so dW = −dW_ext):
 //! - `cable[j].tension`: dF = (∂F/∂W) dW + (∂F/∂F*) dF*; `wrench.*`: dW; `tensionResidual`: 0
 //!   (J_b F = W holds on the branch);
-//! - `cable[j].unstretchedLength` L0 = L/(s_E s_T): dL0 = −L0 (dF/(EA s_E) + α_T dT/s_T);
+//! - `cable[j].unstretchedLength` L0 = L/(s_E s_T): dL0 = −L0 (dF/(EA s_E) + α_T dT/s_T)
+//!   (for a rigid cable, 1/EA below the smallest normal double as with the default, the
+//!   elastic terms are 0, as the outputs themselves do not move: L0 = L bit for bit);
 //! - `cable[j].unstretchedLengthRate`: the derivative of its formula ([`super::winch`]) with the
 //!   backward differences' derivatives dḞ = dF/Δt, dṪ = dT/Δt (0 at the first point);
 //! - `cable[j].winchPower` P = −F L̇: dP = −L̇ dF; `winchPower` Σ dP; `winchPowerDrawn`
@@ -108,7 +110,15 @@ impl Linearization {
         let (f_rates, t_rates) =
             before.rates_after(s.time, &s.tensions, &inputs.cable_temperatures);
 
-        let ea = parameters.cable_stiffness;
+        // 1/EA; a rigid cable (the default EA = f64::MAX: 1/EA is subnormal) has no elastic
+        // terms, exactly as its outputs (L0 = L bit for bit) — and subnormal arithmetic would
+        // cost ~100 cycles per operation
+        let inv_ea = 1.0 / parameters.cable_stiffness;
+        let inv_ea = if inv_ea < f64::MIN_POSITIVE {
+            0.0
+        } else {
+            inv_ea
+        };
         let alpha = parameters.thermal_expansion;
         let mut r = DayRecord {
             tensions: df,
@@ -132,18 +142,24 @@ impl Linearization {
         r.winch_power_drawn = d_power.1;
         let c = before.push_tangent(s.time, &s.tensions, &df, &d_temp, d_power);
         for j in 0..CABLE_COUNT {
-            let s_e = winch::elastic_factor(parameters, s.tensions[j]);
+            // = 1 exactly for a rigid cable (F/EA is below half an ulp of 1)
+            let s_e = if inv_ea == 0.0 {
+                1.0
+            } else {
+                winch::elastic_factor(parameters, s.tensions[j])
+            };
             let s_t = winch::thermal_factor(parameters, inputs.cable_temperatures[j]);
             let l0 = s.lengths[j] / (s_e * s_t);
-            let ds_e = df[j] / ea;
+            let ds_e = df[j] * inv_ea;
             let ds_t = alpha * d_temp[j];
             let rel = ds_e / s_e + ds_t / s_t;
             let dl0 = -l0 * rel;
             r.unstretched_lengths[j] = dl0;
             // rate = L̇/(s_E s_T) − L0 [(Ḟ/EA)/s_E + α_T Ṫ/s_T]
             let (f_rate, t_rate) = (f_rates[j], t_rates[j]);
-            let bracket = (f_rate / ea) / s_e + alpha * t_rate / s_t;
-            let d_bracket = (c.tension_rates[j] / ea) / s_e - (f_rate / ea) * ds_e / (s_e * s_e)
+            let bracket = (f_rate * inv_ea) / s_e + alpha * t_rate / s_t;
+            let d_bracket = (c.tension_rates[j] * inv_ea) / s_e
+                - (f_rate * inv_ea) * ds_e / (s_e * s_e)
                 + alpha * c.temperature_rates[j] / s_t
                 - alpha * t_rate * ds_t / (s_t * s_t);
             r.unstretched_length_rates[j] =
