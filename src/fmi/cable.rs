@@ -146,18 +146,21 @@ impl FmuModel for CableFmu {
             }
         }
         let key = LinearizationKey::new(p, t, inputs);
-        let lin = match cache.linearization {
-            Some((k, lin)) if k == key => lin,
-            _ => {
-                let lin = cache
-                    .mechanism
-                    .linearize(p, t, &Inputs::from_vector(inputs))
-                    .map_err(|e| DerivativeError::NotDifferentiable(e.to_string()))?;
-                cache.linearization = Some((key, lin));
-                lin
-            }
-        };
-        Ok(lin.tangent(p, &Inputs::from_vector(inputs), running_before, &direction))
+        let inputs = Inputs::from_vector(inputs);
+        let cached = matches!(&cache.linearization, Some((k, _)) if *k == key);
+        if !cached {
+            let lin = cache
+                .mechanism
+                .linearize(p, t, &inputs)
+                .map_err(|e| DerivativeError::NotDifferentiable(e.to_string()))?;
+            cache.linearization = Some((key, lin));
+        }
+        match &cache.linearization {
+            Some((_, lin)) => Ok(lin.tangent(p, &inputs, running_before, &direction)),
+            None => Err(DerivativeError::NotDifferentiable(
+                "internal: linearisation missing".to_string(),
+            )),
+        }
     }
     fn running_plausible(running: &CriteriaMonitor) -> bool {
         running.sample_count() <= MAX_SAMPLES
