@@ -119,14 +119,14 @@ fn benches(c: &mut Criterion) {
     };
     let (mut jp, mut jm) = ([0.0; 8], [0.0; 8]);
     let mut fd_jacobian = || {
-        for k in 0..6 {
+        for input in &inputs {
             // SAFETY: as above.
             unsafe {
-                assert_eq!(set_real(c_, &inputs[k], 1, &h), 0);
+                assert_eq!(set_real(c_, input, 1, &h), 0);
                 assert_eq!(get_real(c_, tensions.as_ptr(), 8, jp.as_mut_ptr()), 0);
-                assert_eq!(set_real(c_, &inputs[k], 1, &-h), 0);
+                assert_eq!(set_real(c_, input, 1, &-h), 0);
                 assert_eq!(get_real(c_, tensions.as_ptr(), 8, jm.as_mut_ptr()), 0);
-                assert_eq!(set_real(c_, &inputs[k], 1, &0.0), 0);
+                assert_eq!(set_real(c_, input, 1, &0.0), 0);
             }
         }
         black_box((&jp, &jm));

@@ -219,8 +219,10 @@ fn errors_name_the_parameter_in_each_vocabulary() {
             .starts_with("pv_inertia_kg_m2[1]: ")
     );
     assert!(e.to_string().contains("pv.inertia[1]"));
-    let mut p = Parameters::default();
-    p.phi = 100f64.to_radians();
+    let p = Parameters {
+        phi: 100f64.to_radians(),
+        ..Parameters::default()
+    };
     let e = p.validate().unwrap_err();
     let config = e.describe(Vocabulary::Config);
     assert!(
@@ -264,11 +266,13 @@ fn unstretched_length_follows_hookes_law_and_is_the_length_for_rigid_cables() {
 #[test]
 fn config_template_round_trips_every_parameter() {
     use omega_cable::cli::config::ConfigFile;
-    let mut p = Parameters::default();
-    p.phi = 0.7;
+    let mut p = Parameters {
+        phi: 0.7,
+        gravity: omega_cable::model::GravityModel::Gradient,
+        time_origin: 1234.5,
+        ..Parameters::default()
+    };
     p.pv.inertia = [1.0, 2.0, 3.0];
-    p.gravity = omega_cable::model::GravityModel::Gradient;
-    p.time_origin = 1234.5;
     let text = toml::to_string(&ConfigFile::from_parameters(&p)).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("c.toml");

@@ -822,7 +822,9 @@ fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
     Ok(())
 }
 
+// the SSP writer below came later; the module stays where the binary checks it tests end
 #[cfg(test)]
+#[allow(clippy::items_after_test_module)]
 mod tests {
     use super::*;
 

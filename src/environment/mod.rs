@@ -199,7 +199,8 @@ impl EnvironmentModel {
         model.validate()?;
         environment.validate()?;
         let orbit_radius = (model.mu / (model.orbit_rate * model.orbit_rate)).cbrt();
-        if !(environment.earth_radius < orbit_radius) {
+        // also rejects NaN
+        if environment.earth_radius.partial_cmp(&orbit_radius) != Some(std::cmp::Ordering::Less) {
             return Err(EnvironmentParameterError::EarthRadiusAboveOrbit {
                 earth_radius: environment.earth_radius,
                 orbit_radius,

@@ -168,8 +168,11 @@ mod tests {
     use std::cell::RefCell;
     use std::rc::Rc;
 
-    /// Records what reaches the sink: (instance name, status, category, message).
-    struct Recorder(Rc<RefCell<Vec<(String, Status, String, String)>>>);
+    /// (instance name, status, category, message).
+    type Record = (String, Status, String, String);
+
+    /// Records what reaches the sink.
+    struct Recorder(Rc<RefCell<Vec<Record>>>);
 
     impl MessageSink for Recorder {
         fn deliver(&self, name: &CStr, status: Status, category: &CStr, message: &CStr) {
