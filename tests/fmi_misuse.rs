@@ -45,6 +45,7 @@ fn instantiate_with(
 fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
     let sink = LogSink::new(false);
     let cases: [(Option<&str>, c_int, Option<&str>, &str); 6] = [
+        // (a Model Exchange instance is fine: both interfaces, see the ME tests below)
         (
             None,
             FmuType::CoSimulation as c_int,
@@ -77,9 +78,9 @@ fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
         ),
         (
             Some("a"),
-            FmuType::ModelExchange as c_int,
+            7,
             Some(guid()),
-            "co-simulation only",
+            "expected fmuType 0 = fmi2ModelExchange or 1 = fmi2CoSimulation but was 7",
         ),
     ];
     for (name, ty, g, needle) in cases {
@@ -102,8 +103,12 @@ fn instantiate_refuses_bad_arguments_with_a_logged_reason() {
     );
     let m = sink.last().unwrap().message;
     assert!(m.contains(guid()) && m.contains("{x}"), "{m}");
-    // unknown fmuType
-    assert!(instantiate_with(Some("a"), 7, Some(guid()), &sink, true).is_null());
+    // both interfaces instantiate from the same binary
+    for ty in [FmuType::ModelExchange, FmuType::CoSimulation] {
+        let c = instantiate_with(Some("a"), ty as c_int, Some(guid()), &sink, true);
+        assert!(!c.is_null(), "{ty:?}");
+        unsafe { fmi2FreeInstance(c) };
+    }
     // NULL logger / NULL callbacks
     assert!(
         instantiate_with(

@@ -61,6 +61,14 @@ pub struct DisturbanceMargins {
 }
 
 impl DisturbanceMargins {
+    /// Every margin NaN: the "no derivative" marker of a tangent record
+    /// ([`super::tangent`]); never an output value.
+    pub const NOT_PROVIDED: Self = Self {
+        capacity: f64::NAN,
+        solar_pressure: f64::NAN,
+        axis_plus: [f64::NAN; 3],
+        axis_minus: [f64::NAN; 3],
+    };
     /// The seven directional margins in [`DIRECTIONS`] order (SRP, +X, −X, +Y, −Y, +Z, −Z).
     pub fn directional(&self) -> [f64; DIRECTIONS] {
         [

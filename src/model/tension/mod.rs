@@ -28,11 +28,13 @@ mod bvls;
 pub mod clarabel;
 pub mod exact;
 pub(crate) mod qr;
+pub mod sensitivity;
 pub mod strategies;
 pub mod verify;
 
 pub use self::clarabel::solve_clarabel;
 pub use self::exact::solve_exact;
+pub use self::sensitivity::{NotDifferentiable, TensionSensitivity, tension_sensitivity};
 pub use self::strategies::{
     RATE_LIMIT_REFERENCE_STEP, RateLimitedSolution, Strategy, StrategyReport, solve_rate_limited,
     solve_strategy,
