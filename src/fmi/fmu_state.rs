@@ -59,13 +59,23 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 
 /// Serialize instance data (header + payload).
 pub fn encode<M: FmuModel>(data: &InstanceData<M>) -> Result<Vec<u8>, String> {
+    encode_with::<M, _>(data, guid_of::<M>())
+}
+
+/// Serialize any payload of model `M` under the header of an FMU state of the interface
+/// whose GUID / instantiation token is `token` (FMI 2.0: [`encode`]; FMI 3.0:
+/// `fmi3::fmu_state`).
+pub fn encode_with<M: FmuModel, T: serde::Serialize>(
+    payload: &T,
+    token: &str,
+) -> Result<Vec<u8>, String> {
     let payload =
-        postcard::to_stdvec(data).map_err(|e| format!("cannot encode the FMU state: {e}"))?;
+        postcard::to_stdvec(payload).map_err(|e| format!("cannot encode the FMU state: {e}"))?;
     let mut out = Vec::with_capacity(HEADER_LEN + payload.len());
     out.extend_from_slice(&M::STATE_MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     out.extend_from_slice(&0u32.to_le_bytes());
-    out.extend_from_slice(&fnv1a64(guid_of::<M>().as_bytes()).to_le_bytes());
+    out.extend_from_slice(&fnv1a64(token.as_bytes()).to_le_bytes());
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
     out.extend_from_slice(&fnv1a64(&payload).to_le_bytes());
     out.extend_from_slice(&payload);
@@ -82,6 +92,17 @@ fn u64_at(bytes: &[u8], at: usize) -> u64 {
 
 /// Parse and validate a serialized state. Never panics on any input.
 pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
+    let data: InstanceData<M> = decode_with::<M, _>(bytes, guid_of::<M>())?;
+    check_data(&data)?;
+    Ok(data)
+}
+
+/// Check the header (magic, version, token hash, length, checksum) of a serialized state of
+/// the interface with GUID / instantiation token `token` and decode its payload. Never panics.
+pub fn decode_with<M: FmuModel, T: serde::de::DeserializeOwned>(
+    bytes: &[u8],
+    token: &str,
+) -> Result<T, String> {
     if bytes.len() < HEADER_LEN {
         return Err(format!(
             "truncated state: expected at least {HEADER_LEN} bytes but was {}",
@@ -102,7 +123,7 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
             "unsupported state format: expected version {FORMAT_VERSION} but was {version}"
         ));
     }
-    let expected_guid = fnv1a64(guid_of::<M>().as_bytes());
+    let expected_guid = fnv1a64(token.as_bytes());
     let guid_hash = u64_at(bytes, 16);
     if guid_hash != expected_guid {
         return Err(format!(
@@ -123,7 +144,7 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
     if fnv1a64(payload) != checksum {
         return Err("corrupted state: payload checksum mismatch".to_string());
     }
-    let (data, rest): (InstanceData<M>, &[u8]) = postcard::take_from_bytes(payload)
+    let (data, rest): (T, &[u8]) = postcard::take_from_bytes(payload)
         .map_err(|e| format!("corrupted state: cannot decode the payload: {e}"))?;
     if !rest.is_empty() {
         return Err(format!(
@@ -131,6 +152,11 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
             rest.len()
         ));
     }
+    Ok(data)
+}
+
+/// Invariants every state produced by this FMU satisfies (either interface).
+pub fn check_data<M: FmuModel>(data: &InstanceData<M>) -> Result<(), String> {
     // invariants every state produced by this FMU satisfies (a crafted payload with a valid
     // checksum must not reach the model with values the FMI layer never lets through)
     let times = [data.time, data.start_time, data.last_successful_time];
@@ -153,5 +179,5 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
             data.state.name()
         ));
     }
-    Ok(data)
+    Ok(())
 }

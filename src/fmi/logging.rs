@@ -89,6 +89,8 @@ pub struct Logger {
     sink: Box<dyn MessageSink>,
     instance_name: CString,
     enabled: [bool; CATEGORY_COUNT],
+    /// Double `%` (FMI 2.0: the message is a printf format); FMI 3.0 messages are plain text.
+    escape_percent: bool,
 }
 
 impl std::fmt::Debug for Logger {
@@ -107,9 +109,16 @@ impl Logger {
             sink,
             instance_name,
             enabled: [true; CATEGORY_COUNT],
+            escape_percent: true,
         };
         logger.set_defaults(logging_on);
         logger
+    }
+
+    /// An FMI 3.0 logger: messages are not printf formats, only `#` is escaped (`##`).
+    pub fn plain_percent(mut self) -> Self {
+        self.escape_percent = false;
+        self
     }
 
     /// The copied instance name.
@@ -154,7 +163,11 @@ impl Logger {
         if !self.enabled(category) {
             return;
         }
-        let text = escape_message(message);
+        let text = if self.escape_percent {
+            escape_message(message)
+        } else {
+            escape_message(message).replace("%%", "%")
+        };
         let c_text = CString::new(text).unwrap_or_default();
         self.sink
             .deliver(&self.instance_name, status, category.c_name(), &c_text);

@@ -68,23 +68,28 @@ pub fn render() -> String {
 pub fn guid_of<M: FmuModel>() -> &'static str {
     M::table().guid.get_or_init(|| {
         let canonical = render_with_guid::<M>("").unwrap_or_default();
-        let digest = Sha256::digest(canonical.as_bytes());
-        let mut b = [0u8; 16];
-        b.copy_from_slice(&digest[..16]);
-        b[6] = (b[6] & 0x0f) | 0x80; // version 8 (custom)
-        b[8] = (b[8] & 0x3f) | 0x80; // RFC 4122 variant
-        let h = |r: std::ops::Range<usize>| -> String {
-            b[r].iter().map(|x| format!("{x:02x}")).collect()
-        };
-        format!(
-            "{{{}-{}-{}-{}-{}}}",
-            h(0..4),
-            h(4..6),
-            h(6..8),
-            h(8..10),
-            h(10..16)
-        )
+        uuid_of_text(&canonical)
     })
+}
+
+/// A UUID-formatted content hash of `text`: SHA-256, first 16 bytes, version nibble 8
+/// ("custom") and the RFC 4122 variant (the GUID of FMI 2.0, the instantiation token of 3.0).
+pub(crate) fn uuid_of_text(text: &str) -> String {
+    let digest = Sha256::digest(text.as_bytes());
+    let mut b = [0u8; 16];
+    b.copy_from_slice(&digest[..16]);
+    b[6] = (b[6] & 0x0f) | 0x80; // version 8 (custom)
+    b[8] = (b[8] & 0x3f) | 0x80; // RFC 4122 variant
+    let h =
+        |r: std::ops::Range<usize>| -> String { b[r].iter().map(|x| format!("{x:02x}")).collect() };
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        h(0..4),
+        h(4..6),
+        h(6..8),
+        h(8..10),
+        h(10..16)
+    )
 }
 
 /// The complete modelDescription.xml text of model `M`.
@@ -167,6 +172,55 @@ fn write_variable<M: FmuModel>(
     Ok(())
 }
 
+/// `UnitDefinitions` from the model's units (the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("UnitDefinitions")
+        .write_inner_content(|w| {
+            for u in M::units() {
+                let Some(name) = u.fmi_name() else { continue };
+                w.create_element("Unit")
+                    .with_attribute(("name", name))
+                    .write_inner_content(|w| {
+                        let mut b = w.create_element("BaseUnit");
+                        let exponents: Vec<(&str, String)> = crate::model::units::BASE_UNITS
+                            .into_iter()
+                            .zip(u.base_exponents())
+                            .filter(|(_, e)| *e != 0)
+                            .map(|(k, e)| (k, e.to_string()))
+                            .collect();
+                        for (k, e) in &exponents {
+                            b = b.with_attribute((*k, e.as_str()));
+                        }
+                        b.write_empty()?;
+                        for d in u.display_units() {
+                            let f = format_real(d.factor());
+                            w.create_element("DisplayUnit")
+                                .with_attribute(("name", d.fmi_name()))
+                                .with_attribute(("factor", f.as_str()))
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+            }
+            Ok(())
+        })?;
+    Ok(())
+}
+
+/// `LogCategories` ([`LOG_CATEGORIES`]; the same element in FMI 2.0 and 3.0).
+pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("LogCategories").write_inner_content(|w| {
+        for (name, description) in LOG_CATEGORIES {
+            w.create_element("Category")
+                .with_attribute(("name", *name))
+                .with_attribute(("description", *description))
+                .write_empty()?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
 fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
     let defaults = InstanceData::<M>::instantiated();
     let table = M::table();
@@ -203,45 +257,8 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
             .with_attribute(("canSerializeFMUstate", "true"))
             .with_attribute(("providesDirectionalDerivative", "false"))
             .write_empty()?;
-        w.create_element("UnitDefinitions")
-            .write_inner_content(|w| {
-                for u in M::units() {
-                    let Some(name) = u.fmi_name() else { continue };
-                    w.create_element("Unit")
-                        .with_attribute(("name", name))
-                        .write_inner_content(|w| {
-                            let mut b = w.create_element("BaseUnit");
-                            let exponents: Vec<(&str, String)> = crate::model::units::BASE_UNITS
-                                .into_iter()
-                                .zip(u.base_exponents())
-                                .filter(|(_, e)| *e != 0)
-                                .map(|(k, e)| (k, e.to_string()))
-                                .collect();
-                            for (k, e) in &exponents {
-                                b = b.with_attribute((*k, e.as_str()));
-                            }
-                            b.write_empty()?;
-                            for d in u.display_units() {
-                                let f = format_real(d.factor());
-                                w.create_element("DisplayUnit")
-                                    .with_attribute(("name", d.fmi_name()))
-                                    .with_attribute(("factor", f.as_str()))
-                                    .write_empty()?;
-                            }
-                            Ok(())
-                        })?;
-                }
-                Ok(())
-            })?;
-        w.create_element("LogCategories").write_inner_content(|w| {
-            for (name, description) in LOG_CATEGORIES {
-                w.create_element("Category")
-                    .with_attribute(("name", *name))
-                    .with_attribute(("description", *description))
-                    .write_empty()?;
-            }
-            Ok(())
-        })?;
+        write_unit_definitions::<M>(w)?;
+        write_log_categories(w)?;
         let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
         w.create_element("DefaultExperiment")
             .with_attribute(("startTime", s0.as_str()))

@@ -18,10 +18,10 @@ use crate::fmi::variables::Variable;
 /// How an instance function ends when it does not succeed.
 #[derive(Debug)]
 pub(super) struct Failure {
-    status: Status,
-    message: String,
+    pub(super) status: Status,
+    pub(super) message: String,
     /// Move the instance to the error (or fatal) state.
-    escalate: bool,
+    pub(super) escalate: bool,
 }
 
 /// Rejected call: log, return Error, instance unchanged.
@@ -51,7 +51,7 @@ pub(super) fn discard(message: impl Into<String>) -> Failure {
     }
 }
 
-fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+pub(super) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = payload.downcast_ref::<&str>() {
         (*s).to_string()
     } else if let Some(s) = payload.downcast_ref::<String>() {

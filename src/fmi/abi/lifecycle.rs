@@ -44,33 +44,46 @@ pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
     // SAFETY: forwarded caller contract (see `guard`).
     unsafe {
         guard::<M, _>(c, Function::SetDebugLogging, |inst| {
-            // SAFETY: caller contract on `categories`.
-            let names = c_slice(categories, nCategories, "categories")?;
-            let mut indices = Vec::with_capacity(names.len());
-            for &p in names {
-                if p.is_null() {
-                    return Err(reject("a category name is NULL"));
-                }
-                // SAFETY: non-NULL, NUL-terminated per the caller contract.
-                let name = CStr::from_ptr(p);
-                match Category::from_name(name.to_bytes()) {
-                    Some(i) => indices.push(i),
-                    None => {
-                        return Err(reject(format!(
-                            "unknown log category \"{}\"",
-                            name.to_string_lossy()
-                        )));
-                    }
-                }
-            }
-            if indices.is_empty() {
-                inst.logger.set_all(loggingOn != 0);
-            } else {
-                inst.logger.set_categories(&indices, loggingOn != 0);
-            }
-            Ok(Status::Ok)
+            set_debug_logging(&mut inst.logger, loggingOn != 0, nCategories, categories)
         })
     }
+}
+
+/// The body of `fmi2SetDebugLogging` / `fmi3SetDebugLogging`.
+///
+/// # Safety
+/// `categories` NULL or `nCategories` valid pointers to NUL-terminated strings.
+pub(super) unsafe fn set_debug_logging(
+    logger: &mut Logger,
+    on: bool,
+    nCategories: usize,
+    categories: *const *const c_char,
+) -> Result<Status, Failure> {
+    // SAFETY: caller contract on `categories`.
+    let names = unsafe { c_slice(categories, nCategories, "categories")? };
+    let mut indices = Vec::with_capacity(names.len());
+    for &p in names {
+        if p.is_null() {
+            return Err(reject("a category name is NULL"));
+        }
+        // SAFETY: non-NULL, NUL-terminated per the caller contract.
+        let name = unsafe { CStr::from_ptr(p) };
+        match Category::from_name(name.to_bytes()) {
+            Some(i) => indices.push(i),
+            None => {
+                return Err(reject(format!(
+                    "unknown log category \"{}\"",
+                    name.to_string_lossy()
+                )));
+            }
+        }
+    }
+    if indices.is_empty() {
+        logger.set_all(on);
+    } else {
+        logger.set_categories(&indices, on);
+    }
+    Ok(Status::Ok)
 }
 
 fn is_blank(s: &CStr) -> bool {
@@ -247,16 +260,16 @@ pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Stat
 
 /// Status of a finished evaluation (start sample, step or feedthrough re-evaluation):
 /// Warning / Error when the tensions do not solve the problem (`tensionFeasible = false`).
-pub(super) fn evaluation_outcome<M: FmuModel>(
-    inst: &mut Instance<M>,
+pub(super) fn evaluation_outcome(
+    logger: &Logger,
     outcome: Outcome,
     t: f64,
 ) -> Result<Status, Failure> {
     match outcome {
         Outcome::Ok => Ok(Status::Ok),
         Outcome::Degenerate => {
-            if inst.logger.enabled(Category::Tension) {
-                inst.logger.log(
+            if logger.enabled(Category::Tension) {
+                logger.log(
                     Status::Ok,
                     Category::Tension,
                     &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
@@ -275,7 +288,7 @@ pub(super) fn evaluation_outcome<M: FmuModel>(
             if fail_on {
                 Err(fail(format!("{msg} (failOnInfeasible = true)")))
             } else {
-                inst.log(Status::Warning, &msg);
+                logger.log(Status::Warning, Category::for_status(Status::Warning), &msg);
                 Ok(Status::Warning)
             }
         }
@@ -300,7 +313,7 @@ pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Statu
             inst.data.state = State::StepComplete;
             inst.data.last_successful_time = inst.data.time;
             let t = inst.data.time;
-            evaluation_outcome(inst, outcome, t)
+            evaluation_outcome(&inst.logger, outcome, t)
         })
     }
 }
@@ -342,7 +355,11 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 /// The end of a step `tc + h`, or why the step is rejected (instance unchanged).
-fn step_end<M: FmuModel>(inst: &Instance<M>, tc: f64, h: f64) -> Result<f64, Failure> {
+pub(super) fn step_end<M: FmuModel>(
+    data: &InstanceData<M>,
+    tc: f64,
+    h: f64,
+) -> Result<f64, Failure> {
     if !tc.is_finite() {
         return Err(reject(format!(
             "expected a finite currentCommunicationPoint but was {tc}"
@@ -353,7 +370,7 @@ fn step_end<M: FmuModel>(inst: &Instance<M>, tc: f64, h: f64) -> Result<f64, Fai
             "expected communicationStepSize > 0 (finite) but was {h}"
         )));
     }
-    let now = inst.data.time;
+    let now = data.time;
     if !close(tc, now) {
         return Err(reject(format!(
             "expected currentCommunicationPoint = {now} but was {tc}"
@@ -365,7 +382,7 @@ fn step_end<M: FmuModel>(inst: &Instance<M>, tc: f64, h: f64) -> Result<f64, Fai
             "expected a finite currentCommunicationPoint + communicationStepSize but was {t_end}"
         )));
     }
-    match inst.data.stop_time {
+    match data.stop_time {
         Some(stop) if close(t_end, stop) => Ok(stop),
         Some(stop) if t_end > stop => Err(reject(format!(
             "expected currentCommunicationPoint + communicationStepSize <= stopTime = {stop} but was {t_end}"
@@ -389,7 +406,7 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::DoStep, |inst| {
-            let t_end = step_end(inst, currentCommunicationPoint, communicationStepSize)?;
+            let t_end = step_end(&inst.data, currentCommunicationPoint, communicationStepSize)?;
             inst.data.apply_tunables().map_err(|e| {
                 reject(format!(
                     "{e} (tunable parameters not applied, step not taken)"
@@ -398,7 +415,7 @@ pub unsafe fn fmi2DoStep<M: FmuModel>(
             #[cfg(feature = "test-hooks")]
             super::testing::panic_if_armed(inst);
             let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
-            evaluation_outcome(inst, outcome, t_end)
+            evaluation_outcome(&inst.logger, outcome, t_end)
         })
     }
 }

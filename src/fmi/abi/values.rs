@@ -11,6 +11,7 @@ use std::ffi::{c_char, c_int};
 use super::guard::{Failure, c_slice, c_slice_mut, fail, guard, lookup, reject};
 use super::{Fmi2Component, Fmi2ValueReference, Instance};
 use crate::fmi::instance::{InstanceData, wrong_type_name};
+use crate::fmi::logging::Logger;
 use crate::fmi::state::{Function, State};
 use crate::fmi::status::Status;
 use crate::fmi::variables::{Causality, Variable};
@@ -115,24 +116,35 @@ fn refresh_for_get<M: FmuModel>(
     inst: &mut Instance<M>,
     vrs: &[Fmi2ValueReference],
 ) -> Result<Status, Failure> {
-    if inst.data.outputs_valid
+    let wants_output = vrs.iter().any(|&vr| {
+        M::table()
+            .by_vr(vr)
+            .is_some_and(|v| v.causality == Causality::Output)
+    });
+    refresh_outputs(&mut inst.data, &inst.logger, wants_output)
+}
+
+/// The refresh before a get of outputs (`wants_output`), shared by FMI 2.0 and 3.0: a no-op
+/// when the outputs are valid or the state computes none.
+pub(super) fn refresh_outputs<M: FmuModel>(
+    data: &mut InstanceData<M>,
+    logger: &Logger,
+    wants_output: bool,
+) -> Result<Status, Failure> {
+    if data.outputs_valid
+        || !wants_output
         || !matches!(
-            inst.data.state,
+            data.state,
             State::InitializationMode | State::Instantiated | State::StepComplete
         )
-        || !vrs.iter().any(|&vr| {
-            M::table()
-                .by_vr(vr)
-                .is_some_and(|v| v.causality == Causality::Output)
-        })
     {
         return Ok(Status::Ok);
     }
-    let initializing = inst.data.state != State::StepComplete;
-    match inst.data.refresh_outputs() {
+    let initializing = data.state != State::StepComplete;
+    match data.refresh_outputs() {
         Ok(Some(outcome)) if !initializing => {
-            let t = inst.data.time;
-            super::lifecycle::evaluation_outcome(inst, outcome, t)
+            let t = data.time;
+            super::lifecycle::evaluation_outcome(logger, outcome, t)
         }
         Ok(_) => Ok(Status::Ok),
         Err(e) if initializing => Err(reject(format!("cannot compute the outputs: {e}"))),
