@@ -52,6 +52,10 @@ impl FmuModel for CableFmu {
         static TABLE: OnceLock<VariableTable<CableFmu>> = OnceLock::new();
         TABLE.get_or_init(VariableTable::build)
     }
+    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self> {
+        static TABLE: OnceLock<crate::fmi::fmi3::variables::Table3<CableFmu>> = OnceLock::new();
+        TABLE.get_or_init(crate::fmi::fmi3::variables::Table3::build)
+    }
     fn validate(p: &Parameters) -> Result<(), InvalidParameter> {
         p.validate().map_err(|e| invalid_parameter(&e))
     }

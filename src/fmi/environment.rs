@@ -272,6 +272,11 @@ impl FmuModel for EnvironmentFmu {
         static TABLE: OnceLock<VariableTable<EnvironmentFmu>> = OnceLock::new();
         TABLE.get_or_init(VariableTable::build)
     }
+    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self> {
+        static TABLE: OnceLock<crate::fmi::fmi3::variables::Table3<EnvironmentFmu>> =
+            OnceLock::new();
+        TABLE.get_or_init(crate::fmi::fmi3::variables::Table3::build)
+    }
     fn validate(p: &EnvironmentFmuParameters) -> Result<(), InvalidParameter> {
         Self::build(p).map(|_| ())
     }

@@ -72,6 +72,7 @@ pub mod abi;
 pub mod cable;
 #[forbid(unsafe_code)]
 pub mod environment;
+pub mod fmi3;
 #[forbid(unsafe_code)]
 pub mod fmu_state;
 #[forbid(unsafe_code)]

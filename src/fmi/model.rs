@@ -85,6 +85,9 @@ pub trait FmuModel: Sized + Copy + Debug + 'static {
     fn units() -> &'static [Unit];
     /// The variable table and GUID of this model (a `static` in the implementation).
     fn table() -> &'static VariableTable<Self>;
+    /// The FMI 3.0 variable table and instantiation token of this model (a `static` in the
+    /// implementation, derived from [`Self::table`]).
+    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self>;
 
     /// Check a whole parameter set; errors name the FMI variable(s).
     fn validate(p: &Self::Parameters) -> Result<(), InvalidParameter>;

@@ -96,3 +96,6 @@ impl<M: FmuModel> Instance<M> {
             .log(status, Category::for_status(status), message);
     }
 }
+
+/// The FMI 3.0 C ABI over the same instance core (see [`crate::fmi::fmi3`]).
+pub mod fmi3;

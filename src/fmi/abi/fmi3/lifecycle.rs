@@ -1,0 +1,390 @@
+//! `fmi3GetVersion`, `fmi3SetDebugLogging`, the three instantiation functions,
+//! `fmi3FreeInstance`, `fmi3EnterInitializationMode` (which carries the experiment in FMI 3.0),
+//! `fmi3ExitInitializationMode`, `fmi3Terminate`, `fmi3Reset` and `fmi3DoStep` (never returns
+//! early; time bookkeeping as `fmi2DoStep`, see `abi::lifecycle`).
+
+use std::ffi::{CStr, c_char, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::{
+    CLogger3, Discard, Fmi3Boolean, Fmi3Instance, Fmi3ValueReference, Instance3, LogMessageFn,
+    guard3, instance_tag, instance3,
+};
+use crate::fmi::abi::guard::{fail, reject, write_out};
+use crate::fmi::abi::lifecycle::{evaluation_outcome, set_debug_logging, step_end};
+use crate::fmi::fmi3::model_description::token_of;
+use crate::fmi::fmi3::state::{Function, State};
+use crate::fmi::instance::InstanceData;
+use crate::fmi::logging::{Category, Logger, MessageSink};
+use crate::fmi::model::FmuModel;
+use crate::fmi::status::Status;
+
+/// `fmi3GetVersion`: `"3.0"`.
+pub fn fmi3GetVersion<M: FmuModel>() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// `fmi3SetDebugLogging`: `nCategories = 0` switches every category.
+///
+/// # Safety
+/// `instance` NULL or live; `categories` NULL or `nCategories` NUL-terminated strings.
+pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
+    instance: Fmi3Instance,
+    loggingOn: Fmi3Boolean,
+    nCategories: usize,
+    categories: *const *const c_char,
+) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::SetDebugLogging, |inst| {
+            set_debug_logging(&mut inst.logger, loggingOn != 0, nCategories, categories)
+        })
+    }
+}
+
+fn is_blank(s: &CStr) -> bool {
+    s.to_bytes().iter().all(|b| b.is_ascii_whitespace())
+}
+
+fn logger_for(
+    name: Option<&CStr>,
+    environment: *mut c_void,
+    logMessage: Option<LogMessageFn>,
+    logging_on: bool,
+) -> Logger {
+    let sink: Box<dyn MessageSink> = match logMessage {
+        Some(callback) => Box::new(CLogger3 {
+            callback,
+            environment,
+        }),
+        None => Box::new(Discard),
+    };
+    let name = name.map(CStr::to_owned).unwrap_or_default();
+    Logger::new(sink, name, logging_on).plain_percent()
+}
+
+/// `fmi3InstantiateCoSimulation`: NULL (after logging) for a NULL/blank name, a NULL or wrong
+/// instantiation token, `eventModeUsed = true` (`hasEventMode="false"`) or required
+/// intermediate variables (`providesIntermediateUpdate="false"`). `earlyReturnAllowed` is
+/// accepted and never used. A NULL `logMessage` means no messages.
+///
+/// # Safety
+/// Strings NULL or NUL-terminated; `logMessage` NULL or callable while the instance lives.
+pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
+    instanceName: *const c_char,
+    instantiationToken: *const c_char,
+    resourcePath: *const c_char,
+    visible: Fmi3Boolean,
+    loggingOn: Fmi3Boolean,
+    eventModeUsed: Fmi3Boolean,
+    earlyReturnAllowed: Fmi3Boolean,
+    requiredIntermediateVariables: *const Fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: *mut c_void,
+    logMessage: Option<LogMessageFn>,
+    intermediateUpdate: *mut c_void,
+) -> Fmi3Instance {
+    let _ = (
+        visible,
+        earlyReturnAllowed,
+        requiredIntermediateVariables,
+        intermediateUpdate,
+    );
+    let result = catch_unwind(|| {
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        let logger = logger_for(name, instanceEnvironment, logMessage, loggingOn != 0);
+        let refuse = |message: String| {
+            logger.log(
+                Status::Error,
+                Category::StatusError,
+                &format!("fmi3InstantiateCoSimulation: {message}"),
+            );
+            std::ptr::null_mut()
+        };
+        match name {
+            None => return refuse("instanceName is NULL".to_string()),
+            Some(n) if is_blank(n) => {
+                return refuse("expected a non-empty instanceName but was empty".to_string());
+            }
+            Some(_) => {}
+        }
+        if eventModeUsed != 0 {
+            return refuse(
+                "expected eventModeUsed = false (hasEventMode = false) but was true".to_string(),
+            );
+        }
+        if nRequiredIntermediateVariables != 0 {
+            return refuse(format!(
+                "expected nRequiredIntermediateVariables = 0 (providesIntermediateUpdate = false) but was {nRequiredIntermediateVariables}"
+            ));
+        }
+        if instantiationToken.is_null() {
+            return refuse("instantiationToken is NULL".to_string());
+        }
+        // SAFETY: non-NULL, NUL-terminated per the caller contract.
+        let given = unsafe { CStr::from_ptr(instantiationToken) };
+        if given.to_bytes() != token_of::<M>().as_bytes() {
+            return refuse(format!(
+                "expected instantiationToken = {} but was {}",
+                token_of::<M>(),
+                given.to_string_lossy()
+            ));
+        }
+        let resource_path = (!resourcePath.is_null())
+            // SAFETY: non-NULL, NUL-terminated per the caller contract.
+            .then(|| unsafe { CStr::from_ptr(resourcePath) }.to_owned());
+        let instance = Box::new(Instance3 {
+            tag: instance_tag::<M>(),
+            state: State::Instantiated,
+            data: InstanceData::<M>::instantiated(),
+            logger,
+            resource_path,
+            #[cfg(feature = "test-hooks")]
+            panic_in_next_step: false,
+        });
+        Box::into_raw(instance).cast::<c_void>()
+    });
+    result.unwrap_or(std::ptr::null_mut())
+}
+
+/// Log a refused instantiation of an interface this FMU does not provide; returns NULL.
+fn refuse_interface(
+    function: &str,
+    what: &str,
+    instanceName: *const c_char,
+    instanceEnvironment: *mut c_void,
+    logMessage: Option<LogMessageFn>,
+) -> Fmi3Instance {
+    let _ = catch_unwind(|| {
+        // SAFETY: NULL or NUL-terminated per the caller contract of the instantiate functions.
+        let name = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        let logger = logger_for(name, instanceEnvironment, logMessage, false);
+        logger.log(
+            Status::Error,
+            Category::StatusError,
+            &format!("{function}: {what} is not supported; this FMU implements co-simulation only"),
+        );
+    });
+    std::ptr::null_mut()
+}
+
+/// `fmi3InstantiateModelExchange`: logs and returns NULL (no `<ModelExchange>`).
+///
+/// # Safety
+/// `instanceName` NULL or NUL-terminated; `logMessage` NULL or callable.
+pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
+    instanceName: *const c_char,
+    instantiationToken: *const c_char,
+    resourcePath: *const c_char,
+    visible: Fmi3Boolean,
+    loggingOn: Fmi3Boolean,
+    instanceEnvironment: *mut c_void,
+    logMessage: Option<LogMessageFn>,
+) -> Fmi3Instance {
+    let _ = (instantiationToken, resourcePath, visible, loggingOn);
+    refuse_interface(
+        "fmi3InstantiateModelExchange",
+        "Model Exchange",
+        instanceName,
+        instanceEnvironment,
+        logMessage,
+    )
+}
+
+/// `fmi3InstantiateScheduledExecution`: logs and returns NULL (no `<ScheduledExecution>`).
+///
+/// # Safety
+/// `instanceName` NULL or NUL-terminated; `logMessage` NULL or callable.
+pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
+    instanceName: *const c_char,
+    instantiationToken: *const c_char,
+    resourcePath: *const c_char,
+    visible: Fmi3Boolean,
+    loggingOn: Fmi3Boolean,
+    instanceEnvironment: *mut c_void,
+    logMessage: Option<LogMessageFn>,
+    clockUpdate: *mut c_void,
+    lockPreemption: *mut c_void,
+    unlockPreemption: *mut c_void,
+) -> Fmi3Instance {
+    let _ = (
+        instantiationToken,
+        resourcePath,
+        visible,
+        loggingOn,
+        clockUpdate,
+        lockPreemption,
+        unlockPreemption,
+    );
+    refuse_interface(
+        "fmi3InstantiateScheduledExecution",
+        "Scheduled Execution",
+        instanceName,
+        instanceEnvironment,
+        logMessage,
+    )
+}
+
+/// `fmi3FreeInstance`: releases everything (in every state); NULL is a no-op.
+///
+/// # Safety
+/// `instance` NULL or live; not used afterwards.
+pub unsafe fn fmi3FreeInstance<M: FmuModel>(instance: Fmi3Instance) {
+    // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
+    let Some(inst) = (unsafe { instance3::<M>(instance) }) else {
+        return;
+    };
+    inst.tag = 0;
+    // SAFETY: a live instance allocated by Box::into_raw in fmi3InstantiateCoSimulation; we
+    // own it from here (tag cleared) and nobody uses it afterwards (caller contract).
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+        drop(Box::from_raw(instance.cast::<Instance3<M>>()));
+    }));
+}
+
+/// `fmi3EnterInitializationMode`: the experiment (start, stop, tolerance) and the state change.
+///
+/// # Safety
+/// `instance` NULL or live.
+pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
+    instance: Fmi3Instance,
+    toleranceDefined: Fmi3Boolean,
+    tolerance: f64,
+    startTime: f64,
+    stopTimeDefined: Fmi3Boolean,
+    stopTime: f64,
+) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::EnterInitializationMode, |inst| {
+            if !startTime.is_finite() {
+                return Err(reject(format!(
+                    "expected a finite startTime but was {startTime}"
+                )));
+            }
+            if toleranceDefined != 0 && !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(reject(format!(
+                    "expected tolerance > 0 but was {tolerance}"
+                )));
+            }
+            let stop = if stopTimeDefined != 0 {
+                if !stopTime.is_finite() || stopTime < startTime {
+                    return Err(reject(format!(
+                        "expected stopTime >= startTime = {startTime} but was {stopTime}"
+                    )));
+                }
+                Some(stopTime)
+            } else {
+                None
+            };
+            let d = &mut inst.data;
+            d.start_time = startTime;
+            d.time = startTime;
+            d.last_successful_time = startTime;
+            d.stop_time = stop;
+            d.outputs_valid = false;
+            inst.set_state(State::InitializationMode);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi3ExitInitializationMode`: validates the parameters, evaluates the start sample, starts
+/// the running criteria and enters Step Mode (`eventModeUsed = false`).
+///
+/// # Safety
+/// `instance` NULL or live.
+pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(instance: Fmi3Instance) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::ExitInitializationMode, |inst| {
+            inst.data.model = None;
+            inst.data.tunables_pending = false;
+            let outcome = inst
+                .data
+                .compute_initial_outputs()
+                .map_err(|e| fail(e.to_string()))?;
+            inst.set_state(State::StepMode);
+            inst.data.last_successful_time = inst.data.time;
+            let t = inst.data.time;
+            evaluation_outcome(&inst.logger, outcome, t)
+        })
+    }
+}
+
+/// `fmi3Terminate`.
+///
+/// # Safety
+/// `instance` NULL or live.
+pub unsafe fn fmi3Terminate<M: FmuModel>(instance: Fmi3Instance) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::Terminate, |inst| {
+            inst.set_state(State::Terminated);
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi3Reset`: back to the state right after instantiation.
+///
+/// # Safety
+/// `instance` NULL or live.
+pub unsafe fn fmi3Reset<M: FmuModel>(instance: Fmi3Instance) -> Status {
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::Reset, |inst| {
+            inst.data = InstanceData::<M>::instantiated();
+            inst.set_state(State::Instantiated);
+            #[cfg(feature = "test-hooks")]
+            {
+                inst.panic_in_next_step = false;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
+
+/// `fmi3DoStep`: the model at `tc + h` with the current inputs; never returns early. The out
+/// arguments must be non-NULL; they are written on every call that passes that check
+/// (`lastSuccessfulTime` = the FMU's time after the call).
+///
+/// # Safety
+/// `instance` NULL or live; the out pointers NULL or valid for one write.
+pub unsafe fn fmi3DoStep<M: FmuModel>(
+    instance: Fmi3Instance,
+    currentCommunicationPoint: f64,
+    communicationStepSize: f64,
+    noSetFMUStatePriorToCurrentPoint: Fmi3Boolean,
+    eventHandlingNeeded: *mut Fmi3Boolean,
+    terminateSimulation: *mut Fmi3Boolean,
+    earlyReturn: *mut Fmi3Boolean,
+    lastSuccessfulTime: *mut f64,
+) -> Status {
+    let _ = noSetFMUStatePriorToCurrentPoint;
+    // SAFETY: forwarded caller contract.
+    unsafe {
+        guard3::<M, _>(instance, Function::DoStep, |inst| {
+            for (p, what) in [
+                (eventHandlingNeeded, "eventHandlingNeeded"),
+                (terminateSimulation, "terminateSimulation"),
+                (earlyReturn, "earlyReturn"),
+            ] {
+                write_out(p, 0, what)?;
+            }
+            write_out(lastSuccessfulTime, inst.data.time, "lastSuccessfulTime")?;
+            let t_end = step_end(&inst.data, currentCommunicationPoint, communicationStepSize)?;
+            inst.data.apply_tunables().map_err(|e| {
+                reject(format!(
+                    "{e} (tunable parameters not applied, step not taken)"
+                ))
+            })?;
+            #[cfg(feature = "test-hooks")]
+            super::testing::panic_if_armed(inst);
+            let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+            write_out(lastSuccessfulTime, inst.data.time, "lastSuccessfulTime")?;
+            evaluation_outcome(&inst.logger, outcome, t_end)
+        })
+    }
+}

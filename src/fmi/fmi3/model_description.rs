@@ -1,0 +1,196 @@
+//! The FMI 3.0 `modelDescription.xml`, generated from the FMI 3.0 variable table
+//! ([`super::variables::Table3`], itself derived from the parameter/input/output tables) with
+//! quick-xml's `Writer`, like the FMI 2.0 one ([`crate::fmi::model_description`], whose unit
+//! definitions, log categories and default experiment it shares). The `instantiationToken` is
+//! the content hash of the XML rendered with an empty token, so it changes whenever the
+//! interface changes and differs from the FMI 2.0 GUID (an FMU state of one interface is
+//! refused by the other). Deterministic; the checked-in copy is
+//! `modelDescription/fmi3/<modelIdentifier>.xml`, regenerate it with
+//! `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi3_model_description`.
+
+use std::io;
+
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, BytesText, Event};
+
+use super::variables::Variable3;
+use crate::fmi::instance::InstanceData;
+use crate::fmi::model::FmuModel;
+use crate::fmi::model_description::{
+    DEFAULT_EXPERIMENT, uuid_of_text, write_log_categories, write_unit_definitions,
+};
+use crate::fmi::variables::{Causality, Initial, format_real};
+
+/// The instantiation token of model `M` (content hash of its FMI 3.0 XML without the token).
+pub fn token_of<M: FmuModel>() -> &'static str {
+    M::table3().token.get_or_init(|| {
+        let canonical = render_with_token::<M>("").unwrap_or_default();
+        uuid_of_text(&canonical)
+    })
+}
+
+/// The complete FMI 3.0 modelDescription.xml text of model `M`.
+pub fn render_of<M: FmuModel>() -> String {
+    render_with_token::<M>(token_of::<M>()).unwrap_or_default()
+}
+
+fn vr_list(vrs: &[u32]) -> String {
+    vrs.iter()
+        .map(|v| v.to_string())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The start attribute: the elements' start values, space separated (FMI 3.0 arrays).
+fn start_text<M: FmuModel>(v: &Variable3<M>, defaults: &InstanceData<M>) -> Option<String> {
+    let parts: Option<Vec<String>> = v
+        .elements
+        .iter()
+        .map(|e| defaults.start_value_text(e))
+        .collect();
+    parts.map(|p| p.join(" "))
+}
+
+fn write_variable<M: FmuModel>(
+    w: &mut Writer<Vec<u8>>,
+    v: &Variable3<M>,
+    defaults: &InstanceData<M>,
+) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut e = w
+        .create_element(v.type_name())
+        .with_attribute(("name", v.name.as_str()))
+        .with_attribute(("valueReference", vr.as_str()));
+    if !v.description.is_empty() {
+        e = e.with_attribute(("description", v.description.as_str()));
+    }
+    e = e
+        .with_attribute(("causality", v.causality.xml_name()))
+        .with_attribute(("variability", v.variability.xml_name()));
+    if let Some(initial) = v.initial {
+        e = e.with_attribute(("initial", initial.xml_name()));
+    }
+    if let Some(u) = v.unit {
+        e = e.with_attribute(("unit", u));
+    }
+    if let Some(d) = v.display_unit {
+        e = e.with_attribute(("displayUnit", d));
+    }
+    let (min, max) = (v.min.map(format_real), v.max.map(format_real));
+    if let Some(min) = min.as_deref() {
+        e = e.with_attribute(("min", min));
+    }
+    if let Some(max) = max.as_deref() {
+        e = e.with_attribute(("max", max));
+    }
+    let start = start_text(v, defaults);
+    if let Some(s) = start.as_deref() {
+        e = e.with_attribute(("start", s));
+    }
+    if v.array {
+        let n = v.len().to_string();
+        e.write_inner_content(|w| {
+            w.create_element("Dimension")
+                .with_attribute(("start", n.as_str()))
+                .write_empty()?;
+            Ok(())
+        })?;
+    } else {
+        e.write_empty()?;
+    }
+    Ok(())
+}
+
+fn write_unknown(w: &mut Writer<Vec<u8>>, element: &str, vr: u32, deps: &[u32]) -> io::Result<()> {
+    let (vr, deps) = (vr.to_string(), vr_list(deps));
+    w.create_element(element)
+        .with_attribute(("valueReference", vr.as_str()))
+        .with_attribute(("dependencies", deps.as_str()))
+        .write_empty()?;
+    Ok(())
+}
+
+fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
+    let defaults = InstanceData::<M>::instantiated();
+    let table = M::table3();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let root = w
+        .create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", "3.0"))
+        .with_attribute(("modelName", M::MODEL_NAME))
+        .with_attribute(("instantiationToken", token))
+        .with_attribute(("description", M::DESCRIPTION))
+        .with_attribute(("author", "omega-cable contributors"))
+        .with_attribute(("version", env!("CARGO_PKG_VERSION")))
+        .with_attribute(("copyright", "omega-cable contributors"))
+        .with_attribute(("license", "MIT OR Apache-2.0"))
+        .with_attribute((
+            "generationTool",
+            concat!("omega-cable ", env!("CARGO_PKG_VERSION")),
+        ))
+        .with_attribute(("variableNamingConvention", "structured"));
+    root.write_inner_content(|w| {
+        w.create_element("CoSimulation")
+            .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))
+            .with_attribute(("needsExecutionTool", "false"))
+            .with_attribute(("canBeInstantiatedOnlyOncePerProcess", "false"))
+            .with_attribute(("canGetAndSetFMUState", "true"))
+            .with_attribute(("canSerializeFMUState", "true"))
+            .with_attribute(("providesDirectionalDerivatives", "false"))
+            .with_attribute(("providesAdjointDerivatives", "false"))
+            .with_attribute(("canHandleVariableCommunicationStepSize", "true"))
+            .with_attribute(("maxOutputDerivativeOrder", "0"))
+            .with_attribute(("providesIntermediateUpdate", "false"))
+            .with_attribute(("mightReturnEarlyFromDoStep", "false"))
+            .with_attribute(("canReturnEarlyAfterIntermediateUpdate", "false"))
+            .with_attribute(("hasEventMode", "false"))
+            .write_empty()?;
+        write_unit_definitions::<M>(w)?;
+        write_log_categories(w)?;
+        let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
+        w.create_element("DefaultExperiment")
+            .with_attribute(("startTime", s0.as_str()))
+            .with_attribute(("stopTime", s1.as_str()))
+            .with_attribute(("tolerance", "1E-6"))
+            .with_attribute(("stepSize", s2.as_str()))
+            .write_empty()?;
+        w.create_element("ModelVariables")
+            .write_inner_content(|w| {
+                for v in table.variables() {
+                    if v.array {
+                        w.write_event(Event::Comment(BytesText::new(&format!(
+                            " {}[{}] ",
+                            v.name,
+                            v.len()
+                        ))))?;
+                    }
+                    write_variable(w, v, &defaults)?;
+                }
+                Ok(())
+            })?;
+        w.create_element("ModelStructure")
+            .write_inner_content(|w| {
+                let outputs: Vec<&Variable3<M>> = table
+                    .variables()
+                    .iter()
+                    .filter(|v| v.causality == Causality::Output)
+                    .collect();
+                for v in &outputs {
+                    write_unknown(w, "Output", v.vr, &table.output_dependencies(v))?;
+                }
+                for v in outputs
+                    .iter()
+                    .filter(|v| v.initial == Some(Initial::Calculated))
+                {
+                    write_unknown(w, "InitialUnknown", v.vr, &table.initial_dependencies(v))?;
+                }
+                Ok(())
+            })?;
+        Ok(())
+    })?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
