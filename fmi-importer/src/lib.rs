@@ -1,4 +1,4 @@
-//! # fmi_importer — a small FMI 2.0 co-simulation importer
+//! # fmi_importer — a small FMI 2.0 (and FMI 3.0, [`fmi3`]) co-simulation importer
 //!
 //! Loads an FMU the way every importer does and knows nothing but the FMI 2.0 standard (it does
 //! not depend on the FMU it loads, so it loads any co-simulation FMU):
@@ -29,6 +29,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 mod binary;
+pub mod fmi3;
 mod fmu;
 pub mod functions;
 mod instance;
@@ -41,7 +42,7 @@ use std::ffi::{c_char, c_int, c_void};
 pub use binary::{Binary, Functions, platform};
 pub use fmu::{Fmu, packaged_fmu};
 pub use instance::{FmuState, Instance};
-pub use log::{LogRecord, LogSink, logger};
+pub use log::{LogRecord, LogSink, logger, logger3};
 pub use model_description::{ModelDescription, ScalarVariable, VariableType};
 pub use outputs::{OutputReader, Sample, run_fixed};
 

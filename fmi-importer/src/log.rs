@@ -130,3 +130,18 @@ pub unsafe extern "C" fn logger(
         records.push(record);
     }
 }
+
+/// The FMI 3.0 `logMessage` callback (no instance name): stores each message in the
+/// [`LogSink`] that `env` (the `instanceEnvironment`) points to.
+///
+/// # Safety
+/// As [`logger`].
+pub unsafe extern "C" fn logger3(
+    env: *mut c_void,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
+    // SAFETY: forwarded contract; the empty instance name is a valid C string.
+    unsafe { logger(env, c"".as_ptr(), status, category, message) }
+}

@@ -21,15 +21,21 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/release/libomega_*_fmu.so`).
 //!
-//! Longer than 800 lines because it is the whole packaging pipeline of both FMUs and the SSP
-//! (build, binary checks, XML check, archive and lint, documentation, SSD); the natural split
-//! is one module per step, left for when a third archive appears.
+//! The FMI 3.0 archive `target/fmu/fmi3/OmegaCable.fmu` (cdylib `omega-cable-fmu3`, XML
+//! checked against `modelDescription/fmi3/OmegaCable.xml`, exports exactly the 75 `fmi3*`
+//! functions) is packaged by the `fmi3` module with the helpers of this file.
+//!
+//! Longer than 800 lines because it is the whole packaging pipeline of the FMI 2.0 FMUs and
+//! the SSP (build, binary checks, XML check, archive and lint, documentation, SSD); the FMI 3.0
+//! archive is the first step of the split into one module per archive.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+
+mod fmi3;
 
 use fmi_importer::ModelDescription;
 use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
@@ -131,7 +137,7 @@ fn run() -> Result<(), Error> {
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         println!(
-            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p fmu-build --no-default-features"
+            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p omega-cable-fmu3 -p fmu-build --no-default-features"
         );
         let status = Command::new(&cargo)
             // `-p fmu-build` too: cargo then unifies features exactly as for
@@ -145,6 +151,8 @@ fn run() -> Result<(), Error> {
                 "omega-cable-fmu",
                 "-p",
                 "omega-environment-fmu",
+                "-p",
+                "omega-cable-fmu3",
                 "-p",
                 "fmu-build",
                 // The FMU links only the physics and FMI dependencies, not the CLI's.
@@ -163,6 +171,7 @@ fn run() -> Result<(), Error> {
     for t in fmu_targets() {
         package(&paths, &t, update, &licenses)?;
     }
+    fmi3::package_cable(&paths.root, &paths.target, update, &licenses)?;
     write_station_ssp(&paths)?;
     Ok(())
 }
@@ -261,7 +270,7 @@ fn package(
         entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
     }
     write_zip(&fmu_path, &entries)?;
-    lint_zip(&fmu_path, t.id)?;
+    lint_zip(&fmu_path, &format!("binaries/linux64/{}.so", t.id))?;
 
     println!("fmu-build: wrote {}", fmu_path.display());
     let mut license_bytes = (0usize, 0usize);
@@ -428,6 +437,21 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
         .map_err(|e| format!("binary: cannot read {}: {e}", so_path.display()))?;
     check_no_test_hooks(&bytes)?;
 
+    let (needed, max_glibc) = dependencies_and_glibc(so_path)?;
+
+    // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
+    instantiate_smoke_test(so_path, t.guid)?;
+    Ok(BinaryReport {
+        exported,
+        me_stubs_missing,
+        needed,
+        max_glibc,
+    })
+}
+
+/// The binary's `NEEDED` libraries (only glibc's and libgcc_s allowed) and the highest
+/// `GLIBC_x.y` version of its undefined symbols.
+fn dependencies_and_glibc(so_path: &Path) -> Result<(Vec<String>, String), Error> {
     // Dynamic dependencies.
     let dynamic = tool_output("readelf", &["-d", "-W"], so_path)?;
     let needed: Vec<String> = dynamic
@@ -462,15 +486,7 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
     let max_glibc = versions
         .last()
         .map_or_else(|| "none".to_string(), |(_, s)| s.clone());
-
-    // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
-    instantiate_smoke_test(so_path, t.guid)?;
-    Ok(BinaryReport {
-        exported,
-        me_stubs_missing,
-        needed,
-        max_glibc,
-    })
+    Ok((needed, max_glibc))
 }
 
 /// Words that mark Rust-only test code; no exported symbol may contain one.
@@ -766,7 +782,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Erro
 }
 
 /// Re-read the archive and check FMI 2.0.4 §2.3 rules (fmi2-rules Z1–Z4).
-fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
+fn lint_zip(path: &Path, binary_entry: &str) -> Result<(), Error> {
     let mut archive = zip::ZipArchive::new(std::fs::File::open(path)?)?;
     let mut names = BTreeSet::new();
     for i in 0..archive.len() {
@@ -801,7 +817,7 @@ fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
     }
     for required in [
         "modelDescription.xml".to_string(),
-        format!("binaries/linux64/{id}.so"),
+        binary_entry.to_string(),
         "documentation/index.html".to_string(),
         "documentation/licenses/crates.txt".to_string(),
     ] {
