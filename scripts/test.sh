@@ -62,7 +62,7 @@ python_wheel() {
         "$wheels"/omega_cable-*.whl
 }
 
-rm -f "${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
+rm -f "${CARGO_TARGET_DIR:-target}/valgrind-summary.txt" "${CARGO_TARGET_DIR:-target}/valgrind-summary-fmi3.txt"
 step tools need valgrind "apt-get install valgrind"
 step fmu-build cargo run --release -p fmu-build
 step cargo-test cargo test --workspace
@@ -86,6 +86,10 @@ summary="${CARGO_TARGET_DIR:-target}/valgrind-summary.txt"
 if [ -f "$summary" ]; then
     echo "scripts/test.sh: valgrind summary (tests/fmu_valgrind.rs, examples/cycles.rs):"
     cat "$summary"
+fi
+if [ -f "${summary%.txt}-fmi3.txt" ]; then
+    echo "scripts/test.sh: valgrind summary of the FMI 3.0 archive (examples/cycles3.rs):"
+    cat "${summary%.txt}-fmi3.txt"
 fi
 echo "scripts/test.sh: wall time $(($(date +%s) - t_start)) s"
 if [ "$failed" -gt 0 ]; then
