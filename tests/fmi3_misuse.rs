@@ -285,3 +285,42 @@ fn do_step_reports_no_event_no_early_return_and_the_time() {
     let (s, flags, last) = f.do_step(0.0, 360.0);
     assert_eq!((s, flags, last), (3, [0, 0, 0], 360.0));
 }
+
+#[test]
+fn enumerations_are_accessed_as_int64_and_checked_against_their_items() {
+    let f = Fmu3::new("enum");
+    let (allocator, _) = vr("allocator");
+    let mut out = [0i64; 1];
+    // SAFETY: arrays of the given lengths.
+    unsafe {
+        assert_eq!(
+            fmi3::fmi3GetInt64(f.c, &allocator, 1, out.as_mut_ptr(), 1) as i32,
+            0
+        );
+        assert_eq!(out, [1], "start value: exact");
+        assert_eq!(fmi3::fmi3SetInt64(f.c, &allocator, 1, &2, 1) as i32, 0);
+        assert_eq!(
+            fmi3::fmi3GetInt64(f.c, &allocator, 1, out.as_mut_ptr(), 1) as i32,
+            0
+        );
+        assert_eq!(out, [2]);
+        let before = f.snapshot();
+        assert_eq!(fmi3::fmi3SetInt64(f.c, &allocator, 1, &99, 1) as i32, 3);
+        assert!(
+            f.last_message().contains("allocator: expected one of"),
+            "{:?}",
+            f.messages()
+        );
+        assert_eq!(
+            fmi3::fmi3SetInt64(f.c, &allocator, 1, &(1i64 << 40), 1) as i32,
+            3
+        );
+        let mut i = 0i32;
+        assert_eq!(fmi3::fmi3GetInt32(f.c, &allocator, 1, &mut i, 1) as i32, 3);
+        assert!(
+            f.last_message()
+                .contains("is of type Enumeration but was accessed as Int32")
+        );
+        assert_eq!(f.snapshot(), before);
+    }
+}

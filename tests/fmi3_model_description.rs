@@ -133,9 +133,33 @@ fn fmi3_description_follows_the_standard() {
     let vars = variables(&els);
     let types: BTreeSet<&str> = vars.iter().map(|v| v.name.as_str()).collect();
     assert!(
-        types.is_subset(&BTreeSet::from(["Float64", "Int32", "Boolean"])),
+        types.is_subset(&BTreeSet::from([
+            "Float64",
+            "Int32",
+            "Enumeration",
+            "Boolean"
+        ])),
         "{types:?}"
     );
+    // the choice parameters are Enumerations of declared types with their items
+    let declared: BTreeSet<String> = els
+        .iter()
+        .filter(|e| e.name == "EnumerationType")
+        .map(|e| e.attrs["name"].clone())
+        .collect();
+    for (name, ty) in [("allocator", "Allocator"), ("gravityModel", "GravityModel")] {
+        let v = vars.iter().find(|v| v.attrs["name"] == name).unwrap();
+        assert_eq!(v.name, "Enumeration", "{name}");
+        assert_eq!(v.attrs["declaredType"], ty);
+        assert!(declared.contains(ty), "{ty} declared");
+    }
+    let items = els
+        .iter()
+        .filter(|e| {
+            e.name == "Item" && e.path.last().map(String::as_str) == Some("EnumerationType")
+        })
+        .count();
+    assert!(items >= 4, "items of the two enumerations: {items}");
     // unique names and value references
     let mut names = BTreeSet::new();
     let mut vrs = BTreeMap::new();

@@ -33,6 +33,11 @@ fn fmi3_day_equals_fmi2_day_at_every_communication_point() {
     assert_eq!(fmu3.md.root["fmiVersion"], "3.0");
     let i3 = fmu3.instantiate("fmi3", false).unwrap();
     let i2 = fmu2.instantiate_with("fmi2", false, false).unwrap();
+    // an Enumeration parameter through fmi3SetInt64, the same Integer through fmi2SetInteger
+    assert_eq!(i3.get_int64("allocator").unwrap(), [1]);
+    i3.set_int64("gravityModel", &[2]).unwrap();
+    i2.set_integer("gravityModel", 2).unwrap();
+    assert_eq!(i3.get_int64("gravityModel").unwrap(), [2]);
     i3.initialize(0.0, Some(86400.0)).unwrap();
     i2.initialize(0.0, Some(86400.0)).unwrap();
     let table = CableFmu::table3();

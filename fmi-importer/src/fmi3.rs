@@ -65,9 +65,21 @@ fn attrs(e: &BytesStart<'_>) -> Result<BTreeMap<String, String>> {
     Ok(out)
 }
 
-const TYPES: [&str; 13] = [
-    "Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64",
-    "Boolean", "String", "Binary",
+const TYPES: [&str; 14] = [
+    "Float32",
+    "Float64",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Binary",
+    "Enumeration",
 ];
 
 impl ModelDescription3 {
@@ -216,6 +228,8 @@ fmi3_functions! {
     set_float64: "fmi3SetFloat64": unsafe extern "C" fn(I, *const u32, usize, *const f64, usize) -> c_int;
     get_int32: "fmi3GetInt32": unsafe extern "C" fn(I, *const u32, usize, *mut i32, usize) -> c_int;
     set_int32: "fmi3SetInt32": unsafe extern "C" fn(I, *const u32, usize, *const i32, usize) -> c_int;
+    get_int64: "fmi3GetInt64": unsafe extern "C" fn(I, *const u32, usize, *mut i64, usize) -> c_int;
+    set_int64: "fmi3SetInt64": unsafe extern "C" fn(I, *const u32, usize, *const i64, usize) -> c_int;
     get_boolean: "fmi3GetBoolean": unsafe extern "C" fn(I, *const u32, usize, *mut B, usize) -> c_int;
     set_boolean: "fmi3SetBoolean": unsafe extern "C" fn(I, *const u32, usize, *const B, usize) -> c_int;
     get_fmu_state: "fmi3GetFMUState": unsafe extern "C" fn(I, *mut *mut c_void) -> c_int;
@@ -583,6 +597,24 @@ impl Instance3<'_> {
         // SAFETY: arrays of the given lengths.
         let s = unsafe { (self.f.set_int32)(self.instance, &vr, 1, values.as_ptr(), values.len()) };
         self.check("fmi3SetInt32", s)
+    }
+
+    /// `fmi3GetInt64` of one variable by name (also an `Enumeration`).
+    pub fn get_int64(&self, name: &str) -> Result<Vec<i64>> {
+        let (vr, n) = self.var(name)?;
+        let mut out = vec![0; n];
+        // SAFETY: arrays of the given lengths.
+        let s = unsafe { (self.f.get_int64)(self.instance, &vr, 1, out.as_mut_ptr(), n) };
+        self.check("fmi3GetInt64", s)?;
+        Ok(out)
+    }
+
+    /// `fmi3SetInt64` of one variable by name (also an `Enumeration`).
+    pub fn set_int64(&self, name: &str, values: &[i64]) -> Result<Status> {
+        let (vr, _) = self.var(name)?;
+        // SAFETY: arrays of the given lengths.
+        let s = unsafe { (self.f.set_int64)(self.instance, &vr, 1, values.as_ptr(), values.len()) };
+        self.check("fmi3SetInt64", s)
     }
 
     /// `fmi3GetBoolean` of one variable by name.

@@ -86,6 +86,15 @@ pub fn package_cable(
             .into());
         }
     }
+    let values: usize = md.variables.iter().map(|v| v.len).sum();
+    let scalars = omega_cable::fmi::variables::variables().len();
+    if values != scalars {
+        return Err(format!(
+            "modelDescription (FMI 3.0): expected {scalars} values (the FMI 2.0 scalars) but the \
+             importer reads {values}"
+        )
+        .into());
+    }
     println!(
         "fmu-build: FMI 3.0 modelDescription.xml matches {} ({} variables, {} values)",
         checked_in.display(),

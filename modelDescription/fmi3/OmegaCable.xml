@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{2f85a35f-1b9b-8d76-bcec-ec649ac5b0b3}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{6946df5f-7a6f-8b7d-a594-9f8ccd6656ab}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -53,11 +53,21 @@
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="GravityModel">
+      <Item name="uniform" value="1" description="uniform field, no gravity-gradient torque (the paper&apos;s case)"/>
+      <Item name="gradient" value="2" description="point-mass gravity and gravity-gradient torque"/>
+    </EnumerationType>
+    <EnumerationType name="Allocator">
+      <Item name="exact" value="1" description="exact 2-D null-space QP"/>
+      <Item name="clarabel" value="2" description="Clarabel interior-point QP (reference)"/>
+    </EnumerationType>
+  </TypeDefinitions>
   <LogCategories>
-    <Category name="logStatusWarning" description="Messages of calls returning fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Messages of calls returning fmi2Discard"/>
-    <Category name="logStatusError" description="Messages of calls returning fmi2Error (always reported)"/>
-    <Category name="logStatusFatal" description="Messages of calls returning fmi2Fatal (always reported)"/>
+    <Category name="logStatusWarning" description="Messages of calls returning fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Messages of calls returning fmi3Discard"/>
+    <Category name="logStatusError" description="Messages of calls returning fmi3Error (always reported)"/>
+    <Category name="logStatusFatal" description="Messages of calls returning fmi3Fatal (always reported)"/>
     <Category name="logAll" description="Enables every category"/>
     <Category name="logFmiCalls" description="Trace of FMI function calls"/>
     <Category name="logTension" description="Tension allocation diagnostics (degenerate or infeasible problems)"/>
@@ -84,9 +94,9 @@
     <Float64 name="orbitRate" valueReference="15" description="Orbit (= Earth rotation) rate omega_E" causality="parameter" variability="fixed" initial="exact" unit="rad/s" displayUnit="deg/h" min="5E-324" start="7.27220521664304E-5"/>
     <Float64 name="obliquity" valueReference="16" description="Obliquity of the ecliptic epsilon" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="0" max="1.5707963267948963" start="0.40898882138400455"/>
     <Float64 name="mu" valueReference="17" description="Gravitational parameter mu of the Earth" causality="parameter" variability="fixed" initial="exact" unit="m3/s2" min="5E-324" start="3.986004418E14"/>
-    <Int32 name="gravityModel" valueReference="18" description="Gravity model: 1 uniform, 2 gradient (SPEC 5)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
-    <Int32 name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
-    <Boolean name="failOnInfeasible" valueReference="20" description="Return fmi2Error instead of fmi2Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Enumeration name="gravityModel" valueReference="18" description="Gravity model: 1 uniform, 2 gradient (SPEC 5)" declaredType="GravityModel" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Enumeration name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP, 2 Clarabel (SPEC 6)" declaredType="Allocator" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
+    <Boolean name="failOnInfeasible" valueReference="20" description="Return fmi3Error instead of fmi3Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Float64 name="tensionTarget" valueReference="21" description="Target tension F* (Eq. 29)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="200"/>
     <Float64 name="tensionMin" valueReference="22" description="Minimum tension F_min (pretension, Eq. 28)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="1"/>
     <Float64 name="tensionMax" valueReference="23" description="Maximum tension F_max (Eq. 28)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="1E3"/>

@@ -43,7 +43,9 @@ def test_fmi3_model_description_as_fmpy_reads_it(fmu3_path):
         assert by_name[name].type == "Float64"
         assert by_name[name].shape == (n,), name
     assert by_name["tensionFeasible"].type == "Boolean"
-    assert by_name["allocator"].type == "Int32"
+    assert by_name["allocator"].type == "Enumeration"
+    assert by_name["allocator"].declaredType.name == "Allocator"
+    assert by_name["gravityModel"].type == "Enumeration"
 
 
 def fmi2_names(name: str, n: int) -> list[str]:

@@ -13,6 +13,9 @@
 //! - [`fmu_state`]: FMU state snapshots and their versioned, checksummed serialization.
 //! - [`logging`]: categories, message escaping and the per-instance logger (the C callback
 //!   itself is called in `abi`).
+//! - [`fmi3`]: FMI 3.0 co-simulation over the same instance core (state table, array
+//!   variables derived from [`variables`], its XML and FMU state); its C ABI is `abi::fmi3`,
+//!   exported by [`crate::export_fmi3!`] from the cdylib `omega-cable-fmu3`.
 //!
 //! The cargo feature `test-hooks` adds `abi::testing` (panic injection, forced states) for the
 //! tests; `fmu-build` never enables it and refuses a binary built with it.

@@ -207,13 +207,19 @@ pub(crate) fn write_unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io
     Ok(())
 }
 
-/// `LogCategories` ([`LOG_CATEGORIES`]; the same element in FMI 2.0 and 3.0).
-pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+/// `LogCategories` ([`LOG_CATEGORIES`]; the same element in FMI 2.0 and 3.0, whose
+/// descriptions name `fmi3*` statuses when `fmi3`).
+pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, fmi3: bool) -> io::Result<()> {
     w.create_element("LogCategories").write_inner_content(|w| {
         for (name, description) in LOG_CATEGORIES {
+            let description = if fmi3 {
+                description.replace("fmi2", "fmi3")
+            } else {
+                description.to_string()
+            };
             w.create_element("Category")
                 .with_attribute(("name", *name))
-                .with_attribute(("description", *description))
+                .with_attribute(("description", description.as_str()))
                 .write_empty()?;
         }
         Ok(())
@@ -258,7 +264,7 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
             .with_attribute(("providesDirectionalDerivative", "false"))
             .write_empty()?;
         write_unit_definitions::<M>(w)?;
-        write_log_categories(w)?;
+        write_log_categories(w, false)?;
         let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
         w.create_element("DefaultExperiment")
             .with_attribute(("startTime", s0.as_str()))

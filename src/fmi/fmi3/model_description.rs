@@ -64,6 +64,9 @@ fn write_variable<M: FmuModel>(
     if !v.description.is_empty() {
         e = e.with_attribute(("description", v.description.as_str()));
     }
+    if let Some(t) = v.enumeration {
+        e = e.with_attribute(("declaredType", t.name));
+    }
     e = e
         .with_attribute(("causality", v.causality.xml_name()))
         .with_attribute(("variability", v.variability.xml_name()));
@@ -148,7 +151,29 @@ fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
             .with_attribute(("hasEventMode", "false"))
             .write_empty()?;
         write_unit_definitions::<M>(w)?;
-        write_log_categories(w)?;
+        let enums = table.enumeration_types();
+        if !enums.is_empty() {
+            w.create_element("TypeDefinitions")
+                .write_inner_content(|w| {
+                    for t in &enums {
+                        w.create_element("EnumerationType")
+                            .with_attribute(("name", t.name))
+                            .write_inner_content(|w| {
+                                for c in t.choices {
+                                    let value = c.code.to_string();
+                                    w.create_element("Item")
+                                        .with_attribute(("name", c.label))
+                                        .with_attribute(("value", value.as_str()))
+                                        .with_attribute(("description", c.description))
+                                        .write_empty()?;
+                                }
+                                Ok(())
+                            })?;
+                    }
+                    Ok(())
+                })?;
+        }
+        write_log_categories(w, true)?;
         let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
         w.create_element("DefaultExperiment")
             .with_attribute(("startTime", s0.as_str()))

@@ -18,7 +18,39 @@
 use std::sync::OnceLock;
 
 use crate::fmi::model::FmuModel;
-use crate::fmi::variables::{Causality, Initial, VarType, Variability, Variable};
+use crate::fmi::variables::{Accessor, Causality, Initial, VarType, Variability, Variable};
+use crate::model::parameters::ParameterKind;
+use crate::model::table::Choice;
+
+/// The FMI 3.0 type of a variable: FMI 2.0 Real → `Float64`, Boolean → `Boolean`, an Integer
+/// parameter with named choices (allocator, gravity model) → `Enumeration` (accessed with
+/// `fmi3Get/SetInt64`, FMI 3.0 §2.4.7.4), any other Integer → `Int32`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Type3 {
+    Float64,
+    Int32,
+    Enumeration,
+    Boolean,
+}
+
+impl Type3 {
+    /// The XML element name.
+    pub fn xml_name(self) -> &'static str {
+        match self {
+            Type3::Float64 => "Float64",
+            Type3::Int32 => "Int32",
+            Type3::Enumeration => "Enumeration",
+            Type3::Boolean => "Boolean",
+        }
+    }
+}
+
+/// An `<EnumerationType>` of `<TypeDefinitions>`: its name and items.
+#[derive(Debug, Clone, Copy)]
+pub struct EnumerationType {
+    pub name: &'static str,
+    pub choices: &'static [Choice],
+}
 
 /// One FMI 3.0 variable (scalar or array).
 #[derive(Debug)]
@@ -26,6 +58,10 @@ pub struct Variable3<M: FmuModel + 'static> {
     pub name: String,
     pub vr: u32,
     pub var_type: VarType,
+    /// The FMI 3.0 type.
+    pub type3: Type3,
+    /// `declaredType` of an `Enumeration`.
+    pub enumeration: Option<EnumerationType>,
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Option<Initial>,
@@ -49,19 +85,21 @@ impl<M: FmuModel> Variable3<M> {
     pub fn is_empty(&self) -> bool {
         self.elements.is_empty()
     }
-    /// The FMI 3.0 type name (`Float64`, `Int32`, `Boolean`).
+    /// The FMI 3.0 type name (`Float64`, `Int32`, `Enumeration`, `Boolean`).
     pub fn type_name(&self) -> &'static str {
-        xml_type(self.var_type)
+        self.type3.xml_name()
     }
 }
 
-/// The FMI 3.0 element name of an FMI 2.0 base type.
-pub fn xml_type(t: VarType) -> &'static str {
-    match t {
-        VarType::Real => "Float64",
-        VarType::Integer => "Int32",
-        VarType::Boolean => "Boolean",
-    }
+/// The declared type name of a choice parameter: its FMI name capitalized
+/// (`allocator` → `Allocator`).
+fn type_name_of(fmi_name: &'static str) -> &'static str {
+    let mut c = fmi_name.chars();
+    let name = match c.next() {
+        Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
+        None => String::new(),
+    };
+    Box::leak(name.into_boxed_str())
 }
 
 /// The FMI 3.0 variables of a model (built once per process, see [`FmuModel::table3`]).
@@ -127,15 +165,34 @@ impl<M: FmuModel> Table3<M> {
             let Some(first) = elements.first() else {
                 continue;
             };
+            // the tables' texts name FMI 2.0 statuses (`fmi2Error`); this interface's are fmi3*
             let description = if first.causality == Causality::Independent {
                 first.description.clone()
             } else {
-                description
+                description.replace("fmi2", "fmi3")
+            };
+            let enumeration = match first.accessor {
+                Accessor::Parameter(spec, _) => match spec.kind {
+                    ParameterKind::Choice(choices) => Some(EnumerationType {
+                        name: type_name_of(spec.fmi_name),
+                        choices,
+                    }),
+                    _ => None,
+                },
+                _ => None,
+            };
+            let type3 = match (first.var_type, enumeration) {
+                (VarType::Real, _) => Type3::Float64,
+                (VarType::Boolean, _) => Type3::Boolean,
+                (VarType::Integer, Some(_)) => Type3::Enumeration,
+                (VarType::Integer, None) => Type3::Int32,
             };
             variables.push(Variable3 {
                 name,
                 vr: first.vr,
                 var_type: first.var_type,
+                type3,
+                enumeration,
                 causality: first.causality,
                 variability: first.variability,
                 initial: first.initial,
@@ -175,6 +232,17 @@ impl<M: FmuModel> Table3<M> {
     pub fn by_vr(&self, vr: u32) -> Option<&Variable3<M>> {
         let i = *self.by_vr.get(vr as usize)?;
         self.variables.get(usize::from(i))
+    }
+
+    /// The enumeration types of the variables (`<TypeDefinitions>`), each once, in order.
+    pub fn enumeration_types(&self) -> Vec<EnumerationType> {
+        let mut out: Vec<EnumerationType> = Vec::new();
+        for e in self.variables.iter().filter_map(|v| v.enumeration) {
+            if !out.iter().any(|x| x.name == e.name) {
+                out.push(e);
+            }
+        }
+        out
     }
 
     /// The variable of a name.

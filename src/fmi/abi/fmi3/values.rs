@@ -1,6 +1,6 @@
-//! `fmi3Get/Set{VariableType}`: one generic getter and one generic setter over the three base
-//! types this FMU has (Float64, Int32, Boolean), element by element through the FMI 2.0
-//! scalar accessors of each variable's elements; the other ten types have no variables, so any
+//! `fmi3Get/Set{VariableType}`: one generic getter and one generic setter over the types this
+//! FMU has (Float64, Int32, Boolean, and Int64 for the Enumerations), element by element through the FMI 2.0
+//! scalar accessors of each variable's elements; the other types have no variables, so any
 //! value reference is an error (unknown, or of another type). `nValues` must equal the sum of
 //! the element counts of the referenced variables. Setters check every value before any is
 //! stored. No heap allocation on the success path.
@@ -11,17 +11,19 @@ use super::{Fmi3Boolean, Fmi3Instance, Fmi3ValueReference, Instance3, guard3};
 use crate::fmi::abi::guard::{Failure, c_slice, c_slice_mut, fail, reject};
 use crate::fmi::abi::values::refresh_outputs;
 use crate::fmi::fmi3::state::Function;
-use crate::fmi::fmi3::variables::{Variable3, xml_type};
+use crate::fmi::fmi3::variables::{Type3, Variable3};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
-use crate::fmi::variables::{Causality, VarType, Variable};
+use crate::fmi::variables::{Causality, Variable};
 use crate::model::parameters::Value;
 
 /// A base type with variables: its C type and how one element is read and converted.
 trait Base3 {
     type C: Copy;
-    const TYPE: VarType;
+    const TYPE: Type3;
+    /// The type as the function names it (`Float64`, `Int64`, …).
+    const NAME: &'static str;
     const GET: Function;
     const SET: Function;
     fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Self::C, String>;
@@ -30,11 +32,28 @@ trait Base3 {
 
 struct Float64;
 struct Int32;
+/// Enumerations are accessed as Int64 (FMI 3.0); a value outside `i32` is no declared item.
+struct Int64;
 struct Boolean;
 
+impl Base3 for Int64 {
+    const NAME: &'static str = "Int64";
+    type C = i64;
+    const TYPE: Type3 = Type3::Enumeration;
+    const GET: Function = Function::GetInt64;
+    const SET: Function = Function::SetInt64;
+    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i64, String> {
+        d.get_integer(e).map(i64::from)
+    }
+    fn value(x: i64) -> Value {
+        Value::Integer(i32::try_from(x).unwrap_or(i32::MIN))
+    }
+}
+
 impl Base3 for Float64 {
+    const NAME: &'static str = "Float64";
     type C = f64;
-    const TYPE: VarType = VarType::Real;
+    const TYPE: Type3 = Type3::Float64;
     const GET: Function = Function::GetFloat64;
     const SET: Function = Function::SetFloat64;
     fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<f64, String> {
@@ -46,8 +65,9 @@ impl Base3 for Float64 {
 }
 
 impl Base3 for Int32 {
+    const NAME: &'static str = "Int32";
     type C = i32;
-    const TYPE: VarType = VarType::Integer;
+    const TYPE: Type3 = Type3::Int32;
     const GET: Function = Function::GetInt32;
     const SET: Function = Function::SetInt32;
     fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i32, String> {
@@ -59,8 +79,9 @@ impl Base3 for Int32 {
 }
 
 impl Base3 for Boolean {
+    const NAME: &'static str = "Boolean";
     type C = Fmi3Boolean;
-    const TYPE: VarType = VarType::Boolean;
+    const TYPE: Type3 = Type3::Boolean;
     const GET: Function = Function::GetBoolean;
     const SET: Function = Function::SetBoolean;
     fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Fmi3Boolean, String> {
@@ -74,13 +95,13 @@ impl Base3 for Boolean {
 /// The variable of a value reference, of type `ty` (`requested` names the function's type).
 fn lookup3<M: FmuModel>(
     vr: Fmi3ValueReference,
-    ty: Option<VarType>,
+    ty: Option<Type3>,
     requested: &str,
 ) -> Result<&'static Variable3<M>, Failure> {
     let v = M::table3()
         .by_vr(vr)
         .ok_or_else(|| reject(format!("unknown value reference {vr}")))?;
-    if Some(v.var_type) != ty {
+    if Some(v.type3) != ty {
         return Err(reject(format!(
             "variable {} (vr = {vr}) is of type {} but was accessed as {requested}",
             v.name,
@@ -93,12 +114,13 @@ fn lookup3<M: FmuModel>(
 /// Every variable exists with the right type; returns the sum of their element counts.
 fn count_values<M: FmuModel>(
     vrs: &[Fmi3ValueReference],
-    ty: VarType,
+    ty: Type3,
+    requested: &str,
 ) -> Result<(usize, bool), Failure> {
     let mut n = 0;
     let mut output = false;
     for &vr in vrs {
-        let v = lookup3::<M>(vr, Some(ty), xml_type(ty))?;
+        let v = lookup3::<M>(vr, Some(ty), requested)?;
         n += v.len();
         output |= v.causality == Causality::Output;
     }
@@ -124,7 +146,9 @@ fn element_message<M: FmuModel>(message: String, v: &Variable3<M>, k: usize) -> 
     } else {
         format!("(vr = {})", v.vr)
     };
-    message.replace(&format!("(vr = {e})"), &what)
+    message
+        .replace(&format!("(vr = {e})"), &what)
+        .replace("fmi2", "fmi3")
 }
 
 /// The one getter.
@@ -143,13 +167,13 @@ unsafe fn get_values<M: FmuModel, T: Base3>(
         guard3::<M, _>(instance, T::GET, |inst: &mut Instance3<M>| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "valueReferences")?;
-            let (n, output) = count_values::<M>(vrs, T::TYPE)?;
+            let (n, output) = count_values::<M>(vrs, T::TYPE, T::NAME)?;
             check_n_values(n, nValues, nvr)?;
             let out = c_slice_mut(values, nValues, "values")?;
             let status = refresh_outputs(&mut inst.data, &inst.logger, output)?;
             let mut slots = out.iter_mut();
             for &r in vrs {
-                let v = lookup3::<M>(r, Some(T::TYPE), xml_type(T::TYPE))?;
+                let v = lookup3::<M>(r, Some(T::TYPE), T::NAME)?;
                 for e in &v.elements {
                     if let Some(slot) = slots.next() {
                         *slot = T::get(&inst.data, e).map_err(reject)?;
@@ -177,12 +201,12 @@ unsafe fn set_values<M: FmuModel, T: Base3>(
         guard3::<M, _>(instance, T::SET, |inst: &mut Instance3<M>| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "valueReferences")?;
-            let (n, _) = count_values::<M>(vrs, T::TYPE)?;
+            let (n, _) = count_values::<M>(vrs, T::TYPE, T::NAME)?;
             check_n_values(n, nValues, nvr)?;
             let xs = c_slice(values, nValues, "values")?;
             let mut it = xs.iter();
             for &r in vrs {
-                let v = lookup3::<M>(r, Some(T::TYPE), xml_type(T::TYPE))?;
+                let v = lookup3::<M>(r, Some(T::TYPE), T::NAME)?;
                 for (k, e) in v.elements.iter().enumerate() {
                     if let Some(&x) = it.next() {
                         inst.data
@@ -193,7 +217,7 @@ unsafe fn set_values<M: FmuModel, T: Base3>(
             }
             let mut it = xs.iter();
             for &r in vrs {
-                let v = lookup3::<M>(r, Some(T::TYPE), xml_type(T::TYPE))?;
+                let v = lookup3::<M>(r, Some(T::TYPE), T::NAME)?;
                 for (k, e) in v.elements.iter().enumerate() {
                     if let Some(&x) = it.next() {
                         inst.data
@@ -269,6 +293,7 @@ macro_rules! typed {
 typed!(fmi3GetFloat64, fmi3SetFloat64, Float64, f64);
 typed!(fmi3GetInt32, fmi3SetInt32, Int32, i32);
 typed!(fmi3GetBoolean, fmi3SetBoolean, Boolean, Fmi3Boolean);
+typed!(fmi3GetInt64, fmi3SetInt64, Int64, i64);
 
 macro_rules! untyped {
     ($get:ident, $gv:ident, $set:ident, $sv:ident, $name:literal, $c:ty) => {
@@ -332,7 +357,6 @@ untyped!(
     "UInt32",
     u32
 );
-untyped!(fmi3GetInt64, GetInt64, fmi3SetInt64, SetInt64, "Int64", i64);
 untyped!(
     fmi3GetUInt64,
     GetUInt64,
