@@ -92,23 +92,43 @@ fn benches(c: &mut Criterion) {
         |b| b.iter(&mut fmi3),
     );
 
-    // Summary measured in the same run, interleaved to share the machine's load.
-    let n = 100_000;
+    // Summary measured in the same run: many short rounds, alternating which interface goes
+    // first, so both see the same machine load; best per interface and the median of the
+    // per-round ratios.
+    let (rounds, n) = (41, 20_000);
     let (mut a, mut b) = (f64::INFINITY, f64::INFINITY);
-    for _ in 0..7 {
-        a = a.min(per_call(n, &mut fmi2));
-        b = b.min(per_call(n, &mut fmi3));
+    let mut ratios = Vec::with_capacity(rounds);
+    for r in 0..rounds {
+        let (x, y) = if r % 2 == 0 {
+            let x = per_call(n, &mut fmi2);
+            (x, per_call(n, &mut fmi3))
+        } else {
+            let y = per_call(n, &mut fmi3);
+            (per_call(n, &mut fmi2), y)
+        };
+        a = a.min(x);
+        b = b.min(y);
+        ratios.push(y / x);
     }
+    ratios.sort_by(f64::total_cmp);
+    let median = ratios[rounds / 2];
     println!(
-        "\nfmu3_step summary (best of 7 × {n} calls; {} Real outputs = {} FMI 3.0 variables):",
+        "\nfmu3_step summary ({rounds} alternating rounds × {n} calls; {} Real outputs = {} FMI 3.0 variables):",
         vrs2.len(),
         vrs3.len()
     );
-    println!("  fmi2DoStep + fmi2GetReal(all)     {:8.3} µs", a * 1e6);
-    println!("  fmi3DoStep + fmi3GetFloat64(all)  {:8.3} µs", b * 1e6);
     println!(
-        "  ratio FMI 3.0 / FMI 2.0           {:8.3}×   target ≤ {TARGET_RATIO}×",
-        b / a
+        "  fmi2DoStep + fmi2GetReal(all)     {:8.3} µs (best round)",
+        a * 1e6
+    );
+    println!(
+        "  fmi3DoStep + fmi3GetFloat64(all)  {:8.3} µs (best round)",
+        b * 1e6
+    );
+    println!(
+        "  ratio FMI 3.0 / FMI 2.0           {:8.3}× best-to-best, {:.3}× median of rounds   target ≤ {TARGET_RATIO}×",
+        b / a,
+        median
     );
 }
 
