@@ -268,10 +268,10 @@ impl<M: FmuModel> Table3<M> {
                 let Some(dep) = t2.variables().get(index.wrapping_sub(1)) else {
                     continue;
                 };
-                if let Some(d3) = self.owner_of(dep) {
-                    if !out.contains(&d3.vr) {
-                        out.push(d3.vr);
-                    }
+                if let Some(d3) = self.owner_of(dep)
+                    && !out.contains(&d3.vr)
+                {
+                    out.push(d3.vr);
                 }
             }
         }

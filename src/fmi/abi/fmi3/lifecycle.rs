@@ -70,6 +70,7 @@ fn logger_for(
 ///
 /// # Safety
 /// Strings NULL or NUL-terminated; `logMessage` NULL or callable while the instance lives.
+#[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
 pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
     instanceName: *const c_char,
     instantiationToken: *const c_char,
@@ -196,6 +197,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
 ///
 /// # Safety
 /// `instanceName` NULL or NUL-terminated; `logMessage` NULL or callable.
+#[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
 pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
     instanceName: *const c_char,
     instantiationToken: *const c_char,
@@ -352,6 +354,7 @@ pub unsafe fn fmi3Reset<M: FmuModel>(instance: Fmi3Instance) -> Status {
 ///
 /// # Safety
 /// `instance` NULL or live; the out pointers NULL or valid for one write.
+#[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
 pub unsafe fn fmi3DoStep<M: FmuModel>(
     instance: Fmi3Instance,
     currentCommunicationPoint: f64,

@@ -27,6 +27,7 @@ macro_rules! stub {
         ///
         /// # Safety
         /// `instance` NULL or live (other arguments are not read).
+        #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
         pub unsafe fn $fname<M: FmuModel>(instance: Fmi3Instance $(, $arg: $ty)*) -> Status {
             $(let _ = $arg;)*
             // SAFETY: forwarded caller contract.
