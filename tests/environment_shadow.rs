@@ -145,7 +145,7 @@ fn eclipse_seasons_sit_around_the_equinoxes_and_last_about_45_days() {
             .rem_euclid(360.0);
         let from_equinox = (lambda - 180.0).abs().min(lambda.min(360.0 - lambda));
         assert!(from_equinox < half_width + 0.1, "eclipse at λ = {lambda}°");
-        seasons[usize::from(lambda < 90.0 || lambda > 270.0)].push((start, end));
+        seasons[usize::from(!(90.0..=270.0).contains(&lambda))].push((start, end));
     }
     let expected_days = half_width / (SUN_MEAN_MOTION * DAY).to_degrees();
     assert!((expected_days - 22.64).abs() < 0.01, "{expected_days}");

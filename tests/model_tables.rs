@@ -219,8 +219,10 @@ fn errors_name_the_parameter_in_each_vocabulary() {
             .starts_with("pv_inertia_kg_m2[1]: ")
     );
     assert!(e.to_string().contains("pv.inertia[1]"));
-    let mut p = Parameters::default();
-    p.phi = 100f64.to_radians();
+    let p = Parameters {
+        phi: 100f64.to_radians(),
+        ..Parameters::default()
+    };
     let e = p.validate().unwrap_err();
     let config = e.describe(Vocabulary::Config);
     assert!(
@@ -262,6 +264,7 @@ fn unstretched_length_follows_hookes_law_and_is_the_length_for_rigid_cables() {
 }
 
 #[test]
+#[allow(clippy::field_reassign_with_default)]
 fn config_template_round_trips_every_parameter() {
     use omega_cable::cli::config::ConfigFile;
     let mut p = Parameters::default();

@@ -828,44 +828,6 @@ fn lint_zip(path: &Path, binary_entry: &str) -> Result<(), Error> {
     Ok(())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn names(list: &[&str]) -> Vec<String> {
-        list.iter().map(|s| s.to_string()).collect()
-    }
-
-    #[test]
-    fn exports_must_be_exactly_fmi2_functions() {
-        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
-        assert!(check_exports(&all).is_ok());
-        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
-        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
-        all.push("fmi2Testing_force_state".into());
-        let e = check_exports(&all).map_err(|e| e.to_string());
-        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
-        all.pop();
-        all.push("fmi2ExtraFunction".into());
-        assert!(
-            check_exports(&all).is_err(),
-            "an fmi2 name outside the standard"
-        );
-        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
-        assert!(e.is_err_and(|m| m.contains("9 are missing")));
-    }
-
-    #[test]
-    fn a_binary_with_the_test_hooks_marker_is_refused() {
-        let mut bytes = b"\x7fELF....".to_vec();
-        assert!(check_no_test_hooks(&bytes).is_ok());
-        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
-        bytes.extend_from_slice(b"\0tail");
-        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
-        assert!(e.is_err_and(|m| m.contains("test-hooks")));
-    }
-}
-
 /// Connectors of a component in the SSD: (name, kind, SSP type element, unit).
 type SsdConnector = (String, &'static str, &'static str, Option<&'static str>);
 
@@ -997,4 +959,42 @@ fn write_station_ssp(paths: &Paths) -> Result<(), Error> {
         path.display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn names(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn exports_must_be_exactly_fmi2_functions() {
+        let mut all: Vec<String> = fmi_importer::functions::all().map(str::to_string).collect();
+        assert!(check_exports(&all).is_ok());
+        let cs_only = names(&[&COMMON_FUNCTIONS[..], &CS_FUNCTIONS[..]].concat());
+        assert!(check_exports(&cs_only).is_ok(), "ME stubs are optional");
+        all.push("fmi2Testing_force_state".into());
+        let e = check_exports(&all).map_err(|e| e.to_string());
+        assert!(e.as_ref().is_err_and(|m| m.contains("test-only")), "{e:?}");
+        all.pop();
+        all.push("fmi2ExtraFunction".into());
+        assert!(
+            check_exports(&all).is_err(),
+            "an fmi2 name outside the standard"
+        );
+        let e = check_exports(&names(&COMMON_FUNCTIONS)).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("9 are missing")));
+    }
+
+    #[test]
+    fn a_binary_with_the_test_hooks_marker_is_refused() {
+        let mut bytes = b"\x7fELF....".to_vec();
+        assert!(check_no_test_hooks(&bytes).is_ok());
+        bytes.extend_from_slice(TEST_HOOKS_MARKER.as_bytes());
+        bytes.extend_from_slice(b"\0tail");
+        let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
+        assert!(e.is_err_and(|m| m.contains("test-hooks")));
+    }
 }

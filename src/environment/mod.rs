@@ -199,6 +199,8 @@ impl EnvironmentModel {
         model.validate()?;
         environment.validate()?;
         let orbit_radius = (model.mu / (model.orbit_rate * model.orbit_rate)).cbrt();
+        // written so that NaN is refused too
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(environment.earth_radius < orbit_radius) {
             return Err(EnvironmentParameterError::EarthRadiusAboveOrbit {
                 earth_radius: environment.earth_radius,

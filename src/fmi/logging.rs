@@ -181,8 +181,11 @@ mod tests {
     use std::cell::RefCell;
     use std::rc::Rc;
 
-    /// Records what reaches the sink: (instance name, status, category, message).
-    struct Recorder(Rc<RefCell<Vec<(String, Status, String, String)>>>);
+    /// (instance name, status, category, message).
+    type Delivered = (String, Status, String, String);
+
+    /// Records what reaches the sink.
+    struct Recorder(Rc<RefCell<Vec<Delivered>>>);
 
     impl MessageSink for Recorder {
         fn deliver(&self, name: &CStr, status: Status, category: &CStr, message: &CStr) {

@@ -536,6 +536,10 @@ pub enum Layout {
 }
 
 impl Layout {
+    /// True for a layout without components (never).
+    pub const fn is_empty(self) -> bool {
+        self.len() == 0
+    }
     /// Number of scalar components.
     pub const fn len(self) -> usize {
         match self {

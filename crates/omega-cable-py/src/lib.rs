@@ -287,11 +287,7 @@ fn values_of(spec: &'static ParameterSpec, v: &Bound<'_, PyAny>) -> PyResult<Vec
 fn suggestion(name: &str) -> Option<&'static str> {
     let lower = name.to_ascii_lowercase();
     by_fmi_name(name)
-        .or_else(|| {
-            PARAMETERS
-                .iter()
-                .find(|s| s.fields.iter().any(|f| *f == name))
-        })
+        .or_else(|| PARAMETERS.iter().find(|s| s.fields.contains(&name)))
         .or_else(|| {
             PARAMETERS
                 .iter()
