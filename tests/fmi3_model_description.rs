@@ -35,6 +35,36 @@ fn checked_in_fmi3_model_description_equals_generated() {
     );
 }
 
+/// OmegaEnvironment's FMI 3.0 description from the same generic layer, checked in too.
+#[test]
+fn checked_in_environment_fmi3_model_description_equals_generated() {
+    use omega_cable::fmi::environment::EnvironmentFmu;
+    let generated = render_of::<EnvironmentFmu>();
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("modelDescription/fmi3/OmegaEnvironment.xml");
+    if std::env::var_os("OMEGA_UPDATE_MODEL_DESCRIPTION").is_some() {
+        std::fs::write(&path, &generated).unwrap();
+    }
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        on_disk == generated,
+        "{} differs from render_of::<EnvironmentFmu>(); regenerate it with \
+         `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi3_model_description`",
+        path.display()
+    );
+    let els = parse(&generated);
+    assert_eq!(els[0].attrs["fmiVersion"], "3.0");
+    let vars = variables(&els);
+    let elements: usize = vars.iter().map(|v| v.dimension.unwrap_or(1)).sum();
+    use omega_cable::fmi::model::FmuModel;
+    assert_eq!(elements, EnvironmentFmu::table().variables().len());
+    for name in ["externalForce", "externalTorque"] {
+        let v = vars.iter().find(|v| v.attrs["name"] == name).unwrap();
+        assert_eq!(v.dimension, Some(3), "{name}");
+        assert_eq!(v.attrs["causality"], "output");
+    }
+}
+
 #[derive(Debug, Clone)]
 struct El {
     name: String,

@@ -1,8 +1,10 @@
-//! The FMI 3.0 archive `target/fmu/fmi3/OmegaCable.fmu`:
+//! The FMI 3.0 archives `target/fmu/fmi3/OmegaCable.fmu` and `…/OmegaEnvironment.fmu`:
 //! 1. `modelDescription.xml` = [`omega_cable::fmi::fmi3::model_description::render_of`], equal
-//!    byte for byte to the checked-in `modelDescription/fmi3/OmegaCable.xml`, parsed back with
-//!    the importer's FMI 3.0 reader (fmiVersion 3.0, token, modelIdentifier, unique VRs);
-//! 2. the binary `libomega_cable_fmu3.so` (cdylib `omega-cable-fmu3`) exports exactly the 75
+//!    byte for byte to the checked-in `modelDescription/fmi3/<id>.xml`, parsed back with
+//!    the importer's FMI 3.0 reader (fmiVersion 3.0, token, modelIdentifier, unique VRs, as
+//!    many values as FMI 2.0 scalars);
+//! 2. the binary `libomega_cable_fmu3.so` / `libomega_environment_fmu3.so` (cdylibs
+//!    `omega-cable-fmu3`, `omega-environment-fmu3`) exports exactly the 75
 //!    `fmi3*` functions, contains no test-hooks marker, needs only glibc/libgcc_s, and
 //!    `fmi3InstantiateCoSimulation` accepts the XML's token and refuses another;
 //! 3. `documentation/index.html` (variables from the XML) and the same licenses as FMI 2.0;
@@ -15,6 +17,7 @@ use std::path::Path;
 use fmi_importer::fmi3::{Binary3, ModelDescription3};
 use fmi_importer::functions::FMI3_FUNCTIONS;
 use omega_cable::fmi::cable::CableFmu;
+use omega_cable::fmi::environment::EnvironmentFmu;
 use omega_cable::fmi::fmi3::model_description::{render_of, token_of};
 use omega_cable::fmi::model::FmuModel;
 
@@ -24,23 +27,36 @@ use crate::{
 
 const PLATFORM: &str = "x86_64-linux";
 
-/// Check and package the FMI 3.0 OmegaCable archive.
-pub fn package_cable(
+/// Check and package both FMI 3.0 archives.
+pub fn package_all(
     root: &Path,
     target: &Path,
     update: bool,
     licenses: &[(String, Vec<u8>)],
 ) -> Result<(), Error> {
-    let id = CableFmu::MODEL_IDENTIFIER;
-    let so_path = target.join("release").join("libomega_cable_fmu3.so");
+    package::<CableFmu>(root, target, update, licenses, "omega_cable_fmu3")?;
+    package::<EnvironmentFmu>(root, target, update, licenses, "omega_environment_fmu3")
+}
+
+/// Check and package the FMI 3.0 archive of `M` from the cdylib `lib<crate_name>.so`.
+fn package<M: FmuModel>(
+    root: &Path,
+    target: &Path,
+    update: bool,
+    licenses: &[(String, Vec<u8>)],
+    crate_name: &str,
+) -> Result<(), Error> {
+    let id = M::MODEL_IDENTIFIER;
+    let so_path = target.join("release").join(format!("lib{crate_name}.so"));
     let binary = std::fs::read(&so_path).map_err(|e| {
         format!(
-            "cannot read {} ({e}); build it with `cargo build --release --lib -p omega-cable-fmu3`",
-            so_path.display()
+            "cannot read {} ({e}); build it with `cargo build --release --lib -p {}`",
+            so_path.display(),
+            crate_name.replace('_', "-")
         )
     })?;
-    let xml = render_of::<CableFmu>();
-    let checked_in = root.join("modelDescription/fmi3/OmegaCable.xml");
+    let xml = render_of::<M>();
+    let checked_in = root.join(format!("modelDescription/fmi3/{id}.xml"));
     if update {
         std::fs::create_dir_all(checked_in.parent().ok_or("no parent")?)?;
         std::fs::write(&checked_in, &xml)?;
@@ -48,7 +64,7 @@ pub fn package_cable(
     }
     if std::fs::read_to_string(&checked_in).unwrap_or_default() != xml {
         return Err(format!(
-            "modelDescription (FMI 3.0): render_of::<CableFmu>() differs from the checked-in {}; \
+            "modelDescription (FMI 3.0): render_of::<{id}>() differs from the checked-in {}; \
              if intended run `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi3_model_description` \
              (or `cargo run --release -p fmu-build -- --update-model-description`) and commit it",
             checked_in.display()
@@ -70,11 +86,7 @@ pub fn package_cable(
         "3.0",
         md.root.get("fmiVersion").map(String::as_str),
     )?;
-    expect(
-        "instantiationToken",
-        token_of::<CableFmu>(),
-        Some(md.token()),
-    )?;
+    expect("instantiationToken", token_of::<M>(), Some(md.token()))?;
     expect("CoSimulation/@modelIdentifier", id, md.model_identifier())?;
     let mut seen = BTreeSet::new();
     for v in &md.variables {
@@ -87,7 +99,7 @@ pub fn package_cable(
         }
     }
     let values: usize = md.variables.iter().map(|v| v.len).sum();
-    let scalars = omega_cable::fmi::variables::variables().len();
+    let scalars = M::table().variables().len();
     if values != scalars {
         return Err(format!(
             "modelDescription (FMI 3.0): expected {scalars} values (the FMI 2.0 scalars) but the \
@@ -123,7 +135,7 @@ pub fn package_cable(
     let (needed, max_glibc) = dependencies_and_glibc(&so_path)?;
     {
         let b = Binary3::load(&so_path).map_err(|e| format!("FMI 3.0 binary: {e}"))?;
-        if let Err(e) = b.instantiate("fmu-build", token_of::<CableFmu>(), "/tmp/", false) {
+        if let Err(e) = b.instantiate("fmu-build", token_of::<M>(), "/tmp/", false) {
             return Err(
                 format!("FMI 3.0 binary: refused the XML's instantiationToken ({e})").into(),
             );

@@ -21,9 +21,10 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/release/libomega_*_fmu.so`).
 //!
-//! The FMI 3.0 archive `target/fmu/fmi3/OmegaCable.fmu` (cdylib `omega-cable-fmu3`, XML
-//! checked against `modelDescription/fmi3/OmegaCable.xml`, exports exactly the 75 `fmi3*`
-//! functions) is packaged by the `fmi3` module with the helpers of this file.
+//! The FMI 3.0 archives `target/fmu/fmi3/{OmegaCable,OmegaEnvironment}.fmu` (cdylibs
+//! `omega-cable-fmu3`, `omega-environment-fmu3`, XML checked against
+//! `modelDescription/fmi3/<id>.xml`, exports exactly the 75 `fmi3*` functions) are packaged by
+//! the `fmi3` module with the helpers of this file.
 //!
 //! Longer than 800 lines because it is the whole packaging pipeline of the FMI 2.0 FMUs and
 //! the SSP (build, binary checks, XML check, archive and lint, documentation, SSD); the FMI 3.0
@@ -137,7 +138,7 @@ fn run() -> Result<(), Error> {
     if !skip_build {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         println!(
-            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p omega-cable-fmu3 -p fmu-build --no-default-features"
+            "fmu-build: cargo build --release --lib -p omega-cable-fmu -p omega-environment-fmu -p omega-cable-fmu3 -p omega-environment-fmu3 -p fmu-build --no-default-features"
         );
         let status = Command::new(&cargo)
             // `-p fmu-build` too: cargo then unifies features exactly as for
@@ -153,6 +154,8 @@ fn run() -> Result<(), Error> {
                 "omega-environment-fmu",
                 "-p",
                 "omega-cable-fmu3",
+                "-p",
+                "omega-environment-fmu3",
                 "-p",
                 "fmu-build",
                 // The FMU links only the physics and FMI dependencies, not the CLI's.
@@ -171,7 +174,7 @@ fn run() -> Result<(), Error> {
     for t in fmu_targets() {
         package(&paths, &t, update, &licenses)?;
     }
-    fmi3::package_cable(&paths.root, &paths.target, update, &licenses)?;
+    fmi3::package_all(&paths.root, &paths.target, update, &licenses)?;
     write_station_ssp(&paths)?;
     Ok(())
 }

@@ -31,6 +31,15 @@ def test_fmi3_validate_fmu_reports_no_problem(fmu3_path):
     assert problems == [], "\n".join(problems)
 
 
+def test_fmi3_environment_fmu_validates_and_simulates(fmu3_path):
+    env = str(FMU3.with_name("OmegaEnvironment.fmu"))
+    problems = validate_fmu(env)
+    assert problems == [], "\n".join(problems)
+    r = simulate_fmu(env, stop_time=86400.0, output_interval=360.0)
+    assert r["externalForce"].shape == (241, 3)
+    assert np.max(np.abs(r["externalForce"])) > 0.0, "solar-radiation pressure while lit"
+
+
 def test_fmi3_model_description_as_fmpy_reads_it(fmu3_path):
     md = read_model_description(fmu3_path, validate=True)
     assert md.fmiVersion == "3.0"

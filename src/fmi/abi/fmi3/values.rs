@@ -116,15 +116,12 @@ fn count_values<M: FmuModel>(
     vrs: &[Fmi3ValueReference],
     ty: Type3,
     requested: &str,
-) -> Result<(usize, bool), Failure> {
+) -> Result<usize, Failure> {
     let mut n = 0;
-    let mut output = false;
     for &vr in vrs {
-        let v = lookup3::<M>(vr, Some(ty), requested)?;
-        n += v.len();
-        output |= v.causality == Causality::Output;
+        n += lookup3::<M>(vr, Some(ty), requested)?.len();
     }
-    Ok((n, output))
+    Ok(n)
 }
 
 fn check_n_values(expected: usize, actual: usize, nvr: usize) -> Result<(), Failure> {
@@ -167,19 +164,26 @@ unsafe fn get_values<M: FmuModel, T: Base3>(
         guard3::<M, _>(instance, T::GET, |inst: &mut Instance3<M>| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "valueReferences")?;
-            let (n, output) = count_values::<M>(vrs, T::TYPE, T::NAME)?;
-            check_n_values(n, nValues, nvr)?;
             let out = c_slice_mut(values, nValues, "values")?;
-            let status = refresh_outputs(&mut inst.data, &inst.logger, output)?;
-            let mut slots = out.iter_mut();
+            // one pass: the outputs are refreshed before the first output is read, the count
+            // is checked at the end (the values are undefined when the call fails)
+            let mut status = Status::Ok;
+            let mut refreshed = false;
+            let mut i = 0usize;
             for &r in vrs {
                 let v = lookup3::<M>(r, Some(T::TYPE), T::NAME)?;
+                if !refreshed && v.causality == Causality::Output {
+                    status = refresh_outputs(&mut inst.data, &inst.logger, true)?;
+                    refreshed = true;
+                }
                 for e in &v.elements {
-                    if let Some(slot) = slots.next() {
+                    if let Some(slot) = out.get_mut(i) {
                         *slot = T::get(&inst.data, e).map_err(reject)?;
                     }
+                    i += 1;
                 }
             }
+            check_n_values(i, nValues, nvr)?;
             Ok(status)
         })
     }
@@ -201,7 +205,7 @@ unsafe fn set_values<M: FmuModel, T: Base3>(
         guard3::<M, _>(instance, T::SET, |inst: &mut Instance3<M>| {
             // SAFETY: caller contract on the arrays.
             let vrs = c_slice(vr, nvr, "valueReferences")?;
-            let (n, _) = count_values::<M>(vrs, T::TYPE, T::NAME)?;
+            let n = count_values::<M>(vrs, T::TYPE, T::NAME)?;
             check_n_values(n, nValues, nvr)?;
             let xs = c_slice(values, nValues, "values")?;
             let mut it = xs.iter();
