@@ -111,6 +111,11 @@ fn benches(c: &mut Criterion) {
         ratios.push(y / x);
     }
     ratios.sort_by(f64::total_cmp);
+    let (mut g2, mut g3) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..15 {
+        g2 = g2.min(per_call(n, &mut get_only2));
+        g3 = g3.min(per_call(n, &mut get_only3));
+    }
     let median = ratios[rounds / 2];
     println!(
         "\nfmu3_step summary ({rounds} alternating rounds × {n} calls; {} Real outputs = {} FMI 3.0 variables):",
@@ -129,6 +134,11 @@ fn benches(c: &mut Criterion) {
         "  ratio FMI 3.0 / FMI 2.0           {:8.3}× best-to-best, {:.3}× median of rounds   target ≤ {TARGET_RATIO}×",
         b / a,
         median
+    );
+    println!(
+        "    of which the get of all outputs: fmi2GetReal {:.3} µs, fmi3GetFloat64 {:.3} µs",
+        g2 * 1e6,
+        g3 * 1e6
     );
 }
 
