@@ -84,6 +84,29 @@ fn benches(c: &mut Criterion) {
         t3.set(t3.get() + STEP);
         black_box(&buf3);
     };
+    // the gets alone (outputs valid: no re-evaluation)
+    let mut get2 = vec![0.0; vrs2.len()];
+    let mut get3 = vec![0.0; n3];
+    let mut get_only2 = || {
+        // SAFETY: as above.
+        let g = unsafe { get_real(comp, vrs2.as_ptr(), vrs2.len(), get2.as_mut_ptr()) };
+        assert!(g == 0, "fmi2GetReal failed: {g}");
+        black_box(&get2);
+    };
+    let mut get_only3 = || {
+        // SAFETY: as above.
+        let g = unsafe {
+            get_f64(
+                inst,
+                vrs3.as_ptr(),
+                vrs3.len(),
+                get3.as_mut_ptr(),
+                get3.len(),
+            )
+        };
+        assert!(g == 0, "fmi3GetFloat64 failed: {g}");
+        black_box(&get3);
+    };
     c.bench_function("fmu/fmi2DoStep + fmi2GetReal(all Real outputs)", |b| {
         b.iter(&mut fmi2)
     });
