@@ -25,15 +25,22 @@
 //! Options: `--update-model-description` (write render() to the checked-in file first),
 //! `--skip-build` (package the existing `target/x86_64-unknown-linux-gnu/release/libomega_*_fmu.so`).
 //!
-//! Longer than 800 lines because it is the whole packaging pipeline of both FMUs and the SSP
-//! (build, binary checks, XML check, archive and lint, documentation, SSD); the natural split
-//! is one module per step, left for when a third archive appears.
+//! The FMI 3.0 archives `target/fmu/fmi3/{OmegaCable,OmegaEnvironment}.fmu` (cdylibs
+//! `omega-cable-fmu3`, `omega-environment-fmu3`, XML checked against
+//! `modelDescription/fmi3/<id>.xml`, exports exactly the 75 `fmi3*` functions) are packaged by
+//! the `fmi3` module with the helpers of this file.
+//!
+//! Longer than 800 lines because it is the whole packaging pipeline of the FMI 2.0 FMUs and
+//! the SSP (build, binary checks, XML check, archive and lint, documentation, SSD); the FMI 3.0
+//! archive is the first step of the split into one module per archive.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+
+mod fmi3;
 
 use fmi_importer::ModelDescription;
 use fmi_importer::functions::{COMMON_FUNCTIONS, CS_FUNCTIONS, ME_FUNCTIONS};
@@ -146,6 +153,10 @@ fn run() -> Result<(), Error> {
             "omega-cable-fmu",
             "-p",
             "omega-environment-fmu",
+            "-p",
+            "omega-cable-fmu3",
+            "-p",
+            "omega-environment-fmu3",
             // The FMU links only the physics and FMI dependencies, not the CLI's.
             "--no-default-features",
         ];
@@ -177,6 +188,7 @@ fn run() -> Result<(), Error> {
     for t in fmu_targets() {
         package(&paths, &t, update, &licenses)?;
     }
+    fmi3::package_all(&paths.root, &paths.target, update, &licenses)?;
     write_station_ssp(&paths)?;
     Ok(())
 }
@@ -284,7 +296,7 @@ fn package(
         entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
     }
     write_zip(&fmu_path, &entries)?;
-    lint_zip(&fmu_path, t.id)?;
+    lint_zip(&fmu_path, &format!("binaries/linux64/{}.so", t.id))?;
 
     println!("fmu-build: wrote {}", fmu_path.display());
     let mut license_bytes = (0usize, 0usize);
@@ -461,6 +473,21 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
         .map_err(|e| format!("binary: cannot read {}: {e}", so_path.display()))?;
     check_no_test_hooks(&bytes)?;
 
+    let (needed, max_glibc) = dependencies_and_glibc(so_path)?;
+
+    // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
+    instantiate_smoke_test(so_path, t.guid)?;
+    Ok(BinaryReport {
+        exported,
+        me_stubs_missing,
+        needed,
+        max_glibc,
+    })
+}
+
+/// The binary's `NEEDED` libraries (only glibc's and libgcc_s allowed) and the highest
+/// `GLIBC_x.y` version it needs (`.gnu.version_r`, [`elf`]), refused above the baseline.
+fn dependencies_and_glibc(so_path: &Path) -> Result<(Vec<String>, String), Error> {
     // Dynamic dependencies.
     let dynamic = tool_output("readelf", &["-d", "-W"], so_path)?;
     let needed: Vec<String> = dynamic
@@ -481,19 +508,13 @@ fn check_binary(so_path: &Path, t: &FmuTarget) -> Result<BinaryReport, Error> {
     }
 
     // Symbol versions needed from glibc (.gnu.version_r): none above the baseline.
+    let bytes = std::fs::read(so_path)
+        .map_err(|e| format!("binary: cannot read {}: {e}", so_path.display()))?;
     let needs = elf::version_needs(&bytes).map_err(|e| format!("binary: {e}"))?;
     let max_glibc = elf::check_glibc_baseline(&needs, elf::GLIBC_BASELINE)
         .map_err(|e| format!("binary {}: {e}", so_path.display()))?
         .map_or_else(|| "none".to_string(), |(_, name)| name);
-
-    // The binary accepts the XML's GUID (and rejects another one): ties binary and XML (Z7).
-    instantiate_smoke_test(so_path, t.guid)?;
-    Ok(BinaryReport {
-        exported,
-        me_stubs_missing,
-        needed,
-        max_glibc,
-    })
+    Ok((needed, max_glibc))
 }
 
 /// Words that mark Rust-only test code; no exported symbol may contain one.
@@ -791,7 +812,7 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Erro
 }
 
 /// Re-read the archive and check FMI 2.0.4 §2.3 rules (fmi2-rules Z1–Z4).
-fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
+fn lint_zip(path: &Path, binary_entry: &str) -> Result<(), Error> {
     let mut archive = zip::ZipArchive::new(std::fs::File::open(path)?)?;
     let mut names = BTreeSet::new();
     for i in 0..archive.len() {
@@ -826,7 +847,7 @@ fn lint_zip(path: &Path, id: &str) -> Result<(), Error> {
     }
     for required in [
         "modelDescription.xml".to_string(),
-        format!("binaries/linux64/{id}.so"),
+        binary_entry.to_string(),
         "documentation/index.html".to_string(),
         "documentation/licenses/crates.txt".to_string(),
     ] {

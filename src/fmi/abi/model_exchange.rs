@@ -53,7 +53,7 @@ fn commit<M: FmuModel>(inst: &mut Instance<M>) -> Result<Status, Failure> {
     match outcome {
         Some(o) => {
             let t = inst.data.time;
-            super::lifecycle::evaluation_outcome(inst, o, t)
+            super::lifecycle::evaluation_outcome(&inst.logger, o, t)
         }
         None => Ok(Status::Ok),
     }
