@@ -257,6 +257,7 @@ fn srp_applied_in_the_sweep_uses_up_the_solar_pressure_margin() {
         margins: true,
         disturbance: Disturbance::new(&base, [0.0; 3], Some(ReactionMode::AntennaStationKeeping))
             .unwrap(),
+        ..SweepOptions::default()
     };
     let loaded = run_sweep_with(&base, &grid, 1800.0, 1.0, &srp, &|| {});
     let p_srp = 4.56e-6 * std::f64::consts::PI * 1500.0f64.powi(2);

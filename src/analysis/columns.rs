@@ -8,6 +8,7 @@
 //! layout, the margins of a sweep run without them, and the ranks of a partial (distributed)
 //! sweep before the merge.
 
+use super::continuous::ContinuousFigures;
 use super::ranking::robust_score;
 use super::sweep::{LayoutClass, LayoutFigures, LayoutSummary, MarginFigures};
 
@@ -110,6 +111,14 @@ fn margin(row: &SweepRow<'_>, pick: fn(&MarginFigures) -> f64) -> Cell<'static> 
         .map_or(Cell::Empty, |m| Cell::Real(pick(&m)))
 }
 
+fn continuous(row: &SweepRow<'_>, pick: fn(&ContinuousFigures) -> f64) -> Cell<'static> {
+    row.layout
+        .figures
+        .and_then(|f| f.margins)
+        .and_then(|m| m.continuous)
+        .map_or(Cell::Empty, |c| Cell::Real(pick(&c)))
+}
+
 fn count(n: usize) -> Cell<'static> {
     Cell::Count(n as u64)
 }
@@ -120,7 +129,7 @@ fn rank(r: Option<usize>) -> Cell<'static> {
 
 /// Every column of a sweep table, in order.
 #[rustfmt::skip]
-pub static SWEEP_COLUMNS: [SweepColumn; 27] = [
+pub static SWEEP_COLUMNS: [SweepColumn; 31] = [
     SweepColumn { name: "index", kind: ColumnKind::Count, description: "grid index (phi-major, then theta, then latitude)",
         cell: |r| count(r.layout.index) },
     SweepColumn { name: "phi_deg", kind: ColumnKind::Real, description: "attachment angle phi",
@@ -169,6 +178,14 @@ pub static SWEEP_COLUMNS: [SweepColumn; 27] = [
         cell: |r| margin(r, |m| m.min_axis_margin_negative_n[1]) },
     SweepColumn { name: "min_axis_margin_negative_z_N", kind: ColumnKind::Real, description: "largest constant force along -Z_b carried at every instant",
         cell: |r| margin(r, |m| m.min_axis_margin_negative_n[2]) },
+    SweepColumn { name: "continuous_min_capacity_margin_N", kind: ColumnKind::Real, description: "worst capacity margin located between the samples (Brent to 1 ms; the robust ranking uses it)",
+        cell: |r| continuous(r, |c| c.min_capacity_margin_n) },
+    SweepColumn { name: "continuous_min_capacity_margin_time_s", kind: ColumnKind::Real, description: "instant of the continuous worst capacity margin",
+        cell: |r| continuous(r, |c| c.min_capacity_margin_time_s) },
+    SweepColumn { name: "continuous_min_solar_pressure_margin_N", kind: ColumnKind::Real, description: "largest constant Sun-following force carried at every instant, between the samples too",
+        cell: |r| continuous(r, |c| c.min_solar_pressure_margin_n) },
+    SweepColumn { name: "singular_passes", kind: ColumnKind::Count, description: "instants of the day where the scaled J_b loses rank (sigma_min/sigma_max < 1e-6)",
+        cell: |r| r.layout.figures.and_then(|f| f.margins).and_then(|m| m.continuous).map_or(Cell::Empty, |c| count(c.singular_passes)) },
     SweepColumn { name: "robust_score_N_per_m", kind: ColumnKind::Real, description: "robust score: worst capacity margin per metre of reserved cable (--rank robust)",
         cell: |r| robust_score(r.layout).map_or(Cell::Empty, Cell::Real) },
     SweepColumn { name: "robust_rank", kind: ColumnKind::Count, description: "1 = best by the robust score",
@@ -218,6 +235,13 @@ mod tests {
             min_axis_margin_positive_n: [3.0, 4.0, 5.0],
             min_axis_margin_negative_n: [6.0, 7.0, 8.0],
             margin_errors: 0,
+            continuous: Some(ContinuousFigures {
+                min_capacity_margin_n: 0.5,
+                min_capacity_margin_time_s: 100.0,
+                min_solar_pressure_margin_n: 1.5,
+                singular_passes: 4,
+                evaluations: 0,
+            }),
         };
         let f = LayoutFigures {
             steps: 10,

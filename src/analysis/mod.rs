@@ -14,6 +14,7 @@
 //! | [`sweep`] | Sec. 4.3, SPEC §7 | [`run_sweep`]: every layout of a (φ, θ, λ) grid over a day |
 //! | [`ranking`](mod@ranking) | Sec. 4.3, SPEC §7, §11 | [`ranking()`], [`pareto_front`], [`robust_ranking`], [`robust_pareto_front`], [`SweepReport`] |
 //! | [`columns`] | | [`SWEEP_COLUMNS`]: the one declaration of the per-layout columns (`sweep.csv`, the Python package) |
+//! | [`continuous`] | SPEC §11 | [`analyse_day`]: margin minima and singular instants located between the samples (Brent to 1 ms) |
 //! | [`robust`] | SPEC §11 | [`smallest_tension_max`]: the smallest F_max that carries a constant disturbance all day |
 //!
 //! [`Model::run`]: crate::model::Model::run
@@ -23,6 +24,7 @@
 //! [`DayRecord`]: crate::model::DayRecord
 
 pub mod columns;
+pub mod continuous;
 pub mod day;
 pub mod figures;
 pub mod ranking;
@@ -31,6 +33,10 @@ pub mod robust;
 pub mod sweep;
 
 pub use columns::{Cell, ColumnKind, LAYOUT_CLASSES, SWEEP_COLUMNS, SweepColumn, SweepRow};
+pub use continuous::{
+    ContinuousDay, ContinuousFigures, ContinuousMinimum, SingularInstant, analyse_day,
+    refine_sweep_layout,
+};
 pub use day::{DAY_S, instant_count, run_day};
 pub use figures::DayFigures;
 pub use ranking::{
@@ -40,6 +46,6 @@ pub use reference::{FigureId, Reference, ReferenceFigure, spec8};
 pub use robust::{TensionMaxNeed, smallest_tension_max};
 pub use sweep::{
     Disturbance, GridAxis, LayoutClass, LayoutFigures, LayoutSummary, MarginFigures,
-    SharedTimeline, SweepGrid, SweepOptions, evaluate_layout, evaluate_layout_with,
-    layout_parameters, run_sweep, run_sweep_with,
+    SharedTimeline, SweepGrid, SweepOptions, evaluate_layout, evaluate_layout_options,
+    evaluate_layout_with, layout_parameters, run_sweep, run_sweep_with,
 };

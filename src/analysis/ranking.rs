@@ -10,11 +10,14 @@
 //! **Robust ranking** ([`robust_ranking`], `--rank robust`): by the score
 //!
 //! ```text
-//!   ρ = s_min / L_res   [N/m],   s_min = min over the instants of the capacity margin (SPEC §11),
+//!   ρ = s_min / L_res   [N/m],   s_min = min over the day of the capacity margin (SPEC §11),
 //!                                L_res = Σ_j max_t L_j (Eq. 33),
 //! ```
 //!
-//! the worst-case capacity margin bought per metre of reserved cable, largest first; ties by the
+//! with `s_min` the **continuous-time** minimum ([`super::continuous`], located between the
+//! samples to 1 ms; the sampled minimum only when the sweep did not refine, e.g. a table
+//! rebuilt without that column): the worst-case capacity margin bought per metre of reserved
+//! cable, largest first; ties by the
 //! larger `s_min`, then grid order; layouts without margins (rejected, or margins not computed)
 //! last. A layout infeasible at some instant has `s_min < 0` and so ranks below every layout
 //! feasible all day. [`robust_pareto_front`]: the layouts feasible at every step that no other
@@ -89,7 +92,7 @@ pub enum RankBy {
 pub fn robust_score(s: &LayoutSummary) -> Option<f64> {
     let f = s.figures?;
     let m = f.margins?;
-    Some(m.min_capacity_margin_n / f.reserved_cable_length_m)
+    Some(m.worst_capacity_margin_n() / f.reserved_cable_length_m)
 }
 
 /// Indices of `layouts` by the robust score, best first (see the module doc).
@@ -99,7 +102,7 @@ pub fn robust_ranking(layouts: &[LayoutSummary]) -> Vec<usize> {
         let m = s
             .figures
             .and_then(|f| f.margins)
-            .map(|m| m.min_capacity_margin_n);
+            .map(|m| m.worst_capacity_margin_n());
         (robust_score(s), m)
     };
     let mut order: Vec<usize> = (0..layouts.len()).collect();
@@ -132,7 +135,7 @@ pub fn robust_pareto_front(layouts: &[LayoutSummary]) -> Vec<usize> {
             Some((
                 i,
                 f.reserved_cable_length_m,
-                -m.min_capacity_margin_n,
+                -m.worst_capacity_margin_n(),
                 f.max_tension_step_n,
             ))
         })

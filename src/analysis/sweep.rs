@@ -26,6 +26,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::DAY_S;
+use super::continuous::{ContinuousFigures, refine_sweep_layout};
 use crate::environment::{
     EnvironmentModel, EnvironmentParameterError, EnvironmentParameters, ReactionMode,
 };
@@ -181,6 +182,9 @@ pub struct MarginFigures {
     pub min_axis_margin_negative_n: [f64; 3],
     /// Instants whose margins could not be computed (bad input; never expected).
     pub margin_errors: usize,
+    /// The same worst cases located between the samples ([`super::continuous`]): the
+    /// continuous-time minima of the capacity and Sun-following margins and the singular passes.
+    pub continuous: Option<ContinuousFigures>,
 }
 
 impl MarginFigures {
@@ -191,7 +195,14 @@ impl MarginFigures {
             min_axis_margin_positive_n: m.axis_plus,
             min_axis_margin_negative_n: m.axis_minus,
             margin_errors: errors as usize,
+            continuous: None,
         }
+    }
+    /// The capacity margin the robust ranking uses: the continuous-time minimum when it was
+    /// computed, else the sampled one.
+    pub fn worst_capacity_margin_n(&self) -> f64 {
+        self.continuous
+            .map_or(self.min_capacity_margin_n, |c| c.min_capacity_margin_n)
     }
     /// The largest constant force carried all day along the worst body axis direction (N).
     pub fn min_axis_margin_n(&self) -> f64 {
@@ -257,6 +268,9 @@ pub struct SweepOptions {
     pub margins: bool,
     /// External wrench applied at every instant.
     pub disturbance: Disturbance,
+    /// With the margins, also locate their worst cases between the samples
+    /// ([`super::continuous`], [`MarginFigures::continuous`]).
+    pub continuous: bool,
 }
 
 impl Default for SweepOptions {
@@ -264,6 +278,7 @@ impl Default for SweepOptions {
         Self {
             margins: true,
             disturbance: Disturbance::default(),
+            continuous: true,
         }
     }
 }
@@ -311,6 +326,9 @@ pub struct SharedTimeline {
     pub instants: Vec<SharedMechanics>,
     /// ŝ^b at each instant (the paper's Sun, [`crate::model::Mechanism::sun_direction`]).
     pub sun: Vec<Vector3<f64>>,
+    /// The external wrench the instants were computed with (the continuous-time refinement
+    /// evaluates it between them).
+    pub disturbance: Disturbance,
 }
 
 impl SharedTimeline {
@@ -336,6 +354,7 @@ impl SharedTimeline {
                 .iter()
                 .map(|&t| model.mechanism().sun_direction(t))
                 .collect(),
+            disturbance: *disturbance,
         }
     }
     /// Empty (no instant).
@@ -343,6 +362,7 @@ impl SharedTimeline {
         Self {
             instants: Vec::new(),
             sun: Vec::new(),
+            disturbance: Disturbance::default(),
         }
     }
 }
@@ -372,13 +392,30 @@ pub fn evaluate_layout(
     evaluate_layout_with(timeline, base, index, angles_deg, true)
 }
 
-/// [`evaluate_layout`], with or without the SPEC §11 margins.
+/// [`evaluate_layout`], with or without the SPEC §11 margins (with their continuous-time
+/// worst cases when computed).
 pub fn evaluate_layout_with(
     timeline: &SharedTimeline,
     base: &Parameters,
     index: usize,
     angles_deg: (f64, f64, f64),
     margins: bool,
+) -> LayoutSummary {
+    let options = SweepOptions {
+        margins,
+        ..SweepOptions::default()
+    };
+    evaluate_layout_options(timeline, base, index, angles_deg, &options)
+}
+
+/// [`evaluate_layout`] with the [`SweepOptions`] `margins` and `continuous` (the disturbance is
+/// the timeline's).
+pub fn evaluate_layout_options(
+    timeline: &SharedTimeline,
+    base: &Parameters,
+    index: usize,
+    angles_deg: (f64, f64, f64),
+    options: &SweepOptions,
 ) -> LayoutSummary {
     let (phi_deg, theta_deg, latitude_deg) = angles_deg;
     let mut summary = LayoutSummary {
@@ -397,7 +434,12 @@ pub fn evaluate_layout_with(
             return summary;
         }
     };
-    let f = run_layout(timeline, &mut model, margins);
+    let f = run_layout(
+        timeline,
+        &mut model,
+        options.margins,
+        options.margins && options.continuous,
+    );
     summary.class = match (f.feasible, f.continuous) {
         (true, true) => LayoutClass::MeetsEq32,
         (true, false) => LayoutClass::Feasible,
@@ -407,7 +449,12 @@ pub fn evaluate_layout_with(
     summary
 }
 
-fn run_layout(timeline: &SharedTimeline, model: &mut Model, margins: bool) -> LayoutFigures {
+fn run_layout(
+    timeline: &SharedTimeline,
+    model: &mut Model,
+    margins: bool,
+    continuous: bool,
+) -> LayoutFigures {
     let mut monitor = CriteriaMonitor::new();
     let mut f = LayoutFigures {
         steps: 0,
@@ -423,11 +470,15 @@ fn run_layout(timeline: &SharedTimeline, model: &mut Model, margins: bool) -> La
         margins: None,
     };
     let p = *model.parameters();
+    let n = if margins { timeline.instants.len() } else { 0 };
+    let (mut capacity, mut srp) = (Vec::with_capacity(n), Vec::with_capacity(n));
     for (k, shared) in timeline.instants.iter().enumerate() {
         let s = model.evaluate_with(shared);
         monitor.push_sample(&s);
         if margins {
             let m = model.mechanism().margins_with_sun(&p, &s, &timeline.sun[k]);
+            capacity.push(m.map_or(f64::NAN, |m| m.capacity));
+            srp.push(m.map_or(f64::NAN, |m| m.solar_pressure));
             let _ = monitor.push_margins(m);
         }
         f.steps += 1;
@@ -448,7 +499,18 @@ fn run_layout(timeline: &SharedTimeline, model: &mut Model, margins: bool) -> La
     f.reserved_cable_length_m = monitor.reserved_cable_length();
     if margins {
         let (_, errors) = monitor.margin_counts();
-        f.margins = Some(MarginFigures::from_minima(monitor.min_margins(), errors));
+        let mut m = MarginFigures::from_minima(monitor.min_margins(), errors);
+        if continuous && !capacity.is_empty() {
+            let times: Vec<f64> = timeline.instants.iter().map(|s| s.time).collect();
+            m.continuous = Some(refine_sweep_layout(
+                model,
+                &timeline.disturbance,
+                &times,
+                &capacity,
+                &srp,
+            ));
+        }
+        f.margins = Some(m);
     }
     f
 }
@@ -485,7 +547,7 @@ pub fn run_sweep_with(
     (0..grid.len())
         .into_par_iter()
         .map(|i| {
-            let s = evaluate_layout_with(&timeline, base, i, grid.layout(i), options.margins);
+            let s = evaluate_layout_options(&timeline, base, i, grid.layout(i), options);
             progress();
             s
         })

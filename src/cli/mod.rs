@@ -343,7 +343,19 @@ fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
         source: e.into(),
     })?;
     std::fs::write(&json_path, json).map_err(io_error(&json_path))?;
-    let mut written = vec![csv_path, json_path];
+    let continuous = analysis::analyse_day(
+        &model,
+        &analysis::Disturbance::default(),
+        args.model.step,
+        args.model.days,
+    );
+    let continuous_path = out.join("continuous.json");
+    let json = serde_json::to_string_pretty(&continuous).map_err(|e| CliError::Io {
+        path: continuous_path.display().to_string(),
+        source: e.into(),
+    })?;
+    std::fs::write(&continuous_path, json).map_err(io_error(&continuous_path))?;
+    let mut written = vec![csv_path, json_path, continuous_path];
     if !args.model.no_plots {
         let plots = report::plot_day(out, &records).map_err(|e| CliError::Plot {
             path: out.display().to_string(),
@@ -408,6 +420,7 @@ fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
                 axis
             ));
         }
+        s.push_str(&report::continuous_summary(&continuous));
         if figures.infeasible_samples > 0 {
             s.push_str(&format!(
                 "WARNING: the tension problem was infeasible at {} of {} steps (max residual {:.3e} N).\n",
@@ -474,6 +487,7 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
     let options = SweepOptions {
         margins: !args.no_margins,
         disturbance,
+        continuous: true,
     };
 
     let out = &args.model.out;

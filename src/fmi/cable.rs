@@ -75,6 +75,12 @@ impl FmuModel for CableFmu {
                 residual: record.residual,
                 fail: p.fail_on_infeasible,
             }
+        } else if record.margin_warning {
+            Outcome::LowMargin {
+                margin: record.interval_min_capacity_margin,
+                at: running.interval().min_time(),
+                threshold: p.margin_warning_force,
+            }
         } else if sample.status == AllocationStatus::Degenerate {
             Outcome::Degenerate
         } else {
@@ -92,6 +98,9 @@ impl FmuModel for CableFmu {
             .any(|m| !m.capacity.is_finite() || m.directional().iter().any(|x| !x.is_finite()))
         {
             return Err("non-finite margin in the running criteria");
+        }
+        if !running.interval().is_finite() {
+            return Err("non-finite interval minimum in the running criteria");
         }
         Ok(())
     }

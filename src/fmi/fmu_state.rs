@@ -31,7 +31,10 @@ pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// criteria monitor without thresholds, unstretched lengths in the record.
 /// 3: the running criteria before the current sample (direct feedthrough).
 /// 4: SPEC §11 margins and their running minima in the record and the criteria monitor.
-pub const FORMAT_VERSION: u32 = 4;
+/// 5: the interval rule's state in the criteria monitor (last capacity margin, its slope, the
+/// interval minimum, the warning pass flag and counts; `model::interval`) and
+/// `marginWarningForce` in the parameters.
+pub const FORMAT_VERSION: u32 = 5;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 

@@ -27,6 +27,13 @@ pub enum Outcome {
     /// The tension problem is infeasible: `fmi2Warning`, or `fmi2Error` + error state when
     /// `fail` (`failOnInfeasible`).
     Infeasible { residual: f64, fail: bool },
+    /// The continuous-time capacity margin of the last interval dropped below the warning
+    /// force (`fmi2Warning`, once per pass).
+    LowMargin {
+        margin: f64,
+        at: f64,
+        threshold: f64,
+    },
 }
 
 /// A model exported as an FMI 2.0 co-simulation FMU.

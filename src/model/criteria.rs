@@ -25,6 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use super::CABLE_COUNT;
 use super::capacity::CapacityError;
+use super::interval::IntervalMinimum;
 use super::margins::DisturbanceMargins;
 use super::pipeline::Sample;
 
@@ -62,6 +63,9 @@ pub struct CriteriaMonitor {
     margin_samples: u64,
     /// Instants whose margins could not be computed (bad input; the last values were kept).
     margin_errors: u64,
+    /// The continuous-time minimum of the capacity margin over the last communication
+    /// interval and the warning passes ([`super::interval`]).
+    interval: IntervalMinimum,
 }
 
 impl Default for CriteriaMonitor {
@@ -92,7 +96,17 @@ impl CriteriaMonitor {
             min_margins: DisturbanceMargins::default(),
             margin_samples: 0,
             margin_errors: 0,
+            interval: IntervalMinimum::default(),
         }
+    }
+    /// The continuous-time minimum of the capacity margin over the last interval.
+    pub fn interval(&self) -> &IntervalMinimum {
+        &self.interval
+    }
+    /// The interval state, to push the capacity margin of a new sample
+    /// ([`IntervalMinimum::push`]).
+    pub fn interval_mut(&mut self) -> &mut IntervalMinimum {
+        &mut self.interval
     }
     /// Push the sample of one time step.
     pub fn push(&mut self, tensions: &[f64; CABLE_COUNT], lengths: &[f64; CABLE_COUNT]) {

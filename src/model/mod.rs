@@ -38,6 +38,7 @@
 //! | [`dynamics`] | Sec. 4.2, Eqs. 24–26 | [`WrenchModel`]: the wrench the cables must supply |
 //! | [`tension`] | Eqs. 27–29 | tension distribution (exact 2-D QP, Clarabel reference) |
 //! | [`capacity`] | SPEC §11 | [`capacity::WrenchZonotope`]: capacity margin and directional margins of the available wrench set |
+//! | [`interval`] | SPEC §11 | [`interval::IntervalMinimum`]: continuous-time minimum of the capacity margin over each communication interval, warning passes |
 //! | [`margins`] | SPEC §11 | [`DisturbanceMargins`]: capacity margin, Sun-following SRP and body-axis margins, named by the external force they carry |
 //! | [`criteria`] | Sec. 4.3, Eqs. 30–33 | [`CriteriaMonitor`]: force continuity and cable lightweight |
 //! | [`pipeline`] | Secs. 3–4 | the one evaluation pipeline: [`Mechanism`] (steps 1–5 at time t: attitude → kinematics → wrench → allocation → criteria), [`Model`] (a parameter set + its mechanism), [`time_grid`] |
@@ -53,6 +54,7 @@ pub mod criteria;
 pub mod dynamics;
 pub mod geometry;
 pub mod inputs;
+pub mod interval;
 pub mod kinematics;
 pub mod margins;
 pub mod parameters;

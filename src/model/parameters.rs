@@ -115,6 +115,9 @@ pub struct Parameters {
     pub thermal_expansion: f64,
     /// T_ref: temperature at which the unstretched lengths are measured (SPEC §12).
     pub reference_temperature: f64,
+    /// f_w: the FMU warns once per pass when the continuous-time capacity margin of an
+    /// interval drops below this force (N, [`super::interval`]).
+    pub margin_warning_force: f64,
 }
 
 /// One entry of [`PARAMETERS`].
@@ -163,6 +166,7 @@ impl Default for Parameters {
             cable_stiffness: 0.0,
             thermal_expansion: 0.0,
             reference_temperature: 0.0,
+            margin_warning_force: 0.0,
         };
         for spec in PARAMETERS.iter() {
             for (k, v) in spec.defaults.iter().enumerate() {
@@ -373,7 +377,7 @@ pub const ALLOCATOR_CHOICES: &[Choice] = &[
 ];
 
 /// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
-pub static PARAMETERS: [ParameterSpec; 25] = [
+pub static PARAMETERS: [ParameterSpec; 26] = [
     real_parameter!(fmi: "phi", field: phi, config: "phi_deg", symbol: "φ",
         unit: Unit::Radian, display: Some(DisplayUnit::Degree), range: Range::OPEN_QUARTER_TURN,
         default: 50.0 * DEG, tunable: false, influence: Influence::Geometry, vr: 1,
@@ -535,7 +539,18 @@ pub static PARAMETERS: [ParameterSpec; 25] = [
         unit: Unit::Kelvin, display: None, range: TEMPERATURE_RANGE,
         default: 293.15, tunable: false, influence: Influence::Temperature, vr: 29,
         "Reference temperature T_ref at which the unstretched lengths are measured (20 degC, the usual metrology reference; SPEC 12)"),
+    real_parameter!(fmi: "marginWarningForce", field: margin_warning_force,
+        config: "margin_warning_force_n", symbol: "f_w",
+        unit: Unit::Newton, display: None, range: NON_NEGATIVE,
+        default: 0.1, tunable: true, influence: Influence::Nothing, vr: 30,
+        "Disturbance force (any direction) the design must carry: a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0: only when infeasible)"),
 ];
+
+/// [0, ∞).
+pub const NON_NEGATIVE: Range = Range {
+    min: Bound::Closed(0.0),
+    max: Bound::Unbounded,
+};
 
 /// Admissible α_T (1/K): |α_T| < 1e-3 — every structural cable material is well inside
 /// (steel 1.2e-5, aramid −2e-6, UHMWPE −1.2e-5 1/K) — so that with temperatures in

@@ -297,13 +297,78 @@ impl Mechanism {
             sun,
         )
     }
+    /// The SPEC §11 margins at any instant `t` (s) with the external wrench `external`, without
+    /// the tension allocation (the margins depend only on J_b, W and the bounds): what a
+    /// continuous-time refinement ([`crate::analysis::continuous`]) evaluates between samples.
+    /// Equal to [`Mechanism::margins`] of [`Mechanism::evaluate`]`(t)`. Allocation free.
+    pub fn margins_at(
+        &self,
+        parameters: &Parameters,
+        t: f64,
+        external: &Wrench,
+    ) -> Result<DisturbanceMargins, CapacityError> {
+        let m = self.mechanics(t, external);
+        disturbance_margins(
+            &m.cables.structure,
+            &m.wrench,
+            parameters.tension_min,
+            parameters.tension_max,
+            self.margin_length,
+            &self.sun_direction(t),
+        )
+    }
+    /// The SPEC §11 capacity margin alone at any instant `t` (s) (cheaper than
+    /// [`Mechanism::margins_at`]: no directional query). Allocation free.
+    pub fn capacity_margin_at(
+        &self,
+        parameters: &Parameters,
+        t: f64,
+        external: &Wrench,
+    ) -> Result<f64, CapacityError> {
+        let m = self.mechanics(t, external);
+        Ok(super::capacity::capacity_margin(
+            &m.cables.structure,
+            &m.wrench,
+            parameters.tension_min,
+            parameters.tension_max,
+            self.margin_length,
+        )?
+        .value)
+    }
+    /// The margin along the Sun-following solar pressure (`e = −ŝ^b`, [`super::margins`]) alone
+    /// at any instant `t` (s). Allocation free.
+    pub fn solar_pressure_margin_at(
+        &self,
+        parameters: &Parameters,
+        t: f64,
+        external: &Wrench,
+    ) -> Result<f64, CapacityError> {
+        use super::capacity::{WrenchNorm, WrenchZonotope};
+        let m = self.mechanics(t, external);
+        let z = WrenchZonotope::<CABLE_COUNT>::new(
+            &m.cables.structure,
+            parameters.tension_min,
+            parameters.tension_max,
+            WrenchNorm::new(self.margin_length)?,
+        )?;
+        // External force along e = −ŝ: the cables supply −e = +ŝ more.
+        let (_, dir) = z.margins(&m.wrench, &[self.sun_direction(t)])?;
+        Ok(dir[0].sigma)
+    }
+    /// The torque length of the margins' scaled wrench (SPEC §11: R_1, m).
+    pub fn margin_length(&self) -> f64 {
+        self.margin_length
+    }
     /// Steps 1–5: evaluate at `t` with `inputs.external`, compute the margins, push the
     /// sample, the cable temperatures and the margins into the running criteria `monitor`
     /// (design criteria, winch energies, backward differences, margin minima) and return the
     /// output record (with δ1, δ2 from `parameters`; unstretched lengths and winch power of
     /// SPEC §12, [`super::winch`]), plus the sample. When the margins cannot be computed (bad
     /// input: [`CapacityError`]) the record keeps the last valid margins and the monitor counts
-    /// the error ([`CriteriaMonitor::margin_counts`]); never NaN.
+    /// the error ([`CriteriaMonitor::margin_counts`]); never NaN. The continuous-time minimum
+    /// of the capacity margin since the previous sample ([`super::interval`], inputs held over
+    /// the interval) is in the record, and [`DayRecord::margin_warning`] says that it starts a
+    /// pass below `marginWarningForce`.
     pub fn step(
         &mut self,
         parameters: &Parameters,
@@ -312,10 +377,21 @@ impl Mechanism {
         monitor: &mut CriteriaMonitor,
     ) -> (DayRecord, Sample) {
         let sample = self.evaluate(parameters, t, &inputs.external);
+        let margins = self.margins(parameters, &sample);
+        let warn = monitor.interval_mut().push(
+            t,
+            margins.ok().map(|m| m.capacity),
+            |tau| {
+                self.capacity_margin_at(parameters, tau, &inputs.external)
+                    .unwrap_or(f64::INFINITY)
+            },
+            parameters.margin_warning_force,
+        );
         monitor.push_point(&sample, &inputs.cable_temperatures);
-        let _ = monitor.push_margins(self.margins(parameters, &sample));
-        let record =
+        let _ = monitor.push_margins(margins);
+        let mut record =
             DayRecord::from_sample(&sample, &inputs.cable_temperatures, monitor, parameters);
+        record.margin_warning = warn;
         (record, sample)
     }
 }

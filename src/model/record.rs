@@ -69,6 +69,12 @@ pub struct DayRecord {
     pub margins: DisturbanceMargins,
     /// Running minima of the margins since the start (N).
     pub min_margins: DisturbanceMargins,
+    /// Continuous-time minimum of the capacity margin over the interval since the previous
+    /// sample (N; [`super::interval`]).
+    pub interval_min_capacity_margin: f64,
+    /// This sample's interval starts a pass below `marginWarningForce` (the FMU logs a Warning;
+    /// not an output).
+    pub margin_warning: bool,
 }
 
 impl DayRecord {
@@ -141,6 +147,8 @@ impl DayRecord {
             winch_energy_drawn: monitor.winch_energy_drawn(),
             margins: *monitor.margins(),
             min_margins: *monitor.min_margins(),
+            interval_min_capacity_margin: monitor.interval().min(),
+            margin_warning: false,
         }
     }
 }
@@ -292,7 +300,7 @@ use Influence::{Geometry, Temperature, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 44] = [
+pub static OUTPUTS: [OutputSpec; 45] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -350,6 +358,8 @@ pub static OUTPUTS: [OutputSpec; 44] = [
         "Running min of axisMarginPositive: largest constant force along +@ carried so far", (|r, k| at(&r.min_margins.axis_plus, k), |r, k, x| put(&mut r.min_margins.axis_plus, k, x))),
     real("minAxisMarginNegative[#]", "min_axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 435, 1,
         "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
+    real("intervalMinCapacityMargin", "interval_min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 440, 1,
+        "Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

@@ -14,6 +14,7 @@
 //!   over a (φ, θ) grid.
 //! - [`sweep`]: a finished sweep as `sweep.csv`, heat maps and the printed summary.
 
+mod continuous;
 mod csv_out;
 mod figures;
 mod plot;
@@ -24,6 +25,7 @@ pub use sweep::{
     sweep_summary, write_sweep_csv,
 };
 
+pub use continuous::continuous_summary;
 pub use csv_out::{csv_header, write_csv};
 pub use figures::{FigureRow, reference_markdown_table};
 pub use plot::{HeatCell, plot_day, plot_heat_map, plot_system_tensions};

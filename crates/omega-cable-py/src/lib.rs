@@ -850,7 +850,8 @@ fn sweep_chunk<'py>(
 
 /// Places (1 = best) of every layout in the two rankings of the command line
 /// ([`analysis::ranking`], [`analysis::robust_ranking`]), on layouts rebuilt from the only
-/// columns they read: class code, Eq. 33, Eq. 30 and the worst capacity margin (NaN: no
+/// columns they read: class code, Eq. 33, Eq. 30 and the worst capacity margin — the
+/// continuous-time one, `continuous_min_capacity_margin_N`, which the robust ranking uses (NaN: no
 /// margins). Returns `{"rank": u64 array, "robust_rank": u64 array, "robust_rank_missing": bool
 /// array}`.
 #[pyfunction]
@@ -903,6 +904,7 @@ fn rank<'py>(
                             min_axis_margin_positive_n: [0.0; 3],
                             min_axis_margin_negative_n: [0.0; 3],
                             margin_errors: 0,
+                            continuous: None,
                         }),
                     }),
                     rejected: None,

@@ -279,6 +279,21 @@ pub(super) fn evaluation_outcome<M: FmuModel>(
                 Ok(Status::Warning)
             }
         }
+        Outcome::LowMargin {
+            margin,
+            at,
+            threshold,
+        } => {
+            inst.log(
+                Status::Warning,
+                &format!(
+                    "capacity margin {margin:.3e} N at t = {at:.3} s (between communication points, \
+                     intervalMinCapacityMargin) is below marginWarningForce = {threshold} N: a \
+                     disturbance of that size is not carried"
+                ),
+            );
+            Ok(Status::Warning)
+        }
     }
 }
 

@@ -77,9 +77,9 @@ def _merge(parts: List[Tuple[int, Dict[str, Any]]]) -> Dict[str, Any]:
 
 
 def _rank_keys(cols: Mapping[str, Any]) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """The columns the two rankings read (`_native.rank`): class, Eq. 33, Eq. 30, worst margin."""
+    """The columns the two rankings read (`_native.rank`): class, Eq. 33, Eq. 30, continuous worst margin."""
     c = cols["columns"]
-    return (c["class"], c["reserved_cable_length_m"], c["max_tension_step_N"], c["min_capacity_margin_N"])
+    return (c["class"], c["reserved_cable_length_m"], c["max_tension_step_N"], c["continuous_min_capacity_margin_N"])
 
 
 def _chunks(n: int, first: int, size: int) -> List[Tuple[int, int]]:

@@ -1,0 +1,276 @@
+//! The continuous-time minimum of the capacity margin over one communication interval (issue
+//! 13 item 3): what the FMU reports as `intervalMinCapacityMargin` and the day run as the column
+//! `interval_min_capacity_margin_N`, and the Warning once per pass below the margin of a
+//! configurable disturbance (`marginWarningForce`). Also the one bounded minimiser
+//! ([`brent_minimize`]) the analysis layer's refinement uses ([`crate::analysis::continuous`]).
+//!
+//! # Interval rule (cheap enough for every FMU step)
+//!
+//! At the communication points t_k the margin s_k is computed anyway. The monitor keeps s_k and
+//! the slope of s arriving at t_k. Over `[t_k, t_{k+1}]` the minimum is `min(s_k, s_{k+1})`
+//! unless the margin leaves t_k decreasing (slope < 0) and arrives at t_{k+1} increasing: then
+//! the interval holds an interior local minimum, refined by Brent to [`TIME_TOLERANCE_S`]
+//! (about 25 exact evaluations, [`crate::model::Mechanism::capacity_margin_at`]). The slope at
+//! t_{k+1} is the secant when the margin rose over the interval, and otherwise a one-sided
+//! difference over `δ = min(1 s, h/8)` (one extra evaluation, on about half the steps). An
+//! interval whose margin dips and recovers between two samples with a positive slope at t_k is
+//! not refined (the analysis layer's [`crate::analysis::continuous`] bounds that case); the
+//! singular passes of the paper's layout are V-shaped dips, always caught (tested).
+//!
+//! The inputs (external wrench) are held over the interval at their values of the step (the
+//! co-simulation zero-order hold).
+
+use serde::{Deserialize, Serialize};
+
+/// Time tolerance of the refined minima (s).
+pub const TIME_TOLERANCE_S: f64 = 1e-3;
+
+/// Bounded Brent minimisation of `f` on `[a, b]` (golden section with parabolic steps; the
+/// algorithm of Brent 1973 / scipy's `fminbound`) to an absolute tolerance `xtol` in x.
+/// Returns `(x, f(x), evaluations)`. `f` should be unimodal on `[a, b]`; otherwise a local
+/// minimum is found.
+pub fn brent_minimize(
+    f: &mut impl FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    xtol: f64,
+) -> (f64, f64, usize) {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1; // (3 − √5)/2
+    const REL: f64 = 1e-12;
+    const MAX_EVALUATIONS: usize = 200;
+    let (mut a, mut b) = (a.min(b), a.max(b));
+    let mut fulc = a + GOLDEN * (b - a);
+    let (mut nfc, mut xf) = (fulc, fulc);
+    let (mut rat, mut e) = (0.0_f64, 0.0_f64);
+    let mut fx = f(xf);
+    let mut evaluations = 1;
+    let (mut ffulc, mut fnfc) = (fx, fx);
+    let mut xm = 0.5 * (a + b);
+    let mut tol1 = REL * xf.abs() + xtol / 3.0;
+    let mut tol2 = 2.0 * tol1;
+    while (xf - xm).abs() > tol2 - 0.5 * (b - a) && evaluations < MAX_EVALUATIONS {
+        let mut golden = true;
+        if e.abs() > tol1 {
+            golden = false;
+            let mut r = (xf - nfc) * (fx - ffulc);
+            let mut q = (xf - fulc) * (fx - fnfc);
+            let mut p = (xf - fulc) * q - (xf - nfc) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            r = e;
+            e = rat;
+            if p.abs() < (0.5 * q * r).abs() && p > q * (a - xf) && p < q * (b - xf) {
+                rat = p / q;
+                let x = xf + rat;
+                if (x - a) < tol2 || (b - x) < tol2 {
+                    rat = if xm >= xf { tol1 } else { -tol1 };
+                }
+            } else {
+                golden = true;
+            }
+        }
+        if golden {
+            e = if xf >= xm { a - xf } else { b - xf };
+            rat = GOLDEN * e;
+        }
+        let step = if rat >= 0.0 { 1.0 } else { -1.0 } * rat.abs().max(tol1);
+        let x = xf + step;
+        let fu = f(x);
+        evaluations += 1;
+        if fu <= fx {
+            if x >= xf {
+                a = xf;
+            } else {
+                b = xf;
+            }
+            (fulc, ffulc) = (nfc, fnfc);
+            (nfc, fnfc) = (xf, fx);
+            (xf, fx) = (x, fu);
+        } else {
+            if x < xf {
+                a = x;
+            } else {
+                b = x;
+            }
+            if fu <= fnfc || nfc == xf {
+                (fulc, ffulc) = (nfc, fnfc);
+                (nfc, fnfc) = (x, fu);
+            } else if fu <= ffulc || fulc == xf || fulc == nfc {
+                (fulc, ffulc) = (x, fu);
+            }
+        }
+        xm = 0.5 * (a + b);
+        tol1 = REL * xf.abs() + xtol / 3.0;
+        tol2 = 2.0 * tol1;
+    }
+    (xf, fx, evaluations)
+}
+
+/// The running state of the interval rule (module doc), carried in the FMU state.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct IntervalMinimum {
+    /// A previous capacity margin exists.
+    started: bool,
+    /// Time of the last sample (s).
+    last_time: f64,
+    /// Capacity margin at the last sample (N).
+    last_capacity: f64,
+    /// Slope of the capacity margin arriving at the last sample (N/s).
+    last_slope: f64,
+    /// Minimum over the last interval (N).
+    min: f64,
+    /// Its instant (s).
+    min_time: f64,
+    /// The last interval was below the warning force.
+    below: bool,
+    /// Passes below the warning force so far.
+    passes: u64,
+    /// Intervals refined so far.
+    refined: u64,
+}
+
+impl IntervalMinimum {
+    /// Minimum of the capacity margin over the last interval (N; the sample's own value at the
+    /// first sample, 0 before any).
+    pub fn min(&self) -> f64 {
+        self.min
+    }
+    /// The instant of [`Self::min`] (s).
+    pub fn min_time(&self) -> f64 {
+        self.min_time
+    }
+    /// Passes below the warning force so far (a pass: consecutive intervals below it).
+    pub fn passes(&self) -> u64 {
+        self.passes
+    }
+    /// Intervals refined by Brent so far.
+    pub fn refined(&self) -> u64 {
+        self.refined
+    }
+    /// Every stored number is finite.
+    pub fn is_finite(&self) -> bool {
+        [
+            self.last_time,
+            self.last_capacity,
+            self.last_slope,
+            self.min,
+            self.min_time,
+        ]
+        .iter()
+        .all(|x| x.is_finite())
+    }
+    /// Push the capacity margin `capacity` (None: could not be computed; the state is kept)
+    /// sampled at `t`, with `margin(τ)` the exact capacity margin at any τ of the interval;
+    /// `warning` the warning force (N). Returns true when this interval starts a new pass
+    /// below `warning` (log the Warning once).
+    pub fn push(
+        &mut self,
+        t: f64,
+        capacity: Option<f64>,
+        mut margin: impl FnMut(f64) -> f64,
+        warning: f64,
+    ) -> bool {
+        let Some(s) = capacity.filter(|s| s.is_finite()) else {
+            return false;
+        };
+        if !self.started || !(t > self.last_time) {
+            // First sample (or no time elapsed): the interval is the instant itself; the slope
+            // leaving it from one extra evaluation a second later.
+            if !self.started {
+                let d = 1.0;
+                let ahead = margin(t + d);
+                self.last_slope = if ahead.is_finite() {
+                    (ahead - s) / d
+                } else {
+                    0.0
+                };
+            }
+            self.started = true;
+            self.min = s;
+            self.min_time = t;
+        } else {
+            let h = t - self.last_time;
+            let secant = (s - self.last_capacity) / h;
+            let end_slope = if secant >= 0.0 {
+                secant
+            } else {
+                let d = (h / 8.0).min(1.0);
+                let before = margin(t - d);
+                if before.is_finite() {
+                    (s - before) / d
+                } else {
+                    secant
+                }
+            };
+            let (mut m, mut mt) = if s < self.last_capacity {
+                (s, t)
+            } else {
+                (self.last_capacity, self.last_time)
+            };
+            if self.last_slope < 0.0 && end_slope > 0.0 {
+                self.refined += 1;
+                let mut f = |x: f64| {
+                    let v = margin(x);
+                    if v.is_finite() { v } else { f64::INFINITY }
+                };
+                let (x, v, _) = brent_minimize(&mut f, self.last_time, t, TIME_TOLERANCE_S);
+                if v < m {
+                    (m, mt) = (v, x);
+                }
+            }
+            self.min = m;
+            self.min_time = mt;
+            self.last_slope = end_slope;
+        }
+        self.last_time = t;
+        self.last_capacity = s;
+        let below = self.min < warning;
+        let new_pass = below && !self.below;
+        self.below = below;
+        if new_pass {
+            self.passes += 1;
+        }
+        new_pass
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn brent_finds_smooth_and_kinked_minima_to_the_tolerance() {
+        let (x, fx, n) = brent_minimize(&mut |x: f64| (x - 1.234_567).powi(2), 0.0, 3.0, 1e-6);
+        assert!((x - 1.234_567).abs() < 1e-6 && fx < 1e-11, "{x} {fx}");
+        assert!(n < 20, "{n} evaluations on a parabola");
+        let (x, _, n) = brent_minimize(&mut |x: f64| (x - 5609.16).abs(), 5400.0, 5760.0, 1e-3);
+        assert!((x - 5609.16).abs() < 1e-3, "{x}");
+        assert!(n < 60, "{n}");
+    }
+
+    #[test]
+    fn a_v_dip_between_samples_is_found_and_warned_once() {
+        // V-shaped dip to 0 at t = 150 between samples 0, 360, 720 …
+        let f = |t: f64| ((t - 510.0).abs() * 0.01).min(5.0);
+        let mut m = IntervalMinimum::default();
+        let mut warnings = 0;
+        for k in 0..6 {
+            let t = k as f64 * 360.0;
+            if m.push(t, Some(f(t)), f, 0.5) {
+                warnings += 1;
+            }
+            if k == 2 {
+                assert!(
+                    m.min() < 1e-4 && (m.min_time() - 510.0).abs() < 1e-3,
+                    "{m:?}"
+                );
+            }
+        }
+        assert_eq!(warnings, 1);
+        assert_eq!(m.passes(), 1);
+        assert_eq!(m.refined(), 1);
+    }
+}
