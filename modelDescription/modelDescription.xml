@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{bf071c28-c517-8566-9bff-7687d2e7fb91}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{c80b74ce-5b17-8b2d-8d82-cb59763d967a}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -185,457 +185,464 @@
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
     <!-- index 31 -->
+    <ScalarVariable name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0: only when infeasible)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 32 -->
     <ScalarVariable name="externalForce[1]" valueReference="100" description="External force on concentrator + PV, X_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="externalForce[2]" valueReference="101" description="External force on concentrator + PV, Y_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="externalForce[3]" valueReference="102" description="External force on concentrator + PV, Z_b component" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="externalTorque[1]" valueReference="103" description="External torque about O_b, X_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="externalTorque[2]" valueReference="104" description="External torque about O_b, Y_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="externalTorque[3]" valueReference="105" description="External torque about O_b, Z_b component" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="cableTemperature[1]" valueReference="106" description="Temperature T_1 of cable 1 for its thermal strain alpha_T (T_1 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="cableTemperature[2]" valueReference="107" description="Temperature T_2 of cable 2 for its thermal strain alpha_T (T_2 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="cableTemperature[3]" valueReference="108" description="Temperature T_3 of cable 3 for its thermal strain alpha_T (T_3 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="cableTemperature[4]" valueReference="109" description="Temperature T_4 of cable 4 for its thermal strain alpha_T (T_4 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="cableTemperature[5]" valueReference="110" description="Temperature T_5 of cable 5 for its thermal strain alpha_T (T_5 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="cableTemperature[6]" valueReference="111" description="Temperature T_6 of cable 6 for its thermal strain alpha_T (T_6 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="cableTemperature[7]" valueReference="112" description="Temperature T_7 of cable 7 for its thermal strain alpha_T (T_7 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="cableTemperature[8]" valueReference="113" description="Temperature T_8 of cable 8 for its thermal strain alpha_T (T_8 - T_ref) (SPEC 12)" causality="input" variability="continuous">
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="concentrator.alpha" valueReference="200" description="Concentrator x-y-z Euler angle alpha relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="concentrator.beta" valueReference="201" description="Concentrator x-y-z Euler angle beta relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="concentrator.gamma" valueReference="202" description="Concentrator x-y-z Euler angle gamma relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="concentrator.alphaRate" valueReference="203" description="Time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="concentrator.betaRate" valueReference="204" description="Time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="concentrator.gammaRate" valueReference="205" description="Time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="concentrator.alphaAcc" valueReference="206" description="Second time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="concentrator.betaAcc" valueReference="207" description="Second time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="concentrator.gammaAcc" valueReference="208" description="Second time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="pv.alpha" valueReference="210" description="PV array z-x-y Euler angle alpha relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="pv.beta" valueReference="211" description="PV array z-x-y Euler angle beta relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="pv.gamma" valueReference="212" description="PV array z-x-y Euler angle gamma relative to the body frame b" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="pv.alphaRate" valueReference="213" description="Time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="pv.betaRate" valueReference="214" description="Time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="pv.gammaRate" valueReference="215" description="Time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/h"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="pv.alphaAcc" valueReference="216" description="Second time derivative of alpha" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="pv.betaAcc" valueReference="217" description="Second time derivative of beta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="pv.gammaAcc" valueReference="218" description="Second time derivative of gamma" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" displayUnit="deg/h2"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="cable[1].length" valueReference="300" description="Length L_1 of cable 1 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="cable[1].lengthRate" valueReference="301" description="Length rate of cable 1 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="cable[1].tension" valueReference="302" description="Tension F_1 of cable 1 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="cable[1].unstretchedLength" valueReference="303" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_1 - T_ref))) winch 1 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="cable[1].unstretchedLengthRate" valueReference="304" description="Rate of L0 of cable 1: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="cable[1].winchPower" valueReference="305" description="Mechanical power P = -F dL/dt of winch 1: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 70 -->
     <ScalarVariable name="cable[2].length" valueReference="310" description="Length L_2 of cable 2 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 71 -->
     <ScalarVariable name="cable[2].lengthRate" valueReference="311" description="Length rate of cable 2 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 72 -->
     <ScalarVariable name="cable[2].tension" valueReference="312" description="Tension F_2 of cable 2 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 73 -->
     <ScalarVariable name="cable[2].unstretchedLength" valueReference="313" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_2 - T_ref))) winch 2 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 74 -->
     <ScalarVariable name="cable[2].unstretchedLengthRate" valueReference="314" description="Rate of L0 of cable 2: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 75 -->
     <ScalarVariable name="cable[2].winchPower" valueReference="315" description="Mechanical power P = -F dL/dt of winch 2: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 76 -->
     <ScalarVariable name="cable[3].length" valueReference="320" description="Length L_3 of cable 3 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 77 -->
     <ScalarVariable name="cable[3].lengthRate" valueReference="321" description="Length rate of cable 3 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 78 -->
     <ScalarVariable name="cable[3].tension" valueReference="322" description="Tension F_3 of cable 3 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 79 -->
     <ScalarVariable name="cable[3].unstretchedLength" valueReference="323" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_3 - T_ref))) winch 3 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 80 -->
     <ScalarVariable name="cable[3].unstretchedLengthRate" valueReference="324" description="Rate of L0 of cable 3: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 81 -->
     <ScalarVariable name="cable[3].winchPower" valueReference="325" description="Mechanical power P = -F dL/dt of winch 3: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 82 -->
     <ScalarVariable name="cable[4].length" valueReference="330" description="Length L_4 of cable 4 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 83 -->
     <ScalarVariable name="cable[4].lengthRate" valueReference="331" description="Length rate of cable 4 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 84 -->
     <ScalarVariable name="cable[4].tension" valueReference="332" description="Tension F_4 of cable 4 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 85 -->
     <ScalarVariable name="cable[4].unstretchedLength" valueReference="333" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_4 - T_ref))) winch 4 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 86 -->
     <ScalarVariable name="cable[4].unstretchedLengthRate" valueReference="334" description="Rate of L0 of cable 4: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 87 -->
     <ScalarVariable name="cable[4].winchPower" valueReference="335" description="Mechanical power P = -F dL/dt of winch 4: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 88 -->
     <ScalarVariable name="cable[5].length" valueReference="340" description="Length L_5 of cable 5 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 89 -->
     <ScalarVariable name="cable[5].lengthRate" valueReference="341" description="Length rate of cable 5 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 90 -->
     <ScalarVariable name="cable[5].tension" valueReference="342" description="Tension F_5 of cable 5 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 91 -->
     <ScalarVariable name="cable[5].unstretchedLength" valueReference="343" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_5 - T_ref))) winch 5 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 92 -->
     <ScalarVariable name="cable[5].unstretchedLengthRate" valueReference="344" description="Rate of L0 of cable 5: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 93 -->
     <ScalarVariable name="cable[5].winchPower" valueReference="345" description="Mechanical power P = -F dL/dt of winch 5: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 94 -->
     <ScalarVariable name="cable[6].length" valueReference="350" description="Length L_6 of cable 6 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 95 -->
     <ScalarVariable name="cable[6].lengthRate" valueReference="351" description="Length rate of cable 6 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 96 -->
     <ScalarVariable name="cable[6].tension" valueReference="352" description="Tension F_6 of cable 6 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 97 -->
     <ScalarVariable name="cable[6].unstretchedLength" valueReference="353" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_6 - T_ref))) winch 6 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 98 -->
     <ScalarVariable name="cable[6].unstretchedLengthRate" valueReference="354" description="Rate of L0 of cable 6: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 99 -->
     <ScalarVariable name="cable[6].winchPower" valueReference="355" description="Mechanical power P = -F dL/dt of winch 6: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 100 -->
     <ScalarVariable name="cable[7].length" valueReference="360" description="Length L_7 of cable 7 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 101 -->
     <ScalarVariable name="cable[7].lengthRate" valueReference="361" description="Length rate of cable 7 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 102 -->
     <ScalarVariable name="cable[7].tension" valueReference="362" description="Tension F_7 of cable 7 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 103 -->
     <ScalarVariable name="cable[7].unstretchedLength" valueReference="363" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_7 - T_ref))) winch 7 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 104 -->
     <ScalarVariable name="cable[7].unstretchedLengthRate" valueReference="364" description="Rate of L0 of cable 7: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 105 -->
     <ScalarVariable name="cable[7].winchPower" valueReference="365" description="Mechanical power P = -F dL/dt of winch 7: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 106 -->
     <ScalarVariable name="cable[8].length" valueReference="370" description="Length L_8 of cable 8 (Eq. 17)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 107 -->
     <ScalarVariable name="cable[8].lengthRate" valueReference="371" description="Length rate of cable 8 (Eq. 23 corrected)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 108 -->
     <ScalarVariable name="cable[8].tension" valueReference="372" description="Tension F_8 of cable 8 (Eq. 29)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 109 -->
     <ScalarVariable name="cable[8].unstretchedLength" valueReference="373" description="Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_8 - T_ref))) winch 8 must pay out (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 110 -->
     <ScalarVariable name="cable[8].unstretchedLengthRate" valueReference="374" description="Rate of L0 of cable 8: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="m/h"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 111 -->
     <ScalarVariable name="cable[8].winchPower" valueReference="375" description="Mechanical power P = -F dL/dt of winch 8: positive when it reels in against the tension (SPEC 12)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 112 -->
     <ScalarVariable name="wrench.force[1]" valueReference="400" description="Force the cables must supply, X_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 113 -->
     <ScalarVariable name="wrench.force[2]" valueReference="401" description="Force the cables must supply, Y_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 114 -->
     <ScalarVariable name="wrench.force[3]" valueReference="402" description="Force the cables must supply, Z_b (external input subtracted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 115 -->
     <ScalarVariable name="wrench.torque[1]" valueReference="403" description="Torque about O_b the cables must supply, X_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 116 -->
     <ScalarVariable name="wrench.torque[2]" valueReference="404" description="Torque about O_b the cables must supply, Y_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 117 -->
     <ScalarVariable name="wrench.torque[3]" valueReference="405" description="Torque about O_b the cables must supply, Z_b" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 118 -->
     <ScalarVariable name="tensionFeasible" valueReference="410" description="A tension within the bounds supplies the required wrench" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 119 -->
     <ScalarVariable name="tensionResidual" valueReference="411" description="Equality residual |J_b F - W|" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 120 -->
     <ScalarVariable name="maxTensionStep" valueReference="412" description="Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 121 -->
     <ScalarVariable name="maxTensionSecondDifference" valueReference="413" description="Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 122 -->
     <ScalarVariable name="tensionContinuous" valueReference="414" description="Eq. 32 holds so far (steps &lt;= delta1, second differences &lt;= delta2)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 123 -->
     <ScalarVariable name="reservedCableLength" valueReference="415" description="Running sum over cables of max_t L_j (Eq. 33)" causality="output" variability="discrete" initial="calculated">
       <Real unit="m" min="0"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 124 -->
     <ScalarVariable name="winchPower" valueReference="416" description="Total winch power sum_j P_j, P_j = -F_j dL_j/dt (positive: the winches do work on the cables; 0 to round-off when W = 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 125 -->
     <ScalarVariable name="winchPowerDrawn" valueReference="417" description="Power drawn by winch motors without regeneration, sum_j max(P_j, 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="W" min="0"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 126 -->
     <ScalarVariable name="winchEnergy" valueReference="418" description="Running signed winch energy, integral of sum_j P_j dt since the start (trapezoid rule over communication points)" causality="output" variability="discrete" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 127 -->
     <ScalarVariable name="winchEnergyDrawn" valueReference="419" description="Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)" causality="output" variability="discrete" initial="calculated">
       <Real unit="J" min="0"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 128 -->
     <ScalarVariable name="capacityMargin" valueReference="420" description="SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 129 -->
     <ScalarVariable name="solarPressureMargin" valueReference="421" description="Largest additional external force along -s (away from the paper&apos;s Sun, SPEC 10) the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 130 -->
     <ScalarVariable name="axisMarginPositive[1]" valueReference="422" description="Largest additional external force along +X_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 131 -->
     <ScalarVariable name="axisMarginPositive[2]" valueReference="423" description="Largest additional external force along +Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 132 -->
     <ScalarVariable name="axisMarginPositive[3]" valueReference="424" description="Largest additional external force along +Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 133 -->
     <ScalarVariable name="axisMarginNegative[1]" valueReference="425" description="Largest additional external force along -X_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 134 -->
     <ScalarVariable name="axisMarginNegative[2]" valueReference="426" description="Largest additional external force along -Y_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 135 -->
     <ScalarVariable name="axisMarginNegative[3]" valueReference="427" description="Largest additional external force along -Z_b the cables carry" causality="output" variability="continuous" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 136 -->
     <ScalarVariable name="minCapacityMargin" valueReference="430" description="Running min of capacityMargin over communication points" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 137 -->
     <ScalarVariable name="minSolarPressureMargin" valueReference="431" description="Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 138 -->
     <ScalarVariable name="minAxisMarginPositive[1]" valueReference="432" description="Running min of axisMarginPositive: largest constant force along +X_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 139 -->
     <ScalarVariable name="minAxisMarginPositive[2]" valueReference="433" description="Running min of axisMarginPositive: largest constant force along +Y_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 140 -->
     <ScalarVariable name="minAxisMarginPositive[3]" valueReference="434" description="Running min of axisMarginPositive: largest constant force along +Z_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 141 -->
     <ScalarVariable name="minAxisMarginNegative[1]" valueReference="435" description="Running min of axisMarginNegative: largest constant force along -X_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 142 -->
     <ScalarVariable name="minAxisMarginNegative[2]" valueReference="436" description="Running min of axisMarginNegative: largest constant force along -Y_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 143 -->
     <ScalarVariable name="minAxisMarginNegative[3]" valueReference="437" description="Running min of axisMarginNegative: largest constant force along -Z_b carried so far" causality="output" variability="discrete" initial="calculated">
       <Real unit="N" min="0"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
@@ -655,87 +662,88 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="66" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="67" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="68" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="69" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="67" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="68" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="69" dependencies="32 33 34 35 36 37"/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="72" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="73" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="74" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="73" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="74" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="75" dependencies="32 33 34 35 36 37"/>
       <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="78" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="79" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="80" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="81" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="79" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="80" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="81" dependencies="32 33 34 35 36 37"/>
       <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="84" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="85" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="86" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="87" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="85" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="86" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="87" dependencies="32 33 34 35 36 37"/>
       <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="90" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="91" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="92" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="93" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="91" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="92" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="93" dependencies="32 33 34 35 36 37"/>
       <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="96" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="97" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="98" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="99" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="97" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="98" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="99" dependencies="32 33 34 35 36 37"/>
       <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="102" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="103" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="104" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="105" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="103" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="104" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="105" dependencies="32 33 34 35 36 37"/>
       <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="108" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="109" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="110" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="111" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="112" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="113" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="114" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="115" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="116" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="117" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="118" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="119" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="120" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="121" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="124" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="125" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="126" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="127" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="128" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="129" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="130" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="131" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="132" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="133" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="134" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="135" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="136" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="137" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="138" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="139" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="140" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="141" dependencies="31 32 33 34 35 36"/>
-      <Unknown index="142" dependencies="31 32 33 34 35 36"/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="109" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="110" dependencies="32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="111" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="112" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="113" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="114" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="115" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="116" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="117" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="118" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="119" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="120" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="121" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="122" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="125" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="126" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="127" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="128" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="129" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="130" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="131" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="132" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="133" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="134" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="135" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="136" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="137" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="138" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="139" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="140" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="141" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="142" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="143" dependencies="32 33 34 35 36 37"/>
+      <Unknown index="144" dependencies="32 33 34 35 36 37"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="45" dependencies="16 17 27"/>
       <Unknown index="46" dependencies="16 17 27"/>
       <Unknown index="47" dependencies="16 17 27"/>
       <Unknown index="48" dependencies="16 17 27"/>
@@ -753,86 +761,88 @@
       <Unknown index="60" dependencies="16 17 27"/>
       <Unknown index="61" dependencies="16 17 27"/>
       <Unknown index="62" dependencies="16 17 27"/>
-      <Unknown index="63" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="63" dependencies="16 17 27"/>
       <Unknown index="64" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="65" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="69" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="65" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="66" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="67" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="68" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="69" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="70" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="71" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="75" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="71" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="72" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="73" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="74" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="75" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="76" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="77" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="81" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="77" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="78" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="79" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="80" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="81" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="82" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="83" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="87" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="83" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="84" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="85" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="86" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="87" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="88" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="89" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="90" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="91" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="92" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="93" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="89" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="90" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="91" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="92" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="93" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="94" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="95" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="99" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="95" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="96" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="97" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="98" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="99" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="100" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="101" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="103" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="104" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="105" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="101" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="102" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="103" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="104" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="105" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
       <Unknown index="106" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="107" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="108" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="109" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="110" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="111" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="112" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="113" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="114" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="115" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="116" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="118" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="119" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="120" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="121" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="122" dependencies="2 3 4 5 6 16 17 27"/>
-      <Unknown index="123" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="124" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="125" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="126" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="127" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="128" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="129" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="130" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="131" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="132" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="133" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="134" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="135" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="136" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="137" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="138" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="141" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
-      <Unknown index="142" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 31 32 33 34 35 36"/>
+      <Unknown index="107" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="108" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="109" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="110" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 28 29 30 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="111" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="112" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="113" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="114" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="115" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="116" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="117" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="118" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="119" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="120" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="121" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="122" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="123" dependencies="2 3 4 5 6 16 17 27"/>
+      <Unknown index="124" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="125" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="126" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="127" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="128" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="129" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="130" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="131" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="132" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="133" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="134" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="135" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="136" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="137" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="138" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="139" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="140" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="141" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="142" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="143" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
+      <Unknown index="144" dependencies="2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 23 24 25 26 27 32 33 34 35 36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

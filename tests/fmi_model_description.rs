@@ -289,6 +289,7 @@ fn model_description_satisfies_static_rules() {
     assert_eq!(
         tunable,
         BTreeSet::from([
+            "marginWarningForce",
             "tensionTarget",
             "tensionMin",
             "tensionMax",

@@ -73,7 +73,8 @@ pub struct DayRecord {
     /// sample (N; [`super::interval`]).
     pub interval_min_capacity_margin: f64,
     /// This sample's interval starts a pass below `marginWarningForce` (the FMU logs a Warning;
-    /// not an output).
+    /// not an output, not serialised).
+    #[serde(skip)]
     pub margin_warning: bool,
 }
 
