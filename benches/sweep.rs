@@ -6,7 +6,10 @@
 //!    2-core reference machine; then the same grid **with** the margins (the default of
 //!    `omega-cable sweep`) — target ≤ 15 s — and the ratio of the two, measured in the same
 //!    run. Wall and process CPU time are printed with the load average (the machine may be
-//!    shared: CPU time / threads is what an idle machine would take).
+//!    shared: CPU time / threads is what an idle machine would take). Then (issue 13) the grid
+//!    with the margins sampled only against the default, margins plus their continuous-time
+//!    refinement ([`omega_cable::analysis::continuous`]): the refinement's added cost, target
+//!    ≤ +50 %.
 //! 2. A 3 × 3 sub-grid (φ ∈ {40, 50, 60}°, θ ∈ {50, 60, 70}°) through the same sweep code on a
 //!    one-thread pool, and the same sub-grid by the Python/numpy + Clarabel reference
 //!    (`benches/python/sweep_reference.py`) in the same run: per-layout ratio, target ≥ 200×. The
@@ -124,6 +127,7 @@ fn main() {
                 .trim()
         );
     }
+    let margin_grid = grid.clone();
     let margin_report = SweepReport::new(base, STEP, 1.0, grid, margin_layouts);
     if let Some((i, f)) = margin_report.largest_solar_pressure_carried {
         let s = &margin_report.layouts[i];
@@ -138,6 +142,57 @@ fn main() {
         );
     }
     drop(margin_report);
+
+    // 1c. Issue 13: the same grid with the margins AND their continuous-time refinement (the
+    // default of `omega-cable sweep`) against the margins sampled only, in the same run.
+    let sampled_only = SweepOptions {
+        continuous: false,
+        ..SweepOptions::default()
+    };
+    let cpu2 = process_cpu_seconds();
+    let start = Instant::now();
+    let sampled_layouts = run_sweep_with(&base, &margin_grid, STEP, 1.0, &sampled_only, &|| {});
+    let sampled_wall = start.elapsed().as_secs_f64();
+    let cpu_sampled = process_cpu_seconds().zip(cpu2).map(|(a, b)| a - b);
+    let cpu3 = process_cpu_seconds();
+    let start = Instant::now();
+    let refined_layouts = run_sweep_with(&base, &margin_grid, STEP, 1.0, &with_margins, &|| {});
+    let refined_wall = start.elapsed().as_secs_f64();
+    let cpu_refined = process_cpu_seconds().zip(cpu3).map(|(a, b)| a - b);
+    let evaluations: usize = refined_layouts
+        .iter()
+        .filter_map(|s| s.figures?.margins?.continuous.map(|c| c.evaluations))
+        .sum();
+    let passes = refined_layouts
+        .iter()
+        .filter(|s| {
+            s.figures
+                .and_then(|f| f.margins?.continuous)
+                .is_some_and(|c| c.singular_passes > 0)
+        })
+        .count();
+    println!(
+        "full sweep with margins, sampled only: {sampled_wall:.3} s wall; with the continuous-time refinement (issue 13): {refined_wall:.3} s wall — added {:+.1} % wall (target ≤ +50 %: {})",
+        (refined_wall / sampled_wall - 1.0) * 100.0,
+        if refined_wall <= 1.5 * sampled_wall {
+            "met"
+        } else {
+            "MISSED"
+        }
+    );
+    if let (Some(a), Some(b)) = (cpu_sampled, cpu_refined) {
+        println!(
+            "  process CPU {a:.3} s → {b:.3} s: added {:+.1} % CPU (target ≤ +50 %: {}); {:.1} refinement evaluations per layout; {passes} of {} layouts pass through a singularity; load average now {}",
+            (b / a - 1.0) * 100.0,
+            if b <= 1.5 * a { "met" } else { "MISSED" },
+            evaluations as f64 / refined_layouts.len() as f64,
+            refined_layouts.len(),
+            std::fs::read_to_string("/proc/loadavg")
+                .unwrap_or_default()
+                .trim()
+        );
+    }
+    drop((sampled_layouts, refined_layouts));
 
     // 2. Sub-grid, the same sweep code (without margins, like the reference) on a one-thread
     // pool.

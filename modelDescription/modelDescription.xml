@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{c80b74ce-5b17-8b2d-8d82-cb59763d967a}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{37e080fd-42e0-8774-9700-01e6138462d9}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -185,8 +185,8 @@
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0: only when infeasible)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="N" min="0" start="0.1"/>
+    <ScalarVariable name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="externalForce[1]" valueReference="100" description="External force on concentrator + PV, X_b component" causality="input" variability="continuous">

@@ -31,8 +31,13 @@ fn robust_ranking_carry_and_csv_columns() {
     let layouts = r["layouts"].as_array().unwrap();
     let score = |i: usize| {
         let f = &layouts[i]["figures"];
-        f["margins"]["min_capacity_margin_n"].as_f64().unwrap()
-            / f["reserved_cable_length_m"].as_f64().unwrap()
+        // The robust score uses the continuous-time minimum (issue 13), never above the sampled.
+        let sampled = f["margins"]["min_capacity_margin_n"].as_f64().unwrap();
+        let continuous = f["margins"]["continuous"]["min_capacity_margin_n"]
+            .as_f64()
+            .unwrap();
+        assert!(continuous <= sampled);
+        continuous / f["reserved_cable_length_m"].as_f64().unwrap()
     };
     let ranking: Vec<usize> = r["ranking"]
         .as_array()
@@ -54,6 +59,8 @@ fn robust_ranking_carry_and_csv_columns() {
         "min_axis_margin_negative_z_N",
         "robust_score_N_per_m",
         "robust_rank",
+        "continuous_min_capacity_margin_N",
+        "singular_passes",
     ] {
         assert!(header.contains(col), "{col} missing from {header}");
     }

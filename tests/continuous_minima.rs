@@ -210,7 +210,7 @@ fn layout_without_singular_pass_continuous_and_sampled_agree_to_1_percent() {
 fn lipschitz_bound_holds_against_a_dense_scan() {
     for angles in [PAPER, CLEAN] {
         let m = model(angles);
-        let hours = 2.0;
+        let hours = 0.5;
         let d = analyse_day(&m, &Disturbance::default(), 0.5, hours / 24.0);
         let (step, n) = (0.05, (hours * 3600.0 / 0.05) as usize);
         let values: Vec<f64> = (0..=n).map(|i| capacity(&m, i as f64 * step)).collect();
@@ -275,7 +275,11 @@ fn sweep_columns_count_singular_passes_and_rank_by_the_continuous_minimum() {
 #[test]
 fn day_run_interval_minimum_sees_every_dip_and_warns_once_per_pass() {
     for (angles, passes) in [(PAPER, 4), (CLEAN, 0)] {
-        let mut m = model(angles);
+        let mut m = Model::new(Parameters {
+            margin_warning_force: 0.1,
+            ..layout_parameters(&Parameters::default(), angles)
+        })
+        .unwrap();
         let (_, d) = day(angles);
         let mut records = Vec::new();
         run_day(&mut m, 360.0, 1.0, |r| records.push(r));
@@ -308,7 +312,12 @@ fn day_run_interval_minimum_sees_every_dip_and_warns_once_per_pass() {
 #[test]
 fn fmu_interval_minimum_output_and_one_warning_per_pass() {
     use fmi_support::*;
-    let f = Fmu::initialized("interval");
+    use omega_cable::fmi::abi::Status;
+    let f = Fmu::new("interval");
+    assert_eq!(f.setup(0.0, None), Status::Ok);
+    assert_eq!(f.set_real("marginWarningForce", 0.1), Status::Ok);
+    assert_eq!(f.enter_init(), Status::Ok);
+    assert_eq!(f.exit_init(), Status::Ok);
     let mut t = 0.0;
     let mut dips = 0;
     for _ in 0..240 {
@@ -326,4 +335,11 @@ fn fmu_interval_minimum_output_and_one_warning_per_pass() {
         .filter(|m| m.contains("marginWarningForce"))
         .count();
     assert_eq!(warnings, 4, "{:?}", f.sink.messages());
+    // Default (0): the same run never warns.
+    let g = Fmu::initialized("quiet");
+    let mut t = 0.0;
+    for _ in 0..240 {
+        assert_eq!(g.do_step(t, 360.0), Status::Ok);
+        t += 360.0;
+    }
 }

@@ -301,6 +301,12 @@ proptest! {
 const WINCH_PART: (f64, [f64; 8], [f64; 8], [f64; 8], (f64, f64), f64, f64) =
     (0.0, [0.0; 8], [0.0; 8], [0.0; 8], (0.0, 0.0), 0.0, 0.0);
 
+/// The interval-minimum part (issue 13, `model::interval::IntervalMinimum`): started, last
+/// time, last capacity, last slope, min, min time, below, passes, refined.
+#[allow(clippy::type_complexity)]
+const INTERVAL_PART: (bool, f64, f64, f64, f64, f64, bool, u64, u64) =
+    (false, 0.0, 0.0, 0.0, 0.0, 0.0, false, 0, 0);
+
 /// Regression (found by the `deserialize_state` fuzz target): a crafted payload with a valid
 /// checksum and a criteria sample count of u64::MAX made the next step overflow inside the
 /// model; such states are now rejected at deserialization.
@@ -329,6 +335,7 @@ fn crafted_states_violating_invariants_are_rejected() {
             0u64,
             0u64,
         ),
+        INTERVAL_PART,
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
@@ -355,9 +362,34 @@ fn crafted_states_violating_invariants_are_rejected() {
             1u64,
             0u64,
         ),
+        INTERVAL_PART,
     );
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
     data.criteria = postcard::from_bytes(&postcard::to_stdvec(&nan_margin).unwrap()).unwrap();
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite margin"));
+    // a NaN interval minimum would reach intervalMinCapacityMargin: rejected
+    let mut nan_interval = INTERVAL_PART;
+    nan_interval.4 = f64::NAN;
+    let fields = (
+        (0u64, [0.0f64; 8], [0.0f64; 8], 0.0f64, 0.0f64, [0.0f64; 8]),
+        WINCH_PART,
+        (
+            (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            (0.0f64, 0.0f64, [0.0f64; 3], [0.0f64; 3]),
+            1u64,
+            0u64,
+        ),
+        nan_interval,
+    );
+    let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
+    data.criteria = postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
+    assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
+    assert!(
+        g.sink
+            .last()
+            .unwrap()
+            .message
+            .contains("non-finite interval minimum")
+    );
 }

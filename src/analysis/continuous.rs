@@ -436,6 +436,35 @@ fn singular_instant(probe: &mut Probe<'_>, t: f64) -> SingularInstant {
     }
 }
 
+/// The capacity and Sun-following margins of `model` every `fine` s over `[center − half,
+/// center + half]` (clipped at 0) and at the samples of the grid of step `step` in it:
+/// `(fine, samples)`, each `(t s, capacity N, Sun-following N)` (what the day command's
+/// `continuous_margin.png` plots).
+#[allow(clippy::type_complexity)]
+pub fn margin_window(
+    model: &Model,
+    disturbance: &Disturbance,
+    center: f64,
+    half: f64,
+    fine: f64,
+    step: f64,
+) -> (Vec<(f64, f64, f64)>, Vec<(f64, f64, f64)>) {
+    let (a, b) = ((center - half).max(0.0), center + half);
+    let at = |t: f64| {
+        let ext = disturbance.external(t);
+        let m = model.mechanism().margins_at(model.parameters(), t, &ext);
+        m.map_or((t, f64::NAN, f64::NAN), |m| {
+            (t, m.capacity, m.solar_pressure)
+        })
+    };
+    let n = ((b - a) / fine).round() as usize;
+    let dense = (0..=n).map(|i| at(a + i as f64 * fine)).collect();
+    let k0 = (a / step).ceil() as u64;
+    let k1 = (b / step).floor() as u64;
+    let samples = (k0..=k1).map(|k| at(k as f64 * step)).collect();
+    (dense, samples)
+}
+
 /// The continuous-time figures of one layout in a sweep ([`refine_sweep_layout`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ContinuousFigures {

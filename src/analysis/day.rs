@@ -57,12 +57,22 @@ mod tests {
         let samples: Vec<_> = model.run(0.0, DAY_S, 3600.0).collect();
         assert_eq!(records.len(), samples.len());
         for (r, s) in records.iter().zip(&samples) {
+            let mech = model.mechanism();
+            let warn = monitor.interval_mut().push(
+                s.time,
+                mech.margins(&p, s).ok().map(|m| m.capacity),
+                |tau| {
+                    mech.capacity_margin_at(&p, tau, &Wrench::zeros())
+                        .unwrap_or(f64::INFINITY)
+                },
+                p.margin_warning_force,
+            );
             monitor.push_sample(s);
-            monitor
-                .push_margins(model.mechanism().margins(&p, s))
-                .unwrap();
+            monitor.push_margins(mech.margins(&p, s)).unwrap();
             let t_ref = [p.reference_temperature; crate::model::CABLE_COUNT];
-            assert_eq!(*r, DayRecord::from_sample(s, &t_ref, &monitor, &p));
+            let mut expected = DayRecord::from_sample(s, &t_ref, &monitor, &p);
+            expected.margin_warning = warn;
+            assert_eq!(*r, expected);
         }
     }
 }

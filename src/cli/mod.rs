@@ -357,6 +357,42 @@ fn day_command(args: &DayArgs, quiet: bool) -> Result<(), CliError> {
     std::fs::write(&continuous_path, json).map_err(io_error(&continuous_path))?;
     let mut written = vec![csv_path, json_path, continuous_path];
     if !args.model.no_plots {
+        if let Some(worst) = continuous.min_capacity() {
+            let (fine, samples) = analysis::continuous::margin_window(
+                &model,
+                &analysis::Disturbance::default(),
+                worst.time_s,
+                1800.0,
+                1.0,
+                args.model.step,
+            );
+            let minima = continuous
+                .capacity
+                .iter()
+                .filter(|m| (m.time_s - worst.time_s).abs() <= 1800.0)
+                .map(|m| (m.time_s, m.value))
+                .collect();
+            let profile = report::DipProfile {
+                fine,
+                samples,
+                minima,
+            };
+            let path = out.join("continuous_margin.png");
+            report::plot_dip(
+                &path,
+                &format!(
+                    "Margins ±30 min around the worst capacity margin (t = {:.4} h): samples every {} s vs continuous time",
+                    worst.time_s / 3600.0,
+                    args.model.step
+                ),
+                &profile,
+            )
+            .map_err(|e| CliError::Plot {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+            written.push(path);
+        }
         let plots = report::plot_day(out, &records).map_err(|e| CliError::Plot {
             path: out.display().to_string(),
             message: e.to_string(),

@@ -1,7 +1,10 @@
 //! The continuous-time minimum of the capacity margin over one communication interval (issue
 //! 13 item 3): what the FMU reports as `intervalMinCapacityMargin` and the day run as the column
 //! `interval_min_capacity_margin_N`, and the Warning once per pass below the margin of a
-//! configurable disturbance (`marginWarningForce`). Also the one bounded minimiser
+//! configurable disturbance (`marginWarningForce`, N; 0 — the default — disables it: the
+//! paper's own layout passes through singular instants four times a day, where the margin is
+//! 0, and a default that turned its runs into Warnings would change every existing master's
+//! status handling). Also the one bounded minimiser
 //! ([`brent_minimize`]) the analysis layer's refinement uses ([`crate::analysis::continuous`]).
 //!
 //! # Interval rule (cheap enough for every FMU step)
@@ -164,8 +167,8 @@ impl IntervalMinimum {
     }
     /// Push the capacity margin `capacity` (None: could not be computed; the state is kept)
     /// sampled at `t`, with `margin(τ)` the exact capacity margin at any τ of the interval;
-    /// `warning` the warning force (N). Returns true when this interval starts a new pass
-    /// below `warning` (log the Warning once).
+    /// `warning` the warning force (N; 0 or less: no warning). Returns true when this interval
+    /// starts a new pass below `warning` (log the Warning once).
     pub fn push(
         &mut self,
         t: f64,
@@ -227,7 +230,7 @@ impl IntervalMinimum {
         }
         self.last_time = t;
         self.last_capacity = s;
-        let below = self.min < warning;
+        let below = warning > 0.0 && self.min < warning;
         let new_pass = below && !self.below;
         self.below = below;
         if new_pass {

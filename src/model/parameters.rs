@@ -542,8 +542,8 @@ pub static PARAMETERS: [ParameterSpec; 26] = [
     real_parameter!(fmi: "marginWarningForce", field: margin_warning_force,
         config: "margin_warning_force_n", symbol: "f_w",
         unit: Unit::Newton, display: None, range: NON_NEGATIVE,
-        default: 0.1, tunable: true, influence: Influence::Nothing, vr: 30,
-        "Disturbance force (any direction) the design must carry: a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0: only when infeasible)"),
+        default: 0.0, tunable: true, influence: Influence::Nothing, vr: 30,
+        "Disturbance force (any direction) the design must carry: when > 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)"),
 ];
 
 /// [0, ∞).

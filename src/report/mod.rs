@@ -25,7 +25,7 @@ pub use sweep::{
     sweep_summary, write_sweep_csv,
 };
 
-pub use continuous::continuous_summary;
+pub use continuous::{DipProfile, continuous_summary, plot_dip};
 pub use csv_out::{csv_header, write_csv};
 pub use figures::{FigureRow, reference_markdown_table};
 pub use plot::{HeatCell, plot_day, plot_heat_map, plot_system_tensions};

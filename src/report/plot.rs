@@ -13,10 +13,10 @@ use plotters::style::FontStyle;
 
 use super::{ACC_DEG_PER_H2, DEG, DayRecord, M_PER_H, RATE_DEG_PER_H};
 
-const FONT: &str = "sans-serif";
+pub(super) const FONT: &str = "sans-serif";
 static FONT_BYTES: &[u8] = include_bytes!("fonts/DejaVuSans.ttf");
 
-fn register_font() -> Result<(), Box<dyn Error>> {
+pub(super) fn register_font() -> Result<(), Box<dyn Error>> {
     static REGISTERED: OnceLock<Result<(), String>> = OnceLock::new();
     REGISTERED
         .get_or_init(|| {
