@@ -95,7 +95,7 @@ fn paper_layout_four_singular_instants_to_1_ms_against_det_root_finding() {
             "{} h vs {h} h",
             s.time_s / 3600.0
         );
-        assert!(s.ratio < SINGULAR_RATIO && s.ratio < 1e-10, "{}", s.ratio);
+        assert!(SINGULAR_RATIO > 1e-10 && s.ratio < 1e-10, "{}", s.ratio);
         // Independent: dense 0.1 s scan of det(Ĵ Ĵᵀ) (LU) ±300 s around the instant,
         // then a ternary search on σ_min (det vanishes to second order — a touch, not a sign
         // change — and its round-off floor, ~1e-16 of σ_max^12, blurs it to ~1 ms).

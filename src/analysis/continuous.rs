@@ -330,7 +330,9 @@ pub fn analyse_day(
     let p = *model.parameters();
     let mech = model.mechanism();
     let mut capacity = Vec::with_capacity(times.len());
-    let mut directional: Vec<Vec<f64>> = vec![Vec::with_capacity(times.len()); DIRECTIONS];
+    let mut directional: Vec<Vec<f64>> = (0..DIRECTIONS)
+        .map(|_| Vec::with_capacity(times.len()))
+        .collect();
     let mut cond = Vec::with_capacity(times.len());
     for &t in &times {
         let ext = disturbance.external(t);

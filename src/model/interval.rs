@@ -13,7 +13,9 @@
 //! the slope of s arriving at t_k. Over `[t_k, t_{k+1}]` the minimum is `min(s_k, s_{k+1})`
 //! unless the margin leaves t_k decreasing (slope < 0) and arrives at t_{k+1} increasing: then
 //! the interval holds an interior local minimum, refined by Brent to [`TIME_TOLERANCE_S`]
-//! (about 25 exact evaluations, [`crate::model::Mechanism::capacity_margin_at`]). The slope at
+//! on the model's exact evaluation ([`crate::model::Mechanism::capacity_margin_at`]): first
+//! within ±1 s of the intersection of the two end tangents when that window brackets a
+//! minimum (a V-shaped singular pass: ~17 evaluations), else on the whole interval (~27). The slope at
 //! t_{k+1} is the secant when the margin rose over the interval, and otherwise a one-sided
 //! difference over `δ = min(1 s, h/8)` (one extra evaluation, on about half the steps). An
 //! interval whose margin dips and recovers between two samples with a positive slope at t_k is
@@ -112,6 +114,27 @@ pub fn brent_minimize(
     (xf, fx, evaluations)
 }
 
+/// Half-width of the window tried around the tangents' intersection (s).
+const TANGENT_WINDOW_S: f64 = 1.0;
+
+/// The end slopes are known, so the minimum of a V-shaped dip (a singular pass) lies near the
+/// intersection x of the two end tangents: when `f(x) ≤ f(x ± w)` (three evaluations) the
+/// window `[x − w, x + w]` brackets a local minimum and Brent needs ~14 evaluations instead of
+/// ~27 on the whole interval. None: no such bracket (then the whole interval is searched).
+fn tangent_bracket(
+    f: &mut impl FnMut(f64) -> f64,
+    (a, fa, sa): (f64, f64, f64),
+    (b, fb, sb): (f64, f64, f64),
+) -> Option<(f64, f64)> {
+    let x = ((fb - fa) + sa * a - sb * b) / (sa - sb);
+    let w = TANGENT_WINDOW_S.min(0.25 * (b - a));
+    if !(x.is_finite() && x - w > a && x + w < b) {
+        return None;
+    }
+    let c = f(x);
+    (c <= f(x - w) && c <= f(x + w)).then_some((x - w, x + w))
+}
+
 /// The running state of the interval rule (module doc), carried in the FMU state.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct IntervalMinimum {
@@ -179,7 +202,7 @@ impl IntervalMinimum {
         let Some(s) = capacity.filter(|s| s.is_finite()) else {
             return false;
         };
-        if !self.started || !(t > self.last_time) {
+        if !self.started || t.partial_cmp(&self.last_time) != Some(std::cmp::Ordering::Greater) {
             // First sample (or no time elapsed): the interval is the instant itself; the slope
             // leaving it from one extra evaluation a second later.
             if !self.started {
@@ -197,16 +220,21 @@ impl IntervalMinimum {
         } else {
             let h = t - self.last_time;
             let secant = (s - self.last_capacity) / h;
-            let end_slope = if secant >= 0.0 {
-                secant
-            } else {
-                let d = (h / 8.0).min(1.0);
+            let d = (h / 8.0).min(1.0);
+            let tangent = |margin: &mut dyn FnMut(f64) -> f64| {
                 let before = margin(t - d);
                 if before.is_finite() {
                     (s - before) / d
                 } else {
                     secant
                 }
+            };
+            // The secant when the margin rose; then, in an interval to refine, the tangent at
+            // its end anyway (for the tangents' intersection).
+            let end_slope = if secant < 0.0 || self.last_slope < 0.0 {
+                tangent(&mut margin)
+            } else {
+                secant
             };
             let (mut m, mut mt) = if s < self.last_capacity {
                 (s, t)
@@ -219,7 +247,17 @@ impl IntervalMinimum {
                     let v = margin(x);
                     if v.is_finite() { v } else { f64::INFINITY }
                 };
-                let (x, v, _) = brent_minimize(&mut f, self.last_time, t, TIME_TOLERANCE_S);
+                let (a, fa, sa) = (self.last_time, self.last_capacity, self.last_slope);
+                let (x, v) = match tangent_bracket(&mut f, (a, fa, sa), (t, s, end_slope)) {
+                    Some((lo, hi)) => {
+                        let (x, v, _) = brent_minimize(&mut f, lo, hi, TIME_TOLERANCE_S);
+                        (x, v)
+                    }
+                    None => {
+                        let (x, v, _) = brent_minimize(&mut f, a, t, TIME_TOLERANCE_S);
+                        (x, v)
+                    }
+                };
                 if v < m {
                     (m, mt) = (v, x);
                 }
