@@ -19,7 +19,13 @@
 //! environment's SRP model) can be applied at every instant; the margins are then what is
 //! left on top of it.
 //!
-//! Ranking and the Pareto front of the results: [`ranking`](mod@super::ranking).
+//! With [`SweepOptions::continuous`] (the default, with the margins) each layout's capacity and
+//! Sun-following margins are also located between the samples and its singular passes counted
+//! ([`super::continuous::refine_sweep_layout`], [`MarginFigures::continuous`]).
+//!
+//! Ranking and the Pareto front of the results: [`ranking`](mod@super::ranking). (Just over
+//! 600 lines: the grid, the disturbance, the shared timeline and the per-layout run are one
+//! pipeline, and the closing test pins a layout's figures to its own day run bit for bit.)
 
 use nalgebra::Vector3;
 use rayon::prelude::*;
