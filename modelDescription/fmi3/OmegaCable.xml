@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{200ea628-6768-8c42-b89b-d10db4b269db}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{9a2e1efe-57d2-8e2c-af06-c75c413a6d2b}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -111,6 +111,7 @@
     <Float64 name="cableStiffness" valueReference="27" description="Axial stiffness EA of each cable for the unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T - T_ref))); the default (largest double) is a rigid cable (SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="N" min="5E-324" start="1.7976931348623157E308"/>
     <Float64 name="thermalExpansion" valueReference="28" description="Thermal expansion coefficient alpha_T of each cable (negative for aramid, UHMWPE, carbon fibre); |alpha_T| &lt; 1e-3 1/K and T, T_ref &lt;= 1000 K keep 1 + alpha_T (T - T_ref) &gt; 0; 0 = no thermal strain (SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="1/K" min="-9.999999999999998E-4" max="9.999999999999998E-4" start="0"/>
     <Float64 name="referenceTemperature" valueReference="29" description="Reference temperature T_ref at which the unstretched lengths are measured (20 degC, the usual metrology reference; SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="K" min="5E-324" max="1E3" start="293.15"/>
+    <Float64 name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0" start="0"/>
     <!-- externalForce[3] -->
     <Float64 name="externalForce" valueReference="100" description="External force on concentrator + PV, X_b/Y_b/Z_b component" causality="input" variability="continuous" unit="N" start="0 0 0">
       <Dimension start="3"/>
@@ -204,6 +205,7 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="rateLimitHeld" valueReference="438" description="Rate-limited allocator: |F_j(t) - F_j(t_prev)| &lt;= delta1 dt/360 s held at this step (always true for the other allocators)" causality="output" variability="discrete" initial="calculated"/>
+    <Float64 name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>
@@ -251,6 +253,7 @@
     <Output valueReference="432" dependencies="100 103"/>
     <Output valueReference="435" dependencies="100 103"/>
     <Output valueReference="438" dependencies="100 103"/>
+    <Output valueReference="440" dependencies="100 103"/>
     <InitialUnknown valueReference="200" dependencies="15 16 26"/>
     <InitialUnknown valueReference="201" dependencies="15 16 26"/>
     <InitialUnknown valueReference="202" dependencies="15 16 26"/>
@@ -296,5 +299,6 @@
     <InitialUnknown valueReference="432" dependencies="1 2 3 4 5 6 7 10 11 14 15 16 17 18 19 21 22 23 24 25 26 100 103"/>
     <InitialUnknown valueReference="435" dependencies="1 2 3 4 5 6 7 10 11 14 15 16 17 18 19 21 22 23 24 25 26 100 103"/>
     <InitialUnknown valueReference="438" dependencies="1 2 3 4 5 6 7 10 11 14 15 16 17 18 19 21 22 23 24 25 26 100 103"/>
+    <InitialUnknown valueReference="440" dependencies="1 2 3 4 5 6 7 10 11 14 15 16 17 18 19 21 22 23 24 25 26 100 103"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -32,7 +32,10 @@ pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// 3: the running criteria before the current sample (direct feedthrough).
 /// 4: SPEC §11 margins and their running minima in the record and the criteria monitor.
 /// 5: rateLimitHeld in the record (allocator strategies).
-pub const FORMAT_VERSION: u32 = 5;
+/// 6: the interval rule's state in the criteria monitor (last capacity margin, its slope, the
+/// interval minimum, the warning pass flag and counts; `model::interval`) and
+/// `marginWarningForce` in the parameters.
+pub const FORMAT_VERSION: u32 = 6;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 

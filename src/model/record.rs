@@ -72,6 +72,13 @@ pub struct DayRecord {
     /// The rate limit of the rate-limited allocator held at this step (see
     /// [`Sample::rate_limit_held`]).
     pub rate_limit_held: bool,
+    /// Continuous-time minimum of the capacity margin over the interval since the previous
+    /// sample (N; [`super::interval`]).
+    pub interval_min_capacity_margin: f64,
+    /// This sample's interval starts a pass below `marginWarningForce` (the FMU logs a Warning;
+    /// not an output, not serialised).
+    #[serde(skip)]
+    pub margin_warning: bool,
 }
 
 impl DayRecord {
@@ -145,6 +152,8 @@ impl DayRecord {
             margins: *monitor.margins(),
             min_margins: *monitor.min_margins(),
             rate_limit_held: sample.rate_limit_held,
+            interval_min_capacity_margin: monitor.interval().min(),
+            margin_warning: false,
         }
     }
 }
@@ -296,7 +305,7 @@ use Influence::{Geometry, Temperature, Wrench};
 
 /// Every output, in FMI `ModelVariables` order. **The one declaration of each output.**
 #[rustfmt::skip]
-pub static OUTPUTS: [OutputSpec; 45] = [
+pub static OUTPUTS: [OutputSpec; 46] = [
     CONCENTRATOR_OUTPUTS[0], CONCENTRATOR_OUTPUTS[1], CONCENTRATOR_OUTPUTS[2],
     CONCENTRATOR_OUTPUTS[3], CONCENTRATOR_OUTPUTS[4], CONCENTRATOR_OUTPUTS[5],
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
@@ -356,6 +365,8 @@ pub static OUTPUTS: [OutputSpec; 45] = [
         "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
     boolean("rateLimitHeld", "rate_limit_held", 438,
         "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
+    real("intervalMinCapacityMargin", "interval_min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 440, 1,
+        "Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

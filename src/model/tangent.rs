@@ -21,7 +21,8 @@
 //! - the running figures (`maxTensionStep`, `maxTensionSecondDifference`, the winch energies)
 //!   through [`CriteriaMonitor::push_tangent`]: the derivative of the current point's sample;
 //! - attitude, length, length-rate outputs, `reservedCableLength` and the Booleans: 0;
-//! - the SPEC §11 margins and their running minima: **not provided** (NaN in the tangent
+//! - the SPEC §11 margins, their running minima and `intervalMinCapacityMargin`: **not
+//!   provided** (NaN in the tangent
 //!   record; the FMI layer refuses them by name). They are piecewise linear in W too (the
 //!   distance to the active facet), but that derivative is not implemented.
 //!
@@ -138,6 +139,7 @@ impl Linearization {
             wrench: dw,
             margins: DisturbanceMargins::NOT_PROVIDED,
             min_margins: DisturbanceMargins::NOT_PROVIDED,
+            interval_min_capacity_margin: f64::NAN,
             ..DayRecord::default()
         };
         let powers = winch::winch_powers(&s.tensions, &s.length_rates);

@@ -15,6 +15,7 @@
 //! - [`sweep`]: a finished sweep as `sweep.csv`, heat maps and the printed summary.
 
 pub mod compare;
+mod continuous;
 mod csv_out;
 mod figures;
 mod plot;
@@ -25,6 +26,7 @@ pub use sweep::{
     sweep_summary, write_sweep_csv,
 };
 
+pub use continuous::{DipProfile, continuous_summary, plot_dip};
 pub use csv_out::{csv_header, write_csv};
 pub use figures::{FigureRow, reference_markdown_table};
 pub use plot::{HeatCell, plot_day, plot_heat_map, plot_strategy_tensions, plot_system_tensions};

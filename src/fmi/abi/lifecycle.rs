@@ -289,6 +289,22 @@ pub(super) fn evaluation_outcome(
                 Ok(Status::Warning)
             }
         }
+        Outcome::LowMargin {
+            margin,
+            at,
+            threshold,
+        } => {
+            logger.log(
+                Status::Warning,
+                Category::for_status(Status::Warning),
+                &format!(
+                    "capacity margin {margin:.3e} N at t = {at:.3} s (between communication points, \
+                     intervalMinCapacityMargin) is below marginWarningForce = {threshold} N: a \
+                     disturbance of that size is not carried"
+                ),
+            );
+            Ok(Status::Warning)
+        }
     }
 }
 
