@@ -90,6 +90,34 @@ pub struct InstanceData<M: FmuModel> {
 }
 
 impl<M: FmuModel> InstanceData<M> {
+    /// The experiment of `fmi2SetupExperiment` / `fmi3EnterInitializationMode`: checks
+    /// `start` (finite), `tolerance` (> 0 when given) and `stop` (≥ start when given), then sets
+    /// the start, current and last successful time and the stop time; the outputs are to be
+    /// recomputed. On a refused value nothing changes and the message says expected vs actual.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), String> {
+        if !start.is_finite() {
+            return Err(format!("expected a finite startTime but was {start}"));
+        }
+        if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return Err(format!("expected tolerance > 0 but was {tol}"));
+        }
+        if let Some(stop) = stop.filter(|s| !s.is_finite() || *s < start) {
+            return Err(format!(
+                "expected stopTime >= startTime = {start} but was {stop}"
+            ));
+        }
+        self.start_time = start;
+        self.time = start;
+        self.last_successful_time = start;
+        self.stop_time = stop;
+        self.outputs_valid = false;
+        Ok(())
+    }
     /// The data right after `fmi2Instantiate`: defaults = XML start values.
     pub fn instantiated() -> Self {
         Self {

@@ -227,17 +227,17 @@ pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, fmi3: bool) -> io::R
     Ok(())
 }
 
-fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
-    let defaults = InstanceData::<M>::instantiated();
-    let table = M::table();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (start, stop, step) = DEFAULT_EXPERIMENT;
-    let root = w
-        .create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "2.0"))
+/// The `fmiModelDescription` element with the attributes both FMI versions share; `id` is
+/// the version's identity attribute (`guid` in FMI 2.0, `instantiationToken` in FMI 3.0).
+pub(crate) fn model_description_root<'w, M: FmuModel>(
+    w: &'w mut Writer<Vec<u8>>,
+    fmi_version: &str,
+    id: (&str, &str),
+) -> quick_xml::writer::ElementWriter<'w, Vec<u8>> {
+    w.create_element("fmiModelDescription")
+        .with_attribute(("fmiVersion", fmi_version))
         .with_attribute(("modelName", M::MODEL_NAME))
-        .with_attribute(("guid", guid))
+        .with_attribute(id)
         .with_attribute(("description", M::DESCRIPTION))
         .with_attribute(("author", "omega-cable contributors"))
         .with_attribute(("version", env!("CARGO_PKG_VERSION")))
@@ -248,6 +248,15 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
             concat!("omega-cable ", env!("CARGO_PKG_VERSION")),
         ))
         .with_attribute(("variableNamingConvention", "structured"))
+}
+
+fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
+    let defaults = InstanceData::<M>::instantiated();
+    let table = M::table();
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let root = model_description_root::<M>(&mut w, "2.0", ("guid", guid))
         .with_attribute(("numberOfEventIndicators", "0"));
     let derivatives = if M::PROVIDES_DIRECTIONAL_DERIVATIVE {
         "true"

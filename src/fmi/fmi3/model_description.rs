@@ -17,7 +17,8 @@ use super::variables::Variable3;
 use crate::fmi::instance::InstanceData;
 use crate::fmi::model::FmuModel;
 use crate::fmi::model_description::{
-    DEFAULT_EXPERIMENT, uuid_of_text, write_log_categories, write_unit_definitions,
+    DEFAULT_EXPERIMENT, model_description_root, uuid_of_text, write_log_categories,
+    write_unit_definitions,
 };
 use crate::fmi::variables::{Causality, Initial, format_real};
 
@@ -119,21 +120,7 @@ fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     let (start, stop, step) = DEFAULT_EXPERIMENT;
-    let root = w
-        .create_element("fmiModelDescription")
-        .with_attribute(("fmiVersion", "3.0"))
-        .with_attribute(("modelName", M::MODEL_NAME))
-        .with_attribute(("instantiationToken", token))
-        .with_attribute(("description", M::DESCRIPTION))
-        .with_attribute(("author", "omega-cable contributors"))
-        .with_attribute(("version", env!("CARGO_PKG_VERSION")))
-        .with_attribute(("copyright", "omega-cable contributors"))
-        .with_attribute(("license", "MIT OR Apache-2.0"))
-        .with_attribute((
-            "generationTool",
-            concat!("omega-cable ", env!("CARGO_PKG_VERSION")),
-        ))
-        .with_attribute(("variableNamingConvention", "structured"));
+    let root = model_description_root::<M>(&mut w, "3.0", ("instantiationToken", token));
     root.write_inner_content(|w| {
         w.create_element("CoSimulation")
             .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))

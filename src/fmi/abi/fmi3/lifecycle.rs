@@ -260,32 +260,13 @@ pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::EnterInitializationMode, |inst| {
-            if !startTime.is_finite() {
-                return Err(reject(format!(
-                    "expected a finite startTime but was {startTime}"
-                )));
-            }
-            if toleranceDefined != 0 && !(tolerance.is_finite() && tolerance > 0.0) {
-                return Err(reject(format!(
-                    "expected tolerance > 0 but was {tolerance}"
-                )));
-            }
-            let stop = if stopTimeDefined != 0 {
-                if !stopTime.is_finite() || stopTime < startTime {
-                    return Err(reject(format!(
-                        "expected stopTime >= startTime = {startTime} but was {stopTime}"
-                    )));
-                }
-                Some(stopTime)
-            } else {
-                None
-            };
-            let d = &mut inst.data;
-            d.start_time = startTime;
-            d.time = startTime;
-            d.last_successful_time = startTime;
-            d.stop_time = stop;
-            d.outputs_valid = false;
+            inst.data
+                .setup_experiment(
+                    (toleranceDefined != 0).then_some(tolerance),
+                    startTime,
+                    (stopTimeDefined != 0).then_some(stopTime),
+                )
+                .map_err(reject)?;
             inst.set_state(State::InitializationMode);
             Ok(Status::Ok)
         })
