@@ -95,6 +95,28 @@ pub fn platform() -> &'static str {
     }
 }
 
+/// `dlopen` an FMU binary (any FMI version).
+pub(crate) fn open_library(path: &Path) -> Result<libloading::Library> {
+    // SAFETY: loading an FMU binary runs its initialisers; that is what every importer does.
+    unsafe { libloading::Library::new(path) }
+        .map_err(|e| Error::new(format!("cannot load {}: {e}", path.display())))
+}
+
+/// The names in `names` that `lib` does not export.
+pub(crate) fn missing_symbols<'n>(
+    lib: &libloading::Library,
+    names: impl IntoIterator<Item = &'n str>,
+) -> Vec<String> {
+    names
+        .into_iter()
+        .filter(|n| {
+            // SAFETY: only the address is looked up, never called.
+            unsafe { lib.get::<*const c_void>(format!("{n}\0").as_bytes()) }.is_err()
+        })
+        .map(str::to_string)
+        .collect()
+}
+
 /// A loaded FMU binary (shared library) with its resolved functions.
 pub struct Binary {
     /// The resolved FMI functions (valid while the binary is loaded).
@@ -105,23 +127,14 @@ pub struct Binary {
 impl Binary {
     /// `dlopen` a shared library and resolve the FMI 2.0 functions this importer calls.
     pub fn load(path: &Path) -> Result<Binary> {
-        // SAFETY: loading an FMU binary runs its initialisers; that is what every importer does.
-        let lib = unsafe { libloading::Library::new(path) }
-            .map_err(|e| Error::new(format!("cannot load {}: {e}", path.display())))?;
+        let lib = open_library(path)?;
         let f = Functions::resolve(&lib)?;
         Ok(Binary { f, lib })
     }
 
     /// The names in `names` that the binary does not export.
     pub fn missing_symbols<'n>(&self, names: impl IntoIterator<Item = &'n str>) -> Vec<String> {
-        names
-            .into_iter()
-            .filter(|n| {
-                // SAFETY: only the address is looked up, never called.
-                unsafe { self.lib.get::<*const c_void>(format!("{n}\0").as_bytes()) }.is_err()
-            })
-            .map(str::to_string)
-            .collect()
+        missing_symbols(&self.lib, names)
     }
 
     /// `fmi2Instantiate` (co-simulation) with a fresh [`LogSink`] (NULL → `Err` with the log).

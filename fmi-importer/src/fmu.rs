@@ -26,26 +26,33 @@ pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
     target.join("fmu").join(format!("{model_identifier}.fmu"))
 }
 
+/// Unzip the FMU archive at `path` into a temporary directory and read its
+/// `modelDescription.xml` (any FMI version).
+pub(crate) fn unpack(path: &Path) -> Result<(tempfile::TempDir, String)> {
+    if !path.exists() {
+        return Err(Error::new(format!(
+            "{} not found: run `cargo run --release -p fmu-build` first",
+            path.display()
+        )));
+    }
+    let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
+    let file =
+        std::fs::File::open(path).map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+    let mut archive = zip::ZipArchive::new(file)
+        .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
+    archive
+        .extract(dir.path())
+        .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
+    Ok((dir, xml))
+}
+
 impl Fmu {
     /// Unzip `path`, read its `modelDescription.xml` and load the co-simulation binary named by
     /// `CoSimulation/@modelIdentifier`.
     pub fn load(path: &Path) -> Result<Fmu> {
-        if !path.exists() {
-            return Err(Error::new(format!(
-                "{} not found: run `cargo run --release -p fmu-build` first",
-                path.display()
-            )));
-        }
-        let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
-        let file = std::fs::File::open(path)
-            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
-        let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
-        archive
-            .extract(dir.path())
-            .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-            .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
+        let (dir, xml) = unpack(path)?;
         let md = ModelDescription::parse(&xml).map_err(|e| Error::new(e.to_string()))?;
         let id = md.model_identifier().ok_or_else(|| {
             Error::new(

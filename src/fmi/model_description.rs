@@ -53,6 +53,19 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 /// DefaultExperiment: start, stop, step (SPEC §9).
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 86400.0, 360.0);
 
+/// The `DefaultExperiment` element of [`DEFAULT_EXPERIMENT`] (the same in FMI 2.0 and 3.0).
+pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let (start, stop, step) = DEFAULT_EXPERIMENT;
+    let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
+    w.create_element("DefaultExperiment")
+        .with_attribute(("startTime", s0.as_str()))
+        .with_attribute(("stopTime", s1.as_str()))
+        .with_attribute(("tolerance", "1E-6"))
+        .with_attribute(("stepSize", s2.as_str()))
+        .write_empty()?;
+    Ok(())
+}
+
 /// OmegaCable's GUID.
 pub fn guid() -> &'static str {
     guid_of::<CableFmu>()
@@ -255,7 +268,6 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
     let table = M::table();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (start, stop, step) = DEFAULT_EXPERIMENT;
     let root = model_description_root::<M>(&mut w, "2.0", ("guid", guid))
         .with_attribute(("numberOfEventIndicators", "0"));
     let derivatives = if M::PROVIDES_DIRECTIONAL_DERIVATIVE {
@@ -291,13 +303,7 @@ fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
             .write_empty()?;
         write_unit_definitions::<M>(w)?;
         write_log_categories(w, false)?;
-        let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
-        w.create_element("DefaultExperiment")
-            .with_attribute(("startTime", s0.as_str()))
-            .with_attribute(("stopTime", s1.as_str()))
-            .with_attribute(("tolerance", "1E-6"))
-            .with_attribute(("stepSize", s2.as_str()))
-            .write_empty()?;
+        write_default_experiment(w)?;
         w.create_element("ModelVariables")
             .write_inner_content(|w| {
                 for v in table.variables() {

@@ -85,23 +85,14 @@ pub struct Binary3 {
 impl Binary3 {
     /// `dlopen` and resolve the FMI 3.0 functions this importer calls.
     pub fn load(path: &Path) -> Result<Binary3> {
-        // SAFETY: loading an FMU binary runs its initialisers, as every importer does.
-        let lib = unsafe { libloading::Library::new(path) }
-            .map_err(|e| Error::new(format!("cannot load {}: {e}", path.display())))?;
+        let lib = crate::binary::open_library(path)?;
         let f = Functions3::resolve(&lib)?;
         Ok(Binary3 { f, lib })
     }
 
     /// The names in `names` that the binary does not export.
     pub fn missing_symbols<'n>(&self, names: impl IntoIterator<Item = &'n str>) -> Vec<String> {
-        names
-            .into_iter()
-            .filter(|n| {
-                // SAFETY: only the address is looked up, never called.
-                unsafe { self.lib.get::<*const c_void>(format!("{n}\0").as_bytes()) }.is_err()
-            })
-            .map(str::to_string)
-            .collect()
+        crate::binary::missing_symbols(&self.lib, names)
     }
 
     /// `fmi3InstantiateCoSimulation` (no event mode, no early return, no intermediate
@@ -173,22 +164,7 @@ pub fn packaged_fmu3(model_identifier: &str) -> PathBuf {
 impl Fmu3 {
     /// Unzip `path`, read its FMI 3.0 `modelDescription.xml` and load the co-simulation binary.
     pub fn load(path: &Path) -> Result<Fmu3> {
-        if !path.exists() {
-            return Err(Error::new(format!(
-                "{} not found: run `cargo run --release -p fmu-build` first",
-                path.display()
-            )));
-        }
-        let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
-        let file = std::fs::File::open(path)
-            .map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
-        let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
-        archive
-            .extract(dir.path())
-            .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-            .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
+        let (dir, xml) = crate::fmu::unpack(path)?;
         let md = ModelDescription3::parse(&xml)?;
         let id = md.model_identifier().ok_or_else(|| {
             Error::new(

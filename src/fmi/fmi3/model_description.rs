@@ -17,7 +17,7 @@ use super::variables::Variable3;
 use crate::fmi::instance::InstanceData;
 use crate::fmi::model::FmuModel;
 use crate::fmi::model_description::{
-    DEFAULT_EXPERIMENT, model_description_root, uuid_of_text, write_log_categories,
+    model_description_root, uuid_of_text, write_default_experiment, write_log_categories,
     write_unit_definitions,
 };
 use crate::fmi::variables::{Causality, Initial, format_real};
@@ -119,7 +119,6 @@ fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
     let table = M::table3();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let (start, stop, step) = DEFAULT_EXPERIMENT;
     let root = model_description_root::<M>(&mut w, "3.0", ("instantiationToken", token));
     root.write_inner_content(|w| {
         w.create_element("CoSimulation")
@@ -168,13 +167,7 @@ fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
                 })?;
         }
         write_log_categories(w, true)?;
-        let (s0, s1, s2) = (format_real(start), format_real(stop), format_real(step));
-        w.create_element("DefaultExperiment")
-            .with_attribute(("startTime", s0.as_str()))
-            .with_attribute(("stopTime", s1.as_str()))
-            .with_attribute(("tolerance", "1E-6"))
-            .with_attribute(("stepSize", s2.as_str()))
-            .write_empty()?;
+        write_default_experiment(w)?;
         w.create_element("ModelVariables")
             .write_inner_content(|w| {
                 for v in table.variables() {
