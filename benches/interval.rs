@@ -9,6 +9,7 @@ use std::time::Instant;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use omega_cable::analysis::layout_parameters;
+use omega_cable::model::capacity::MarginAccuracy;
 use omega_cable::model::interval::IntervalMinimum;
 use omega_cable::model::{CriteriaMonitor, Model, Parameters, Wrench, time_grid};
 
@@ -32,7 +33,12 @@ impl Day {
             .map(|&t| {
                 model
                     .mechanism()
-                    .capacity_margin_at(model.parameters(), t, &Wrench::zeros())
+                    .capacity_margin_at(
+                        model.parameters(),
+                        t,
+                        &Wrench::zeros(),
+                        MarginAccuracy::Reported,
+                    )
                     .expect("margin")
             })
             .collect();
@@ -51,8 +57,8 @@ impl Day {
             black_box(m.push(
                 t,
                 Some(s),
-                |tau| {
-                    mech.capacity_margin_at(p, tau, &Wrench::zeros())
+                |tau, accuracy| {
+                    mech.capacity_margin_at(p, tau, &Wrench::zeros(), accuracy)
                         .unwrap_or(f64::INFINITY)
                 },
                 p.margin_warning_force,

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{1f211748-5750-8b3f-9153-1ed3ec4ea5e4}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{69500107-1654-8c6a-a6be-0bfd67295478}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="OmegaCable" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -642,7 +642,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>

@@ -10,6 +10,7 @@ use omega_cable::analysis::{
     ContinuousDay, Disturbance, GridAxis, SweepGrid, analyse_day, layout_parameters, robust_score,
     run_day, run_sweep,
 };
+use omega_cable::model::capacity::MarginAccuracy;
 use omega_cable::model::{Model, Parameters, Wrench};
 
 const PAPER: (f64, f64, f64) = (50.0, 60.0, 60.0);
@@ -29,7 +30,12 @@ fn day(angles: (f64, f64, f64)) -> (Model, ContinuousDay) {
 
 fn capacity(m: &Model, t: f64) -> f64 {
     m.mechanism()
-        .capacity_margin_at(m.parameters(), t, &Wrench::zeros())
+        .capacity_margin_at(
+            m.parameters(),
+            t,
+            &Wrench::zeros(),
+            MarginAccuracy::Reported,
+        )
         .unwrap()
 }
 
@@ -341,5 +347,55 @@ fn fmu_interval_minimum_output_and_one_warning_per_pass() {
     for _ in 0..240 {
         assert_eq!(g.do_step(t, 360.0), Status::Ok);
         t += 360.0;
+    }
+}
+
+/// `MarginAccuracy::Search` (the kernel path down to the rank test, used only to locate minima)
+/// against `Reported` around the paper's first singular pass, from 300 s to 10 ms away from the
+/// instant: measured ≤ 4e-9 relative (≤ 4e-13 N) — asserted at 1e-7 relative or 1e-11 N.
+#[test]
+fn search_accuracy_margins_match_the_reported_ones_near_a_singular_pass() {
+    let (m, d) = day(PAPER);
+    let t0 = d.singular[0].time_s;
+    let mut compared = 0;
+    for dt in [300.0, 100.0, 30.0, 10.0, 3.0, 1.0, 0.3, 0.1, 0.03, 0.01] {
+        for t in [t0 - dt, t0 + dt] {
+            let reported = capacity(&m, t);
+            let search = m
+                .mechanism()
+                .capacity_margin_at(m.parameters(), t, &Wrench::zeros(), MarginAccuracy::Search)
+                .unwrap();
+            let error = (search - reported).abs();
+            assert!(
+                error <= 1e-7 * reported.abs() || error <= 1e-11,
+                "at t* {dt:+} s: search {search} vs reported {reported} N"
+            );
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 20);
+}
+
+/// The interval rule's value tolerance: within each singular pass's interval the FMU's minimum
+/// is within `VALUE_TOLERANCE_N` of an independent dense 0.1 ms scan (Reported accuracy) of the
+/// ±50 ms around the refined instant.
+#[test]
+fn interval_minimum_is_within_its_value_tolerance_of_a_dense_scan() {
+    use omega_cable::model::interval::VALUE_TOLERANCE_N;
+    let mut m = model(PAPER);
+    let mut records = Vec::new();
+    run_day(&mut m, 360.0, 1.0, |r| records.push(r));
+    let (_, d) = day(PAPER);
+    for s in &d.singular {
+        let r = records.iter().find(|r| r.time >= s.time_s).unwrap();
+        let scan = (-500..=500)
+            .map(|i| capacity(&m, s.time_s + f64::from(i) * 1e-4))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (r.interval_min_capacity_margin - scan).abs() <= VALUE_TOLERANCE_N,
+            "interval minimum {} vs scan {scan} N at {} s",
+            r.interval_min_capacity_margin,
+            s.time_s
+        );
     }
 }

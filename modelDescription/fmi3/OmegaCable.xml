@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{9a2e1efe-57d2-8e2c-af06-c75c413a6d2b}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{62ccafda-f968-8986-9a5a-7d8e15fb55f8}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -205,7 +205,7 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="rateLimitHeld" valueReference="438" description="Rate-limited allocator: |F_j(t) - F_j(t_prev)| &lt;= delta1 dt/360 s held at this step (always true for the other allocators)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated" unit="N"/>
+    <Float64 name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>

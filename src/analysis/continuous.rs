@@ -58,6 +58,7 @@ use nalgebra::SMatrix;
 use serde::Serialize;
 
 use super::sweep::Disturbance;
+use crate::model::capacity::MarginAccuracy;
 pub use crate::model::interval::{TIME_TOLERANCE_S, brent_minimize};
 use crate::model::margins::DIRECTIONS;
 use crate::model::{CABLE_COUNT, Mechanism, Model, Parameters, StructureMatrix, time_grid};
@@ -184,7 +185,12 @@ impl<'a> Probe<'a> {
     fn capacity(&mut self, t: f64) -> f64 {
         self.evaluations += 1;
         self.mechanism
-            .capacity_margin_at(self.parameters, t, &self.disturbance.external(t))
+            .capacity_margin_at(
+                self.parameters,
+                t,
+                &self.disturbance.external(t),
+                MarginAccuracy::Reported,
+            )
             .unwrap_or(f64::INFINITY)
     }
     /// Directional margin `k` ([`crate::model::DisturbanceMargins::directional`] order).

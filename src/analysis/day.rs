@@ -61,8 +61,8 @@ mod tests {
             let warn = monitor.interval_mut().push(
                 s.time,
                 mech.margins(&p, s).ok().map(|m| m.capacity),
-                |tau| {
-                    mech.capacity_margin_at(&p, tau, &Wrench::zeros())
+                |tau, accuracy| {
+                    mech.capacity_margin_at(&p, tau, &Wrench::zeros(), accuracy)
                         .unwrap_or(f64::INFINITY)
                 },
                 p.margin_warning_force,

@@ -12,10 +12,14 @@
 //! At the communication points t_k the margin s_k is computed anyway. The monitor keeps s_k and
 //! the slope of s arriving at t_k. Over `[t_k, t_{k+1}]` the minimum is `min(s_k, s_{k+1})`
 //! unless the margin leaves t_k decreasing (slope < 0) and arrives at t_{k+1} increasing: then
-//! the interval holds an interior local minimum, refined by Brent to [`TIME_TOLERANCE_S`]
-//! on the model's exact evaluation ([`crate::model::Mechanism::capacity_margin_at`]): first
-//! within ±1 s of the intersection of the two end tangents when that window brackets a
-//! minimum (a V-shaped singular pass: ~17 evaluations), else on the whole interval (~27). The slope at
+//! the interval holds an interior local minimum, refined by Brent on the model's exact
+//! evaluation ([`crate::model::Mechanism::capacity_margin_at`]) to [`VALUE_TOLERANCE_N`] in
+//! value (at the interval's end slopes) or [`TIME_TOLERANCE_S`] in time, whichever is reached
+//! first: first within ±1 s of the intersection of the two end tangents when that window
+//! brackets a minimum (a V-shaped singular pass: ~16 evaluations), else on the whole interval
+//! (~27). The search evaluates at [`MarginAccuracy::Search`] (the cheap kernel path down to the
+//! rank test), the instant found once more at [`MarginAccuracy::Reported`]: that value is the
+//! output. The slope at
 //! t_{k+1} is the secant when the margin rose over the interval, and otherwise a one-sided
 //! difference over `δ = min(1 s, h/8)` (one extra evaluation, on about half the steps). An
 //! interval whose margin dips and recovers between two samples with a positive slope at t_k is
@@ -27,8 +31,20 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::capacity::MarginAccuracy;
+
 /// Time tolerance of the refined minima (s).
 pub const TIME_TOLERANCE_S: f64 = 1e-3;
+
+/// Value tolerance of the interval rule (N): its search in time stops at
+/// `max(TIME_TOLERANCE_S, VALUE_TOLERANCE_N / (4 L))`, `L` the larger end slope of the interval
+/// (N/s), i.e. once the margin can change by at most this much across the remaining bracket.
+/// Within a convex dip or a V-shaped singular pass no slope exceeds the end slopes, so the
+/// reported minimum is within this of the true one. It matters at the singular passes: there
+/// the rank test finds `J_b` rank deficient over ≈ 20 ms around the instant, the margin is
+/// ≈ 0 throughout (a flat zonotope has no interior) and each evaluation costs the flat walk
+/// (≈ 10 µs); the paper's V (4.4e-3 N/s) stops at ≈ 6 ms instead of 1 ms.
+pub const VALUE_TOLERANCE_N: f64 = 1e-4;
 
 /// Bounded Brent minimisation of `f` on `[a, b]` (golden section with parabolic steps; the
 /// algorithm of Brent 1973 / scipy's `fminbound`) to an absolute tolerance `xtol` in x.
@@ -189,14 +205,16 @@ impl IntervalMinimum {
         .all(|x| x.is_finite())
     }
     /// Push the capacity margin `capacity` (None: could not be computed; the state is kept)
-    /// sampled at `t`, with `margin(τ)` the exact capacity margin at any τ of the interval;
+    /// sampled at `t`, with `margin(τ, accuracy)` the exact capacity margin at any τ of the
+    /// interval (the slopes and the search use [`MarginAccuracy::Search`], the minimum found is
+    /// evaluated [`MarginAccuracy::Reported`]);
     /// `warning` the warning force (N; 0 or less: no warning). Returns true when this interval
     /// starts a new pass below `warning` (log the Warning once).
     pub fn push(
         &mut self,
         t: f64,
         capacity: Option<f64>,
-        mut margin: impl FnMut(f64) -> f64,
+        mut margin: impl FnMut(f64, MarginAccuracy) -> f64,
         warning: f64,
     ) -> bool {
         let Some(s) = capacity.filter(|s| s.is_finite()) else {
@@ -207,7 +225,7 @@ impl IntervalMinimum {
             // leaving it from one extra evaluation a second later.
             if !self.started {
                 let d = 1.0;
-                let ahead = margin(t + d);
+                let ahead = margin(t + d, MarginAccuracy::Search);
                 self.last_slope = if ahead.is_finite() {
                     (ahead - s) / d
                 } else {
@@ -221,8 +239,8 @@ impl IntervalMinimum {
             let h = t - self.last_time;
             let secant = (s - self.last_capacity) / h;
             let d = (h / 8.0).min(1.0);
-            let tangent = |margin: &mut dyn FnMut(f64) -> f64| {
-                let before = margin(t - d);
+            let tangent = |margin: &mut dyn FnMut(f64, MarginAccuracy) -> f64| {
+                let before = margin(t - d, MarginAccuracy::Search);
                 if before.is_finite() {
                     (s - before) / d
                 } else {
@@ -243,21 +261,15 @@ impl IntervalMinimum {
             };
             if self.last_slope < 0.0 && end_slope > 0.0 {
                 self.refined += 1;
-                let mut f = |x: f64| {
-                    let v = margin(x);
-                    if v.is_finite() { v } else { f64::INFINITY }
-                };
+                let finite = |v: f64| if v.is_finite() { v } else { f64::INFINITY };
+                let mut f = |x: f64| finite(margin(x, MarginAccuracy::Search));
                 let (a, fa, sa) = (self.last_time, self.last_capacity, self.last_slope);
-                let (x, v) = match tangent_bracket(&mut f, (a, fa, sa), (t, s, end_slope)) {
-                    Some((lo, hi)) => {
-                        let (x, v, _) = brent_minimize(&mut f, lo, hi, TIME_TOLERANCE_S);
-                        (x, v)
-                    }
-                    None => {
-                        let (x, v, _) = brent_minimize(&mut f, a, t, TIME_TOLERANCE_S);
-                        (x, v)
-                    }
-                };
+                let (lo, hi) =
+                    tangent_bracket(&mut f, (a, fa, sa), (t, s, end_slope)).unwrap_or((a, t));
+                let slope = sa.abs().max(end_slope.abs());
+                let xtol = TIME_TOLERANCE_S.max(VALUE_TOLERANCE_N / (4.0 * slope));
+                let (x, _, _) = brent_minimize(&mut f, lo, hi, xtol);
+                let v = finite(margin(x, MarginAccuracy::Reported));
                 if v < m {
                     (m, mt) = (v, x);
                 }
@@ -293,6 +305,32 @@ mod tests {
     }
 
     #[test]
+    fn a_curved_asymmetric_dip_is_found_to_the_value_tolerance() {
+        // Arms −0.02 and +0.005 N/s with curvature: the tangents' intersection misses the
+        // minimum (0 N at t = 510.3 s), the search has to find it.
+        let f = |t: f64| {
+            let x = t - 510.3;
+            (if x < 0.0 { -0.02 * x } else { 0.005 * x }) + 1e-6 * x * x
+        };
+        let mut m = IntervalMinimum::default();
+        for k in 0..3 {
+            let t = k as f64 * 360.0;
+            m.push(t, Some(f(t)), |t, _| f(t), 0.0);
+        }
+        assert_eq!(m.refined(), 1);
+        assert!(
+            (0.0..=VALUE_TOLERANCE_N).contains(&m.min()),
+            "{} N at {} s",
+            m.min(),
+            m.min_time()
+        );
+        assert!(
+            (m.min_time() - 510.3).abs() <= VALUE_TOLERANCE_N / 0.005,
+            "{m:?}"
+        );
+    }
+
+    #[test]
     fn a_v_dip_between_samples_is_found_and_warned_once() {
         // V-shaped dip to 0 at t = 150 between samples 0, 360, 720 …
         let f = |t: f64| ((t - 510.0).abs() * 0.01).min(5.0);
@@ -300,7 +338,7 @@ mod tests {
         let mut warnings = 0;
         for k in 0..6 {
             let t = k as f64 * 360.0;
-            if m.push(t, Some(f(t)), f, 0.5) {
+            if m.push(t, Some(f(t)), |t, _| f(t), 0.5) {
                 warnings += 1;
             }
             if k == 2 {

@@ -31,7 +31,7 @@
 use nalgebra::Vector6;
 
 use super::attitude::{Attitude, AttitudeModel, EulerMotion};
-use super::capacity::CapacityError;
+use super::capacity::{CapacityError, MarginAccuracy};
 use super::criteria::CriteriaMonitor;
 use super::dynamics::WrenchModel;
 use super::geometry::CableGeometry;
@@ -366,22 +366,25 @@ impl Mechanism {
         )
     }
     /// The SPEC §11 capacity margin alone at any instant `t` (s) (cheaper than
-    /// [`Mechanism::margins_at`]: no directional query). Allocation free.
+    /// [`Mechanism::margins_at`]: no directional query), at `accuracy`
+    /// ([`MarginAccuracy::Search`] only to locate a minimum). Allocation free.
     pub fn capacity_margin_at(
         &self,
         parameters: &Parameters,
         t: f64,
         external: &Wrench,
+        accuracy: MarginAccuracy,
     ) -> Result<f64, CapacityError> {
+        use super::capacity::{WrenchNorm, WrenchZonotope};
         let m = self.mechanics(t, external);
-        Ok(super::capacity::capacity_margin(
+        let z = WrenchZonotope::<CABLE_COUNT>::with_accuracy(
             &m.cables.structure,
-            &m.wrench,
             parameters.tension_min,
             parameters.tension_max,
-            self.margin_length,
-        )?
-        .value)
+            WrenchNorm::new(self.margin_length)?,
+            accuracy,
+        )?;
+        Ok(z.margin(&m.wrench)?.value)
     }
     /// The margin along the Sun-following solar pressure (`e = −ŝ^b`, [`super::margins`]) alone
     /// at any instant `t` (s). Allocation free.
@@ -430,8 +433,8 @@ impl Mechanism {
         let warn = monitor.interval_mut().push(
             t,
             margins.ok().map(|m| m.capacity),
-            |tau| {
-                self.capacity_margin_at(parameters, tau, &inputs.external)
+            |tau, accuracy| {
+                self.capacity_margin_at(parameters, tau, &inputs.external, accuracy)
                     .unwrap_or(f64::INFINITY)
             },
             parameters.margin_warning_force,

@@ -366,7 +366,7 @@ pub static OUTPUTS: [OutputSpec; 46] = [
     boolean("rateLimitHeld", "rate_limit_held", 438,
         "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
     real("intervalMinCapacityMargin", "interval_min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 440, 1,
-        "Continuous-time minimum of capacityMargin over the last communication interval (located to 1 ms between the points, inputs held; a Warning is logged once per pass below marginWarningForce)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
+        "Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

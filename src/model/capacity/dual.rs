@@ -1,7 +1,7 @@
 //! The 8-cable facet normals from the 2-D kernel of `J_b` (Gale duality); see [`Dual`].
 
 use super::super::tension::qr::ColPivQr;
-use super::{DUAL_MIN_PIVOT_RATIO, LimitingFacet, Query, SUBSET_RANK_TOL, WrenchZonotope, dot};
+use super::{LimitingFacet, Query, SUBSET_RANK_TOL, WrenchZonotope, dot};
 
 /// A facet of the 8-cable path: complement triple T, `v_T`, `|n_S|`, outward sign.
 type DualFacet = ([usize; 3], [f64; 3], f64, f64);
@@ -26,9 +26,10 @@ pub(super) struct Dual<const M: usize> {
 impl<const M: usize> Dual<M> {
     /// From the pivoted QR of the *unscaled* `J_bᵀ` (the shared rank test's factorisation):
     /// `ker Ĵ_b = ker J_b`, and with `Ĵ_b = S J_b` (S = diag(1, 1, 1, 1/ℓ, 1/ℓ, 1/ℓ)),
-    /// `(Ĵ_bᵀ)⁺ = S⁻¹ (J_bᵀ)⁺ = S⁻¹ Π R⁻¹ Q_1ᵀ`.
-    pub(super) fn new(qr: &ColPivQr<M, 6>, ell: f64) -> Option<Self> {
-        if M != 8 || qr.rank < 6 || qr.pivot_ratio < DUAL_MIN_PIVOT_RATIO {
+    /// `(Ĵ_bᵀ)⁺ = S⁻¹ (J_bᵀ)⁺ = S⁻¹ Π R⁻¹ Q_1ᵀ`. None below the pivot ratio `min_pivot_ratio`
+    /// ([`super::MarginAccuracy`]).
+    pub(super) fn new(qr: &ColPivQr<M, 6>, ell: f64, min_pivot_ratio: f64) -> Option<Self> {
+        if M != 8 || qr.rank < 6 || qr.pivot_ratio < min_pivot_ratio {
             return None;
         }
         // Q explicitly: column k = Q e_k.

@@ -38,7 +38,9 @@
 //! the subsets in lexicographic order keeps an orthonormal basis of the orthogonal complement of
 //! the columns chosen so far (one Householder step per added column, shared by all subsets with
 //! that prefix), so that at depth 5 one unit vector — the normal — is left. Both give the same
-//! facets (tested). Stack arrays only: no heap allocation for any m.
+//! facets (tested). Stack arrays only: no heap allocation for any m. A search in time may take
+//! the kernel path down to the rank test instead ([`MarginAccuracy::Search`]; its error there
+//! is stated and tested), and evaluates the instant it reports at [`MarginAccuracy::Reported`].
 //!
 //! # Rank-deficient `J_b` (the singular instants of SPEC §6)
 //!
@@ -90,9 +92,40 @@ const DOF: usize = 6;
 /// two kernel rows of its complement are parallel to this relative tolerance (8-cable path).
 const SUBSET_RANK_TOL: f64 = 1e-10;
 
-/// The 8-cable path is used when the pivot ratio of `J_bᵀ` (≈ σ_min/σ_max) is at least this;
-/// below it the walk (accurate for any conditioning) is used.
+/// For [`MarginAccuracy::Reported`] the 8-cable path is used when the pivot ratio of `J_bᵀ`
+/// (≈ σ_min/σ_max) is at least this; below it the walk (accurate for any conditioning) is used.
 const DUAL_MIN_PIVOT_RATIO: f64 = 1e-6;
+
+/// Where a [`WrenchZonotope`] may use the 8-cable kernel path (`Dual`).
+///
+/// The kernel path forms each normal from the columns of `(Ĵ_bᵀ)⁺`, so its relative error
+/// grows like ε/ρ with ρ the pivot ratio of `J_bᵀ` (≈ σ_min/σ_max); the walk's does not grow.
+/// Measured on the paper's layout (50°, 60°, λ 60°) around its singular instant t ≈ 1.5581 h,
+/// kernel path against walk: relative difference ≤ 1.1e-10 from 100 s down to 0.3 s from the
+/// instant, ≤ 4e-9 at 10 ms (ρ near the rank test's 1e-10), while the walk costs ≈ 5× more
+/// (6.5 µs against 1.3 µs per instant). The paper's layout has ρ < 1e-6 within ≈ 100 s of each
+/// of its four singular instants.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MarginAccuracy {
+    /// The kernel path only where ρ ≥ 1e-6 (error ≲ 1e-10 relative), else the walk: every
+    /// margin the product reports.
+    #[default]
+    Reported,
+    /// The kernel path at every full rank that passes the shared rank test (ρ ≥ 1e-10): only
+    /// for locating a minimum in time ([`crate::model::interval`],
+    /// [`crate::analysis::continuous`]); the located instant is then evaluated `Reported`.
+    Search,
+}
+
+impl MarginAccuracy {
+    /// The smallest pivot ratio at which the kernel path is used.
+    fn dual_min_pivot_ratio(self) -> f64 {
+        match self {
+            Self::Reported => DUAL_MIN_PIVOT_RATIO,
+            Self::Search => 0.0, // every rank-6 factorisation (pivot ratio ≥ RANK_TOL)
+        }
+    }
+}
 
 /// Invalid input of the capacity margin. Every variant names the offending value.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
@@ -257,12 +290,23 @@ struct Query<'a, const K: usize> {
 
 impl<const M: usize> WrenchZonotope<M> {
     /// `Z` for the structure matrix `structure` (6 × M, body frame, about O_b), tension bounds
-    /// `[min, max]` (N) and the wrench norm `norm`.
+    /// `[min, max]` (N) and the wrench norm `norm`, at [`MarginAccuracy::Reported`].
     pub fn new(
         structure: &SMatrix<f64, 6, M>,
         min: f64,
         max: f64,
         norm: WrenchNorm,
+    ) -> Result<Self, CapacityError> {
+        Self::with_accuracy(structure, min, max, norm, MarginAccuracy::Reported)
+    }
+
+    /// [`Self::new`] at the given [`MarginAccuracy`].
+    pub fn with_accuracy(
+        structure: &SMatrix<f64, 6, M>,
+        min: f64,
+        max: f64,
+        norm: WrenchNorm,
+        accuracy: MarginAccuracy,
     ) -> Result<Self, CapacityError> {
         if M < DOF {
             return Err(CapacityError::TooFewCables { cables: M });
@@ -358,7 +402,7 @@ impl<const M: usize> WrenchZonotope<M> {
         let [jf, jt] = block_norms(structure);
         let fs = min.abs().max(max.abs());
         let floor = (EQUALITY_FLOOR * jf * fs).hypot(EQUALITY_FLOOR * jt * fs / ell);
-        let dual = Dual::new(&qr, ell);
+        let dual = Dual::new(&qr, ell, accuracy.dual_min_pivot_ratio());
         Ok(Self {
             cols,
             range,
