@@ -30,8 +30,8 @@
 //! Both differences are 0 at the first communication point. They lag by half a step, which
 //! matters little: at the paper's day F changes by at most 5.25 N per 360 s, so with a
 //! realistic EA ≈ 1e7 N the tension term is ~1e-4 of L̇. With the defaults (EA = f64::MAX,
-//! α_T = 0) the rate is L̇_j (the tension term, L0 Ḟ/EA ≲ 1e-305 m/s, vanishes in any nonzero
-//! L̇_j). The differences live in [`super::CriteriaMonitor`] (they survive FMU state
+//! α_T = 0) the rate is L̇_j exactly: Ḟ/EA would be subnormal and is taken as 0
+//! (`elastic_strain_rate`). The differences live in [`super::CriteriaMonitor`] (they survive FMU state
 //! save/restore).
 //!
 //! # Winch power
@@ -84,8 +84,21 @@ pub fn unstretched_length_rate(
     let s_t = thermal_factor(parameters, temperature);
     let l0 = length / (s_e * s_t);
     length_rate / (s_e * s_t)
-        - l0 * ((tension_rate / parameters.cable_stiffness) / s_e
+        - l0 * (elastic_strain_rate(parameters, tension_rate) / s_e
             + parameters.thermal_expansion * temperature_rate / s_t)
+}
+
+/// Ḟ/EA (1/s), or exactly 0 when that quotient is below the smallest normal double (as with
+/// the rigid default EA = f64::MAX, where |Ḟ| < 4 N/s gives a subnormal): the term is then
+/// below 2.3e-308 L0 m/s, nothing next to L̇, and subnormal arithmetic costs ≈ 100× the
+/// normal one (it was a tenth of the FMU step).
+fn elastic_strain_rate(parameters: &Parameters, tension_rate: f64) -> f64 {
+    let stiffness = parameters.cable_stiffness;
+    if tension_rate.abs() < f64::MIN_POSITIVE * stiffness {
+        0.0
+    } else {
+        tension_rate / stiffness
+    }
 }
 
 /// P_j = −F_j L̇_j (W), positive when winch j reels in against the tension.
@@ -110,14 +123,19 @@ mod tests {
         let p = Parameters::default();
         for (l, ld, f, fd) in [(1339.02, -0.0118, 289.3, 0.0146), (1049.9, 0.0, 1.0, -3.0)] {
             assert_eq!(unstretched_length(&p, l, f, 293.15), l);
-            // the tension term L0 Ḟ/EA is ~1e-305 m/s with EA = f64::MAX: absorbed by any
-            // nonzero L̇, the only difference when L̇ = 0
+            // Ḟ/EA would be subnormal with EA = f64::MAX: taken as 0, so the rate is L̇ bit
+            // for bit, L̇ = 0 included
             let rate = unstretched_length_rate(&p, (l, ld), (f, fd), (293.15, 0.5));
-            assert!((rate - ld).abs() <= 1e-300, "{rate}");
-            if ld != 0.0 {
-                assert_eq!(rate, ld);
-            }
+            assert_eq!(rate, ld);
         }
+        // From |Ḟ| ≥ 4 N/s the quotient is a normal double again and is kept.
+        assert_eq!(elastic_strain_rate(&p, 3.9), 0.0);
+        assert_eq!(elastic_strain_rate(&p, 4.0), 4.0 / f64::MAX);
+        let stiff = Parameters {
+            cable_stiffness: 1e7,
+            ..p
+        };
+        assert_eq!(elastic_strain_rate(&stiff, 1e-3), 1e-10);
     }
 
     #[test]
