@@ -152,6 +152,13 @@ fn benches(c: &mut Criterion) {
         "  ratio FMU / evaluate           {:8.2}×    target ≤ {TARGET_RATIO}×",
         f / e
     );
+    // What the FMU computes per step is the whole pipeline (the margins and the interval rule
+    // included), so the shell's own cost is the ratio to Model::step.
+    println!(
+        "  ratio FMU / Model::step        {:8.2}×    (the FMI shell and the get: {:.3} µs a step)",
+        f / p,
+        (f - p) * 1e6
+    );
 }
 
 criterion_group! {
