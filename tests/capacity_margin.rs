@@ -274,6 +274,110 @@ fn rank_deficient_structure_is_a_flat_zonotope() {
     }
 }
 
+/// Brute force in the 5-D range of a structure whose rows 4 and 5 are equal (ℓ = 1): range
+/// coordinates `(x0, x1, x2, x3, (x4 + x5)/√2)`, normals of every 4-subset by 5-D cofactors,
+/// support values by the 2^8 corners. Returns the in-range margin of `w` and its directional
+/// margin along the force direction `d` (unit; `None` when `w` is outside).
+fn flat_brute_force(
+    j: &SMatrix<f64, 6, 8>,
+    w: &Wrench,
+    b: &TensionBounds,
+    d: &Vector3<f64>,
+) -> (f64, Option<f64>) {
+    let coords =
+        |x: &[f64]| nalgebra::Vector5::new(x[0], x[1], x[2], x[3], (x[4] + x[5]) / 2f64.sqrt());
+    let cols: Vec<_> = (0..8).map(|c| coords(j.column(c).as_slice())).collect();
+    let corners: Vec<_> = (0..256usize)
+        .map(|mask| {
+            (0..8).fold(nalgebra::Vector5::zeros(), |acc, c| {
+                acc + cols[c] * if mask >> c & 1 == 1 { b.max } else { b.min }
+            })
+        })
+        .collect();
+    let wh = coords(w.as_slice());
+    let dh = coords(&[d[0], d[1], d[2], 0.0, 0.0, 0.0]);
+    let (mut s, mut sigma) = (f64::INFINITY, f64::INFINITY);
+    for a in 0..8 {
+        for bb in a + 1..8 {
+            for c in bb + 1..8 {
+                for e in c + 1..8 {
+                    let subset = [a, bb, c, e];
+                    let mut n = nalgebra::Vector5::zeros();
+                    for k in 0..5 {
+                        let minor = DMatrix::from_fn(4, 4, |r, q| {
+                            cols[subset[q]][if r < k { r } else { r + 1 }]
+                        });
+                        n[k] = if k % 2 == 0 { 1.0 } else { -1.0 } * minor.determinant();
+                    }
+                    let vol: f64 = subset.iter().map(|&q| cols[q].norm()).product();
+                    if n.norm() <= 1e-10 * vol {
+                        continue;
+                    }
+                    for u in [n.normalize(), -n.normalize()] {
+                        let h = corners
+                            .iter()
+                            .map(|x| u.dot(x))
+                            .fold(f64::NEG_INFINITY, f64::max);
+                        s = s.min(h - u.dot(&wh));
+                        if u.dot(&dh) > 0.0 {
+                            sigma = sigma.min((h - u.dot(&wh)) / u.dot(&dh));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    (s, (s >= 0.0).then_some(sigma))
+}
+
+#[test]
+fn flat_zonotope_margins_match_a_brute_force_in_its_range() {
+    // Rank 5 (rows 4 and 5 equal), wrenches in the range inside and outside the flat Z: the
+    // margin is min(s_in, 0) (s_in from the brute force in range coordinates) and the
+    // directional margin along an in-range force direction is the brute force's.
+    let mut rng = Rng::new(0xF1A8);
+    let (mut outside, mut inside) = (0, 0);
+    for case in 0..60 {
+        let mut j = random_structure::<8>(&mut rng);
+        for c in 0..8 {
+            j[(5, c)] = j[(4, c)];
+        }
+        let b = random_bounds(&mut rng);
+        let w = feasible_wrench(&mut rng, &j, &b, 0.5) * [0.5, 1.0, 2.5][case % 3];
+        let d = Vector3::new(
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+            rng.range(-1.0, 1.0),
+        )
+        .normalize();
+        let z = WrenchZonotope::new(&j, b.min, b.max, WrenchNorm::new(1.0).unwrap()).unwrap();
+        assert_eq!(z.rank(), 5);
+        let (m, [dm]) = z.margins(&w, &[d]).unwrap();
+        assert_eq!(m.facets + m.degenerate_subsets, 70);
+        let (s_in, sigma) = flat_brute_force(&j, &w, &b, &d);
+        assert!(
+            close(m.value, s_in.min(0.0), b.max),
+            "case {case}: margin {} vs brute force min(s_in, 0) = {}",
+            m.value,
+            s_in.min(0.0)
+        );
+        if let Some(sigma) = sigma {
+            inside += 1;
+            assert!(
+                close(dm.sigma, sigma, b.max),
+                "case {case}: directional {} vs brute force {sigma}",
+                dm.sigma
+            );
+        } else {
+            outside += 1;
+        }
+    }
+    assert!(
+        inside > 10 && outside > 10,
+        "{inside} inside, {outside} outside"
+    );
+}
+
 #[test]
 fn bad_input_gives_typed_errors() {
     let mut rng = Rng::new(1);

@@ -42,8 +42,8 @@ pub const TIME_TOLERANCE_S: f64 = 1e-3;
 /// Within a convex dip or a V-shaped singular pass no slope exceeds the end slopes, so the
 /// reported minimum is within this of the true one. It matters at the singular passes: there
 /// the rank test finds `J_b` rank deficient over ≈ 20 ms around the instant, the margin is
-/// ≈ 0 throughout (a flat zonotope has no interior) and each evaluation costs the flat walk
-/// (≈ 10 µs); the paper's V (4.4e-3 N/s) stops at ≈ 6 ms instead of 1 ms.
+/// ≈ 0 throughout (a flat zonotope has no interior), and the paper's V (4.4e-3 N/s) stops at
+/// ≈ 6 ms instead of 1 ms: 3 evaluations fewer per pass.
 pub const VALUE_TOLERANCE_N: f64 = 1e-4;
 
 /// Bounded Brent minimisation of `f` on `[a, b]` (golden section with parabolic steps; the

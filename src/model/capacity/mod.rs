@@ -48,7 +48,11 @@
 //! use) finds rank `J_b` = r < 6, `Z` is flat. The margin is then computed within the range of
 //! `Ĵ_b` (hyperplane shifting over (r − 1)-subsets in r-dimensional coordinates), giving the
 //! in-range margin `s_in`, and `s = min(s_in, 0) − |P_⊥ ŵ|` (≤ 0; `P_⊥` the projection off the
-//! range): a flat `Z` has no interior, and a wrench off its range is not available.
+//! range): a flat `Z` has no interior, and a wrench off its range is not available. With 8
+//! cables and r = 5 (the singular instants themselves) the 4-subset normals come from the 3-D
+//! kernel in `Z`'s range coordinates (`Dual::flat`; ≈ 100 flops per facet), whose
+//! conditioning is that of the 5 remaining singular values; tested against a brute force in
+//! the range.
 //!
 //! # Feasibility and the margin
 //!
@@ -402,7 +406,11 @@ impl<const M: usize> WrenchZonotope<M> {
         let [jf, jt] = block_norms(structure);
         let fs = min.abs().max(max.abs());
         let floor = (EQUALITY_FLOOR * jf * fs).hypot(EQUALITY_FLOOR * jt * fs / ell);
-        let dual = Dual::new(&qr, ell, accuracy.dual_min_pivot_ratio());
+        let dual = match rank {
+            DOF => Dual::new(&qr, ell, accuracy.dual_min_pivot_ratio()),
+            5 => Dual::flat(&cols, accuracy.dual_min_pivot_ratio()),
+            _ => None,
+        };
         Ok(Self {
             cols,
             range,
