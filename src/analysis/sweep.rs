@@ -4,7 +4,7 @@
 //! the layout-independent steps (attitude, required wrench W with zero external wrench:
 //! [`Model::shared_mechanics`]) are computed once per instant into a [`SharedTimeline`], then
 //! each layout's [`Model::evaluate_with`] runs the cable kinematics and the tension allocation,
-//! and its [`CriteriaMonitor`](crate::model::CriteriaMonitor) the design criteria (Eqs. 30–33) — exactly what
+//! and its [`CriteriaMonitor`] the design criteria (Eqs. 30–33) — exactly what
 //! [`Model::evaluate`] and a day run do, so a layout's figures are bit-identical to its day
 //! run. Each layout is reduced to a small [`LayoutSummary`]: no trajectory is kept, so memory
 //! stays flat as the grid grows. [`run_sweep`] evaluates layouts in parallel with rayon and

@@ -1,7 +1,7 @@
 //! [`EnvironmentParameters`]: the environment model's parameters as data — defaults, units,
-//! ranges and sources in one table per value type ([`REAL_PARAMETERS`],
-//! [`INTEGER_PARAMETERS`], [`BOOLEAN_PARAMETERS`]), and [`EnvironmentParameters::validate`],
-//! which applies exactly the rules of those tables plus the optics sums.
+//! ranges and sources in one table ([`ENVIRONMENT_PARAMETERS`]), and
+//! [`EnvironmentParameters::validate`], which applies exactly the rules of that table plus the
+//! optics sums.
 //!
 //! Longer than 600 lines only because the tables are: most of it is the declaration of each
 //! environment parameter (unit, range, default, source, description).

@@ -1,5 +1,5 @@
-//! The FMU's variable table, **derived** from the model's tables: [`PARAMETERS`],
-//! [`INPUTS`] and [`OUTPUTS`]. Nothing about a variable is declared here; this module only
+//! The FMU's variable table, **derived** from the model's tables: [`PARAMETERS`](crate::model::PARAMETERS),
+//! [`INPUTS`](crate::model::INPUTS) and [`OUTPUTS`](crate::model::OUTPUTS). Nothing about a variable is declared here; this module only
 //! maps each table entry to FMI attributes (causality, variability, initial, value reference,
 //! type, unit, range). Value references, get/set dispatch and `modelDescription.xml` all
 //! follow from [`variables`].

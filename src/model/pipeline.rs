@@ -31,18 +31,18 @@
 use nalgebra::Vector6;
 
 use super::attitude::{Attitude, AttitudeModel, EulerMotion};
-use super::capacity::{CapacityError, MarginAccuracy};
 use super::criteria::CriteriaMonitor;
 use super::dynamics::WrenchModel;
 use super::geometry::CableGeometry;
 use super::kinematics::{CableState, StructureMatrix};
-use super::margins::{DisturbanceMargins, disturbance_margins};
 use super::record::DayRecord;
 use super::tension::{
     AllocationStatus, ClarabelAllocator, ExactAllocator, RATE_LIMIT_REFERENCE_STEP, Strategy,
     StrategyAllocator, TensionAllocator, TensionBounds, TensionSolution, solve_rate_limited,
 };
 use super::{AllocatorKind, CABLE_COUNT, Inputs, ParameterError, Parameters, Wrench};
+
+mod margins_at;
 
 /// The model evaluated at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -305,117 +305,12 @@ impl Mechanism {
         let shared = self.shared_mechanics(t, external);
         self.evaluate_with(parameters, &shared)
     }
-    /// ŝ^b(t): the unit vector to the Sun of the paper's case in body coordinates (SPEC §2,
-    /// §10: λ_s = 90° fixed, ŝ^b = (sC, −S, cC) with c, s of ω_E (t − t_0)) — the Sun the PV
-    /// array points at.
-    pub fn sun_direction(&self, t: f64) -> nalgebra::Vector3<f64> {
-        let a = &self.attitude;
-        let e = a.obliquity();
-        crate::environment::sun::sun_direction_body(
-            a.orbit_rate() * (t - a.time_origin()),
-            std::f64::consts::FRAC_PI_2,
-            e.cos(),
-            e.sin(),
-        )
-    }
-    /// The SPEC §11 margins of `sample` ([`super::margins`]) with the tension bounds of
-    /// `parameters`, the torque length R_1 and the paper's Sun at the sample's time.
-    /// Allocation free.
-    pub fn margins(
-        &self,
-        parameters: &Parameters,
-        sample: &Sample,
-    ) -> Result<DisturbanceMargins, CapacityError> {
-        self.margins_with_sun(parameters, sample, &self.sun_direction(sample.time))
-    }
-    /// [`Mechanism::margins`] with the Sun direction `sun` (ŝ^b) given (a sweep computes it
-    /// once per instant).
-    pub fn margins_with_sun(
-        &self,
-        parameters: &Parameters,
-        sample: &Sample,
-        sun: &nalgebra::Vector3<f64>,
-    ) -> Result<DisturbanceMargins, CapacityError> {
-        disturbance_margins(
-            &sample.structure,
-            &sample.wrench,
-            parameters.tension_min,
-            parameters.tension_max,
-            self.margin_length,
-            sun,
-        )
-    }
-    /// The SPEC §11 margins at any instant `t` (s) with the external wrench `external`, without
-    /// the tension allocation (the margins depend only on J_b, W and the bounds): what a
-    /// continuous-time refinement ([`crate::analysis::continuous`]) evaluates between samples.
-    /// Equal to [`Mechanism::margins`] of [`Mechanism::evaluate`]`(t)`. Allocation free.
-    pub fn margins_at(
-        &self,
-        parameters: &Parameters,
-        t: f64,
-        external: &Wrench,
-    ) -> Result<DisturbanceMargins, CapacityError> {
-        let m = self.mechanics(t, external);
-        disturbance_margins(
-            &m.cables.structure,
-            &m.wrench,
-            parameters.tension_min,
-            parameters.tension_max,
-            self.margin_length,
-            &self.sun_direction(t),
-        )
-    }
-    /// The SPEC §11 capacity margin alone at any instant `t` (s) (cheaper than
-    /// [`Mechanism::margins_at`]: no directional query), at `accuracy`
-    /// ([`MarginAccuracy::Search`] only to locate a minimum). Allocation free.
-    pub fn capacity_margin_at(
-        &self,
-        parameters: &Parameters,
-        t: f64,
-        external: &Wrench,
-        accuracy: MarginAccuracy,
-    ) -> Result<f64, CapacityError> {
-        use super::capacity::{WrenchNorm, WrenchZonotope};
-        let m = self.mechanics(t, external);
-        let z = WrenchZonotope::<CABLE_COUNT>::with_accuracy(
-            &m.cables.structure,
-            parameters.tension_min,
-            parameters.tension_max,
-            WrenchNorm::new(self.margin_length)?,
-            accuracy,
-        )?;
-        Ok(z.margin(&m.wrench)?.value)
-    }
-    /// The margin along the Sun-following solar pressure (`e = −ŝ^b`, [`super::margins`]) alone
-    /// at any instant `t` (s). Allocation free.
-    pub fn solar_pressure_margin_at(
-        &self,
-        parameters: &Parameters,
-        t: f64,
-        external: &Wrench,
-    ) -> Result<f64, CapacityError> {
-        use super::capacity::{WrenchNorm, WrenchZonotope};
-        let m = self.mechanics(t, external);
-        let z = WrenchZonotope::<CABLE_COUNT>::new(
-            &m.cables.structure,
-            parameters.tension_min,
-            parameters.tension_max,
-            WrenchNorm::new(self.margin_length)?,
-        )?;
-        // External force along e = −ŝ: the cables supply −e = +ŝ more.
-        let (_, dir) = z.margins(&m.wrench, &[self.sun_direction(t)])?;
-        Ok(dir[0].sigma)
-    }
-    /// The torque length of the margins' scaled wrench (SPEC §11: R_1, m).
-    pub fn margin_length(&self) -> f64 {
-        self.margin_length
-    }
     /// Steps 1–5: evaluate at `t` with `inputs.external`, compute the margins, push the
     /// sample, the cable temperatures and the margins into the running criteria `monitor`
     /// (design criteria, winch energies, backward differences, margin minima) and return the
     /// output record (with δ1, δ2 from `parameters`; unstretched lengths and winch power of
     /// SPEC §12, [`super::winch`]), plus the sample. When the margins cannot be computed (bad
-    /// input: [`CapacityError`]) the record keeps the last valid margins and the monitor counts
+    /// input: [`super::capacity::CapacityError`]) the record keeps the last valid margins and the monitor counts
     /// the error ([`CriteriaMonitor::margin_counts`]); never NaN. The continuous-time minimum
     /// of the capacity margin since the previous sample ([`super::interval`], inputs held over
     /// the interval) is in the record, and [`DayRecord::margin_warning`] says that it starts a

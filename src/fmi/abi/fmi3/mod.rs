@@ -1,5 +1,5 @@
 //! The exported FMI 3.0 C ABI: all 75 `fmi3*` functions of `fmi3Functions.h` over the shared
-//! instance core. Split like the FMI 2.0 ABI: the one guard here ([`guard3`]: NULL and tag
+//! instance core. Split like the FMI 2.0 ABI: the one guard here (`guard3`: NULL and tag
 //! check, the state check against [`crate::fmi::fmi3::state::FUNCTIONS`], the `logFmiCalls`
 //! trace, `catch_unwind` → `fmi3Fatal`, escalation: failed work → Terminated, fatal → fatal);
 //! `lifecycle` (version, logging, instantiation, initialization, terminate, reset, `fmi3DoStep`),
@@ -7,7 +7,7 @@
 //! Scheduled Execution, clocks, derivatives, configuration mode) and `export` (the
 //! [`crate::export_fmi3!`] macro).
 //!
-//! An FMI 3.0 instance carries its own tag ([`instance_tag`]), so an FMI 2.0 function given an
+//! An FMI 3.0 instance carries its own tag (`instance_tag`), so an FMI 2.0 function given an
 //! FMI 3.0 instance (or the reverse) refuses it.
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
