@@ -2,7 +2,7 @@
 //! continuous-time refinements of [`crate::model::interval`] and
 //! [`crate::analysis::continuous`] evaluate between samples), and the paper's Sun they use.
 
-use super::super::capacity::{CapacityError, MarginAccuracy};
+use super::super::capacity::{CapacityError, MarginAccuracy, WrenchNorm, WrenchZonotope};
 use super::super::margins::{DisturbanceMargins, disturbance_margins};
 use super::super::{CABLE_COUNT, Parameters, Wrench};
 use super::{Mechanism, Sample};
@@ -78,36 +78,40 @@ impl Mechanism {
         external: &Wrench,
         accuracy: MarginAccuracy,
     ) -> Result<f64, CapacityError> {
-        use super::super::capacity::{WrenchNorm, WrenchZonotope};
-        let m = self.mechanics(t, external);
-        let z = WrenchZonotope::<CABLE_COUNT>::with_accuracy(
-            &m.cables.structure,
-            parameters.tension_min,
-            parameters.tension_max,
-            WrenchNorm::new(self.margin_length)?,
-            accuracy,
-        )?;
-        Ok(z.margin(&m.wrench)?.value)
+        let (z, wrench) = self.zonotope_at(parameters, t, external, accuracy)?;
+        Ok(z.margin(&wrench)?.value)
     }
-    /// The margin along the Sun-following solar pressure (`e = −ŝ^b`, [`crate::model::margins`]) alone
-    /// at any instant `t` (s). Allocation free.
+    /// The margin along the Sun-following solar pressure (`e = −ŝ^b`, [`crate::model::margins`])
+    /// alone at any instant `t` (s). Allocation free.
     pub fn solar_pressure_margin_at(
         &self,
         parameters: &Parameters,
         t: f64,
         external: &Wrench,
     ) -> Result<f64, CapacityError> {
-        use super::super::capacity::{WrenchNorm, WrenchZonotope};
+        let (z, wrench) = self.zonotope_at(parameters, t, external, MarginAccuracy::Reported)?;
+        // External force along e = −ŝ: the cables supply −e = +ŝ more.
+        let (_, dir) = z.margins(&wrench, &[self.sun_direction(t)])?;
+        Ok(dir[0].sigma)
+    }
+    /// The available wrench set at `t` (tension bounds of `parameters`, torque length R_1) and
+    /// the wrench the cables must supply there.
+    fn zonotope_at(
+        &self,
+        parameters: &Parameters,
+        t: f64,
+        external: &Wrench,
+        accuracy: MarginAccuracy,
+    ) -> Result<(WrenchZonotope<CABLE_COUNT>, Wrench), CapacityError> {
         let m = self.mechanics(t, external);
-        let z = WrenchZonotope::<CABLE_COUNT>::new(
+        let z = WrenchZonotope::with_accuracy(
             &m.cables.structure,
             parameters.tension_min,
             parameters.tension_max,
             WrenchNorm::new(self.margin_length)?,
+            accuracy,
         )?;
-        // External force along e = −ŝ: the cables supply −e = +ŝ more.
-        let (_, dir) = z.margins(&m.wrench, &[self.sun_direction(t)])?;
-        Ok(dir[0].sigma)
+        Ok((z, m.wrench))
     }
     /// The torque length of the margins' scaled wrench (SPEC §11: R_1, m).
     pub fn margin_length(&self) -> f64 {
