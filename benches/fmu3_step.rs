@@ -6,7 +6,8 @@
 //! archives: `cargo run --release -p fmu-build`.
 
 use std::hint::black_box;
-use std::time::Instant;
+
+use omega_test_support::timing::per_call;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi_importer::fmi3::{Fmu3, packaged_fmu3};
@@ -14,14 +15,6 @@ use fmi_importer::{Fmu, VariableType, packaged_fmu};
 
 const TARGET_RATIO: f64 = 1.10;
 const STEP: f64 = 360.0;
-
-fn per_call(n: u32, mut f: impl FnMut()) -> f64 {
-    let t0 = Instant::now();
-    for _ in 0..n {
-        f();
-    }
-    t0.elapsed().as_secs_f64() / f64::from(n)
-}
 
 fn benches(c: &mut Criterion) {
     let hint = "build both archives with `cargo run --release -p fmu-build`";

@@ -5,7 +5,8 @@
 //! evaluation alone. Needs the packaged FMU: `cargo run --release -p fmu-build`.
 
 use std::hint::black_box;
-use std::time::Instant;
+
+use omega_test_support::timing::per_call;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi_importer::{Fmu, VariableType, packaged_fmu};
@@ -17,23 +18,10 @@ const TARGET: f64 = 1.0e-6;
 const TARGET_RATIO: f64 = 1.4;
 const STEP: f64 = 360.0;
 
+/// The packaged FMU (a missing archive's error says to run `fmu-build`).
 fn load() -> Fmu {
-    let path = packaged_fmu(MODEL_IDENTIFIER);
-    Fmu::load(&path).unwrap_or_else(|e| {
-        panic!(
-            "benches/fmu_step.rs: cannot load {} ({e}); build it with `cargo run --release -p fmu-build`",
-            path.display()
-        )
-    })
-}
-
-/// Mean seconds per call of `f` over `n` calls.
-fn per_call(n: u32, mut f: impl FnMut()) -> f64 {
-    let t0 = Instant::now();
-    for _ in 0..n {
-        f();
-    }
-    t0.elapsed().as_secs_f64() / f64::from(n)
+    Fmu::load(&packaged_fmu(MODEL_IDENTIFIER))
+        .unwrap_or_else(|e| panic!("benches/fmu_step.rs: {e}"))
 }
 
 fn benches(c: &mut Criterion) {

@@ -5,7 +5,8 @@
 //! in the same run. Target: ≤ 2 µs added on average. `cargo bench --bench interval`.
 
 use std::hint::black_box;
-use std::time::Instant;
+
+use omega_test_support::timing::per_call;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use omega_cable::analysis::layout_parameters;
@@ -75,14 +76,6 @@ impl Day {
     }
 }
 
-fn per_day(n: u32, mut f: impl FnMut()) -> f64 {
-    let t0 = Instant::now();
-    for _ in 0..n {
-        f();
-    }
-    t0.elapsed().as_secs_f64() / f64::from(n)
-}
-
 fn benches(c: &mut Criterion) {
     let mut days = [
         Day::new(
@@ -106,10 +99,10 @@ fn benches(c: &mut Criterion) {
         let refined = d.rule();
         let (mut rule, mut step) = (f64::INFINITY, f64::INFINITY);
         for _ in 0..5 {
-            rule = rule.min(per_day(200, || {
+            rule = rule.min(per_call(200, || {
                 black_box(d.rule());
             }));
-            step = step.min(per_day(200, || d.steps()));
+            step = step.min(per_call(200, || d.steps()));
         }
         let n = (d.times.len() - 1) as f64;
         let (rule, step) = (rule / n, step / (n + 1.0));
