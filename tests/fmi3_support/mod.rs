@@ -27,8 +27,19 @@ impl Drop for Fmu3 {
     }
 }
 
-/// Instantiate with a given token (NULL `c` on refusal).
+/// Instantiate with a given token (NULL `c` on refusal), `loggingOn = true`.
 pub fn instantiate_with(name: &str, token: &str, event_mode: u8, n_required: usize) -> Fmu3 {
+    instantiate_logging(name, token, event_mode, n_required, true)
+}
+
+/// Instantiate with a given token and `loggingOn` (NULL `c` on refusal).
+pub fn instantiate_logging(
+    name: &str,
+    token: &str,
+    event_mode: u8,
+    n_required: usize,
+    logging_on: bool,
+) -> Fmu3 {
     let sink = Box::new(LogSink::new(false));
     let (n, t, r) = (
         CString::new(name).unwrap(),
@@ -43,7 +54,7 @@ pub fn instantiate_with(name: &str, token: &str, event_mode: u8, n_required: usi
             t.as_ptr(),
             r.as_ptr(),
             0,
-            1,
+            u8::from(logging_on),
             event_mode,
             0,
             required.as_ptr(),

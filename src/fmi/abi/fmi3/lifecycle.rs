@@ -3,7 +3,7 @@
 //! `fmi3ExitInitializationMode`, `fmi3Terminate`, `fmi3Reset` and `fmi3DoStep` (never returns
 //! early; time bookkeeping as `fmi2DoStep`, see `abi::lifecycle`).
 
-use std::ffi::{CStr, c_char, c_void};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::{
@@ -60,7 +60,25 @@ fn logger_for(
         None => Box::new(Discard),
     };
     let name = name.map(CStr::to_owned).unwrap_or_default();
-    Logger::new(sink, name, logging_on).plain_percent()
+    fmi3_logger(sink, name, logging_on)
+}
+
+/// The FMI 3.0 logging policy at instantiation.
+///
+/// FMI 3.0.3 §2.2.4 "Status Returned by Functions and Logging Mechanism": "If `loggingOn` is
+/// `false`, or debug logging has been disabled in a call to fmi3SetDebugLogging, the FMU must
+/// not call logMessage, except for fmi3Error and fmi3Fatal return statuses and equivalent error
+/// situations" (a NULL instance from an instantiation function counts as fmi3Error); fmi3Warning
+/// and fmi3Discard are logged "respecting the current logging settings". So, unlike FMI 2.0's
+/// defaults, `loggingOn = false` switches off the status-warning and status-discard categories
+/// too; errors and fatal errors stay on (`Logger::set_all`, also what `fmi3SetDebugLogging`
+/// with `loggingOn = false` keeps).
+fn fmi3_logger(sink: Box<dyn MessageSink>, name: CString, logging_on: bool) -> Logger {
+    let mut logger = Logger::new(sink, name, logging_on).plain_percent();
+    if !logging_on {
+        logger.set_all(false);
+    }
+    logger
 }
 
 /// `fmi3InstantiateCoSimulation`: NULL (after logging) for a NULL/blank name, a NULL or wrong
@@ -370,5 +388,57 @@ pub unsafe fn fmi3DoStep<M: FmuModel>(
             write_out(lastSuccessfulTime, inst.data.time, "lastSuccessfulTime")?;
             evaluation_outcome(&inst.logger, outcome, t_end)
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    use std::sync::{Arc, Mutex};
+
+    /// Records the statuses of delivered messages.
+    struct Recorder(Arc<Mutex<Vec<Status>>>);
+
+    impl MessageSink for Recorder {
+        fn deliver(&self, _: &CStr, status: Status, _: &CStr, _: &CStr) {
+            self.0.lock().unwrap().push(status);
+        }
+    }
+
+    fn logged(logging_on: bool) -> Vec<Status> {
+        let seen = Arc::new(Mutex::new(Vec::new()));
+        let logger = fmi3_logger(
+            Box::new(Recorder(Arc::clone(&seen))),
+            c"x".to_owned(),
+            logging_on,
+        );
+        for status in [
+            Status::Ok,
+            Status::Warning,
+            Status::Discard,
+            Status::Error,
+            Status::Fatal,
+        ] {
+            logger.log(status, Category::for_status(status), "m");
+        }
+        logger.log(Status::Ok, Category::Tension, "debug");
+        seen.lock().unwrap().clone()
+    }
+
+    #[test]
+    fn logging_off_delivers_only_errors_and_fatal_errors() {
+        assert_eq!(logged(false), [Status::Error, Status::Fatal]);
+        assert_eq!(
+            logged(true),
+            [
+                Status::Ok,
+                Status::Warning,
+                Status::Discard,
+                Status::Error,
+                Status::Fatal,
+                Status::Ok
+            ]
+        );
     }
 }
