@@ -7,10 +7,11 @@
 //!    `omega-cable-fmu3`, `omega-environment-fmu3`) exports exactly the 75
 //!    `fmi3*` functions, contains no test-hooks marker, needs only glibc/libgcc_s, and
 //!    `fmi3InstantiateCoSimulation` accepts the XML's token and refuses another;
-//! 3. `documentation/index.html` (variables from the XML) and the same licenses as FMI 2.0;
+//! 3. `documentation/index.html` (variables from the XML) and `documentation/licenses/license.txt`
+//!    (the crates linked into this cdylib and their licence texts: [`crate::licenses`]);
 //! 4. ZIP with `binaries/x86_64-linux/OmegaCable.so` (FMI 3.0 platform tuple), linted.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -32,10 +33,29 @@ pub fn package_all(
     root: &Path,
     target: &Path,
     update: bool,
-    licenses: &[(String, Vec<u8>)],
+    licenses: &BTreeMap<String, Vec<u8>>,
 ) -> Result<(), Error> {
-    package::<CableFmu>(root, target, update, licenses, "omega_cable_fmu3")?;
-    package::<EnvironmentFmu>(root, target, update, licenses, "omega_environment_fmu3")
+    let license_txt = |package: &str| {
+        licenses
+            .get(package)
+            .map(Vec::as_slice)
+            .ok_or_else(|| format!("no licence file collected for {package}"))
+    };
+    let cable = license_txt("omega-cable-fmu3")?;
+    package::<CableFmu>(root, target, update, cable, "omega_cable_fmu3")?;
+    let environment = license_txt("omega-environment-fmu3")?;
+    package::<EnvironmentFmu>(root, target, update, environment, "omega_environment_fmu3")
+}
+
+/// (package, archive path of the binary) of each FMI 3.0 cdylib, for [`crate::licenses`].
+pub fn cdylibs() -> Vec<(&'static str, String)> {
+    [
+        ("omega-cable-fmu3", CableFmu::MODEL_IDENTIFIER),
+        ("omega-environment-fmu3", EnvironmentFmu::MODEL_IDENTIFIER),
+    ]
+    .into_iter()
+    .map(|(package, id)| (package, format!("binaries/{PLATFORM}/{id}.so")))
+    .collect()
 }
 
 /// Check and package the FMI 3.0 archive of `M` from the cdylib `lib<crate_name>.so`.
@@ -43,7 +63,7 @@ fn package<M: FmuModel>(
     root: &Path,
     target: &Path,
     update: bool,
-    licenses: &[(String, Vec<u8>)],
+    license_txt: &[u8],
     crate_name: &str,
 ) -> Result<(), Error> {
     let id = M::MODEL_IDENTIFIER;
@@ -160,14 +180,12 @@ fn package<M: FmuModel>(
     std::fs::create_dir_all(&dir)?;
     let fmu_path = dir.join(format!("{id}.fmu"));
     let binary_entry = format!("binaries/{PLATFORM}/{id}.so");
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+    let entries: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
         (binary_entry.clone(), binary, 0o755),
         ("documentation/index.html".into(), index.into_bytes(), 0o644),
+        (crate::licenses::ENTRY.into(), license_txt.to_vec(), 0o644),
     ];
-    for (name, bytes) in licenses.iter().cloned() {
-        entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
-    }
     write_zip(&fmu_path, &entries)?;
     lint_zip(&fmu_path, &binary_entry)?;
     println!(

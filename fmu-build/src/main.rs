@@ -19,7 +19,8 @@
 //!    version above the 2.17 baseline needed (`.gnu.version_r` read by [`elf`]; the highest one
 //!    is reported).
 //! 4. `documentation/index.html` (model, conventions, variables generated from the XML),
-//!    `documentation/licenses/` (every crate linked into the binary, from `cargo metadata`).
+//!    `documentation/licenses/license.txt` (every crate linked into the binary with its licence
+//!    texts, deduplicated: [`licenses`]).
 //! 5. ZIP (deflate, forward slashes, no prefix, no symlinks, no ZIP64), then re-read and lint it.
 //!
 //! Options: `--update-model-description` (write render() to the checked-in file first),
@@ -36,7 +37,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -54,6 +55,7 @@ use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
 mod elf;
+mod licenses;
 mod zigbuild;
 
 type Error = Box<dyn std::error::Error>;
@@ -184,9 +186,14 @@ fn run() -> Result<(), Error> {
             .into());
         }
     }
-    let licenses = license_files(&metadata)?;
+    let mut cdylibs: Vec<(&str, String)> = fmu_targets()
+        .iter()
+        .map(|t| (t.package, format!("binaries/linux64/{}.so", t.id)))
+        .collect();
+    cdylibs.extend(fmi3::cdylibs());
+    let licenses = licenses::collect(&paths.root, &metadata, &cdylibs)?;
     for t in fmu_targets() {
-        package(&paths, &t, update, &licenses)?;
+        package(&paths, &t, update, &licenses[t.package])?;
     }
     fmi3::package_all(&paths.root, &paths.target, update, &licenses)?;
     write_station_ssp(&paths)?;
@@ -198,23 +205,14 @@ fn cargo_metadata() -> Result<serde_json::Value, Error> {
     let manifest = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("..")
         .join("Cargo.toml");
-    // Only the packages built for this (the FMU's linux64) platform.
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let version = Command::new(&rustc)
-        .arg("-vV")
-        .output()
-        .map_err(|e| format!("cannot run {rustc} -vV: {e}"))?;
-    let host = String::from_utf8_lossy(&version.stdout)
-        .lines()
-        .find_map(|l| l.strip_prefix("host: ").map(str::to_string))
-        .ok_or("rustc -vV: no host line")?;
+    // Only the packages built for the FMU's platform (linux64).
     let out = Command::new(&cargo)
         .args([
             "metadata",
             "--format-version",
             "1",
             "--filter-platform",
-            &host,
+            zigbuild::TARGET_TRIPLE,
             // The resolve graph of the FMU build (without the CLI feature).
             "--no-default-features",
         ])
@@ -239,12 +237,7 @@ fn json_str<'a>(v: &'a serde_json::Value, key: &str) -> Result<&'a str, Error> {
 }
 
 /// Check and package one FMU: `target/fmu/<id>.fmu`.
-fn package(
-    paths: &Paths,
-    t: &FmuTarget,
-    update: bool,
-    licenses: &[(String, Vec<u8>)],
-) -> Result<(), Error> {
+fn package(paths: &Paths, t: &FmuTarget, update: bool, license_txt: &[u8]) -> Result<(), Error> {
     let so_path = zigbuild::release_dir(&paths.target).join(t.library);
     let binary = std::fs::read(&so_path).map_err(|e| {
         format!(
@@ -283,7 +276,7 @@ fn package(
     let fmu_dir = paths.target.join("fmu");
     std::fs::create_dir_all(&fmu_dir)?;
     let fmu_path = fmu_dir.join(format!("{}.fmu", t.id));
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+    let entries: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
         (format!("binaries/linux64/{}.so", t.id), binary, 0o755),
         (
@@ -291,26 +284,15 @@ fn package(
             index_html.into_bytes(),
             0o644,
         ),
+        (licenses::ENTRY.into(), license_txt.to_vec(), 0o644),
     ];
-    for (name, bytes) in licenses.iter().cloned() {
-        entries.push((format!("documentation/licenses/{name}"), bytes, 0o644));
-    }
     write_zip(&fmu_path, &entries)?;
     lint_zip(&fmu_path, &format!("binaries/linux64/{}.so", t.id))?;
 
     println!("fmu-build: wrote {}", fmu_path.display());
-    let mut license_bytes = (0usize, 0usize);
     for (name, bytes, _) in &entries {
-        if name.starts_with("documentation/licenses/") {
-            license_bytes = (license_bytes.0 + 1, license_bytes.1 + bytes.len());
-        } else {
-            println!("  {:>10} B  {name}", bytes.len());
-        }
+        println!("  {:>10} B  {name}", bytes.len());
     }
-    println!(
-        "  {:>10} B  documentation/licenses/ ({} files: crates.txt + license texts)",
-        license_bytes.1, license_bytes.0
-    );
     println!("fmu-build: GUID {}", md.root_attr("guid"));
     print!("{}", binary_report.summary());
     Ok(())
@@ -670,132 +652,6 @@ fn documentation_index(md: &ModelDescription, binary: &BinaryReport, id: &str) -
         .replace("{{GLIBC_BASELINE}}", &elf::GLIBC_BASELINE.to_string())
 }
 
-/// `documentation/licenses/`: `crates.txt` (every crate linked into the binary with its license,
-/// from `cargo metadata`: normal dependencies reachable from omega-cable) and each crate's
-/// license files as shipped in its package.
-fn license_files(metadata: &serde_json::Value) -> Result<Vec<(String, Vec<u8>)>, Error> {
-    let packages = metadata
-        .get("packages")
-        .and_then(|p| p.as_array())
-        .ok_or("cargo metadata: no packages")?;
-    let by_id: BTreeMap<&str, &serde_json::Value> = packages
-        .iter()
-        .filter_map(|p| p.get("id").and_then(|i| i.as_str()).map(|i| (i, p)))
-        .collect();
-    let nodes = metadata
-        .pointer("/resolve/nodes")
-        .and_then(|n| n.as_array())
-        .ok_or("cargo metadata: no resolve graph")?;
-    let node_by_id: BTreeMap<&str, &serde_json::Value> = nodes
-        .iter()
-        .filter_map(|n| n.get("id").and_then(|i| i.as_str()).map(|i| (i, n)))
-        .collect();
-    let root_id = packages
-        .iter()
-        .find(|p| p.get("name").and_then(|n| n.as_str()) == Some("omega-cable"))
-        .and_then(|p| p.get("id").and_then(|i| i.as_str()))
-        .ok_or("cargo metadata: package omega-cable not found")?;
-    // Walk normal (non-dev, non-build) dependencies from omega-cable.
-    let mut linked = BTreeSet::new();
-    let mut todo = vec![root_id];
-    while let Some(id) = todo.pop() {
-        if !linked.insert(id) {
-            continue;
-        }
-        let Some(node) = node_by_id.get(id) else {
-            continue;
-        };
-        // Proc-macro crates run in the compiler and are not linked into the binary.
-        let proc_macro = by_id.get(id).is_some_and(|p| {
-            p.get("targets")
-                .and_then(|t| t.as_array())
-                .into_iter()
-                .flatten()
-                .any(|t| {
-                    t.get("kind")
-                        .and_then(|k| k.as_array())
-                        .is_some_and(|k| k.iter().any(|x| x.as_str() == Some("proc-macro")))
-                })
-        });
-        if proc_macro {
-            linked.remove(id);
-            continue;
-        }
-        for dep in node
-            .get("deps")
-            .and_then(|d| d.as_array())
-            .into_iter()
-            .flatten()
-        {
-            let normal = dep
-                .get("dep_kinds")
-                .and_then(|k| k.as_array())
-                .into_iter()
-                .flatten()
-                .any(|k| k.get("kind").is_none_or(|x| x.is_null()));
-            if let (true, Some(pkg)) = (normal, dep.get("pkg").and_then(|p| p.as_str())) {
-                todo.push(pkg);
-            }
-        }
-    }
-    let mut list = String::from(
-        "Crates statically linked into binaries/linux64/OmegaCable.so (cargo metadata, normal \
-         dependencies of omega-cable for this platform, proc-macros excluded):\n\n",
-    );
-    let mut files = Vec::new();
-    let mut rows = Vec::new();
-    for id in &linked {
-        let Some(p) = by_id.get(id) else { continue };
-        let field = |k: &str| p.get(k).and_then(|x| x.as_str()).unwrap_or("").to_string();
-        let (name, version) = (field("name"), field("version"));
-        let license = p
-            .get("license")
-            .and_then(|x| x.as_str())
-            .map(str::to_string)
-            .unwrap_or_else(|| format!("see license file {}", field("license_file")));
-        rows.push(format!(
-            "{name} {version}\t{license}\t{}",
-            field("repository")
-        ));
-        let dir = Path::new(&field("manifest_path"))
-            .parent()
-            .map(Path::to_path_buf)
-            .unwrap_or_default();
-        if let Ok(read_dir) = std::fs::read_dir(&dir) {
-            let mut names: Vec<PathBuf> =
-                read_dir.filter_map(|e| e.ok().map(|e| e.path())).collect();
-            names.sort();
-            for path in names {
-                let file_name = path
-                    .file_name()
-                    .map(|f| f.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                let upper = file_name.to_uppercase();
-                if path.is_file()
-                    && (upper.starts_with("LICENSE")
-                        || upper.starts_with("LICENCE")
-                        || upper.starts_with("COPYING")
-                        || upper.starts_with("NOTICE"))
-                {
-                    let mut bytes = Vec::new();
-                    std::fs::File::open(&path)?.read_to_end(&mut bytes)?;
-                    files.push((format!("{name}-{version}/{file_name}"), bytes));
-                }
-            }
-        }
-    }
-    rows.sort();
-    list.push_str(&rows.join("\n"));
-    list.push('\n');
-    println!(
-        "fmu-build: licenses of {} linked crates, {} license files",
-        rows.len(),
-        files.len()
-    );
-    files.insert(0, ("crates.txt".to_string(), list.into_bytes()));
-    Ok(files)
-}
-
 fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Error> {
     let file = std::fs::File::create(path)?;
     let mut zip = zip::ZipWriter::new(file);
@@ -849,11 +705,18 @@ fn lint_zip(path: &Path, binary_entry: &str) -> Result<(), Error> {
         "modelDescription.xml".to_string(),
         binary_entry.to_string(),
         "documentation/index.html".to_string(),
-        "documentation/licenses/crates.txt".to_string(),
+        licenses::ENTRY.to_string(),
     ] {
         if !names.contains(&required) {
             return Err(format!("archive: missing {required}").into());
         }
+    }
+    // One licence file (FMI 3.0 §2.5.1.1: the entry point license.txt), not one per crate.
+    if let Some(extra) = names
+        .iter()
+        .find(|n| n.starts_with("documentation/licenses/") && n.as_str() != licenses::ENTRY)
+    {
+        return Err(format!("archive: {extra} besides the one {}", licenses::ENTRY).into());
     }
     Ok(())
 }
