@@ -731,8 +731,14 @@ fn vec3(base: &str, kind: &'static str, unit: &'static str) -> Vec<SsdConnector>
 }
 
 /// `SystemStructure.ssd` (SSP 1.0) of the station: OmegaEnvironment's W_ext outputs connected
-/// name to name to OmegaCable's inputs, units declared, the reaction mode as a parameter set,
-/// OMSimulator's fixed-step master annotation (360 s).
+/// name to name to OmegaCable's inputs, units declared, OMSimulator's fixed-step master
+/// annotation (360 s), and the reaction mode as a parameter binding whose `source` is the
+/// external SSV file [`station_ssv_path`] (written by [`station_ssv`] into the same archive).
+/// That layout is the one OMSimulator 3.0 exports and reads without "Wrong/deprecated content"
+/// (it warns about an inline `<ssv:ParameterSet>` in `<ssd:ParameterValues>`), and libcosim
+/// (applies it by default) and Ecos (applies it when the set is named, e.g. `--parameterSet
+/// reactionMode2`) read it relative to the archive root, as SSP 1.0 resolves a relative URI
+/// against the SSD's (tests/test_engines.py checks both engines on a mode-1 archive).
 pub fn station_ssd(reaction_mode: i32) -> String {
     let mut env: Vec<SsdConnector> = Vec::new();
     env.extend(vec3("externalForce", "output", "N"));
@@ -788,15 +794,7 @@ pub fn station_ssd(reaction_mode: i32) -> String {
         <ssd:Connectors>
 {env_connectors}        </ssd:Connectors>
         <ssd:ParameterBindings>
-          <ssd:ParameterBinding>
-            <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="reactionMode{reaction_mode}">
-                <ssv:Parameters>
-                  <ssv:Parameter name="reactionMode"><ssv:Integer value="{reaction_mode}"/></ssv:Parameter>
-                </ssv:Parameters>
-              </ssv:ParameterSet>
-            </ssd:ParameterValues>
-          </ssd:ParameterBinding>
+          <ssd:ParameterBinding source="{ssv}"/>
         </ssd:ParameterBindings>
       </ssd:Component>
       <ssd:Component name="cable" type="application/x-fmu-sharedlibrary" source="resources/OmegaCable.fmu">
@@ -828,17 +826,45 @@ pub fn station_ssd(reaction_mode: i32) -> String {
         version = env!("CARGO_PKG_VERSION"),
         env_connectors = connectors(&env),
         cable_connectors = connectors(&cable),
+        ssv = station_ssv_path(reaction_mode),
+    )
+}
+
+/// Archive path of the station's parameter set for `reaction_mode` (relative to the SSD).
+pub fn station_ssv_path(reaction_mode: i32) -> String {
+    format!("resources/reactionMode{reaction_mode}.ssv")
+}
+
+/// The SSV file (SSP 1.0 `SystemStructureParameterValues`) the SSD binds to the environment:
+/// one named set, `reactionMode<mode>`, holding `reactionMode`.
+pub fn station_ssv(reaction_mode: i32) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="reactionMode{reaction_mode}">
+  <ssv:Parameters>
+    <ssv:Parameter name="reactionMode"><ssv:Integer value="{reaction_mode}"/></ssv:Parameter>
+  </ssv:Parameters>
+</ssv:ParameterSet>
+"#
     )
 }
 
 /// `target/systems/OmegaStation.ssp`: the SSD and the two FMUs just built (never a stale copy).
 fn write_station_ssp(paths: &Paths) -> Result<(), Error> {
     let fmu_dir = paths.target.join("fmu");
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![(
-        "SystemStructure.ssd".into(),
-        station_ssd(2).into_bytes(),
-        0o644,
-    )];
+    let mode = 2;
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        (
+            "SystemStructure.ssd".into(),
+            station_ssd(mode).into_bytes(),
+            0o644,
+        ),
+        (
+            station_ssv_path(mode),
+            station_ssv(mode).into_bytes(),
+            0o644,
+        ),
+    ];
     for id in [EnvironmentFmu::MODEL_IDENTIFIER, CableFmu::MODEL_IDENTIFIER] {
         let fmu = std::fs::read(fmu_dir.join(format!("{id}.fmu")))?;
         entries.push((format!("resources/{id}.fmu"), fmu, 0o644));
@@ -848,8 +874,9 @@ fn write_station_ssp(paths: &Paths) -> Result<(), Error> {
     let path = dir.join("OmegaStation.ssp");
     write_zip(&path, &entries)?;
     println!(
-        "fmu-build: wrote {} (SSP 1.0: environment -> cable, reaction mode 2)",
-        path.display()
+        "fmu-build: wrote {} (SSP 1.0: environment -> cable, reaction mode {mode} in {})",
+        path.display(),
+        station_ssv_path(mode)
     );
     Ok(())
 }
@@ -892,5 +919,26 @@ mod tests {
         bytes.extend_from_slice(b"\0tail");
         let e = check_no_test_hooks(&bytes).map_err(|e| e.to_string());
         assert!(e.is_err_and(|m| m.contains("test-hooks")));
+    }
+
+    #[test]
+    fn station_parameter_set_is_an_external_named_ssv() {
+        for mode in [1, 2] {
+            let ssd = station_ssd(mode);
+            assert!(
+                !ssd.contains("<ssd:ParameterValues"),
+                "no inline set (OMSimulator: deprecated)"
+            );
+            let binding = format!(
+                "<ssd:ParameterBinding source=\"{}\"/>",
+                station_ssv_path(mode)
+            );
+            assert_eq!(ssd.matches(&binding).count(), 1, "{ssd}");
+            let ssv = station_ssv(mode);
+            assert!(ssv.contains(&format!("name=\"reactionMode{mode}\"")));
+            assert!(ssv.contains(&format!(
+                "<ssv:Parameter name=\"reactionMode\"><ssv:Integer value=\"{mode}\"/>"
+            )));
+        }
     }
 }

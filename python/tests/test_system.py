@@ -46,13 +46,19 @@ def test_fmpy_accepts_the_shipped_ssp_with_validation():
     assert ssd.version == "1.0"
     names = {c.name for c in ssd.system.elements}
     assert names == {"environment", "cable"}
-    with zipfile.ZipFile(SSP) as z:
-        assert {"SystemStructure.ssd", "resources/OmegaEnvironment.fmu",
-                "resources/OmegaCable.fmu"} <= set(z.namelist())
-        root = ET.fromstring(z.read("SystemStructure.ssd"))
     ns = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
           "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
-    (p,) = root.iterfind(".//ssv:Parameter", ns)
+    with zipfile.ZipFile(SSP) as z:
+        assert {"SystemStructure.ssd", "resources/OmegaEnvironment.fmu",
+                "resources/OmegaCable.fmu", "resources/reactionMode2.ssv"} <= set(z.namelist())
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+        # the parameter set is an external SSV file (the layout OMSimulator, libcosim and Ecos
+        # all read: docs/engines.md), not inline ParameterValues
+        assert not list(root.iterfind(".//ssv:Parameter", ns))
+        (binding,) = root.iterfind(".//ssd:ParameterBinding", ns)
+        ssv = ET.fromstring(z.read(binding.get("source")))
+    assert ssv.tag == f"{{{ns['ssv']}}}ParameterSet" and ssv.get("name") == "reactionMode2"
+    (p,) = ssv.iterfind(".//ssv:Parameter", ns)
     assert p.get("name") == "reactionMode" and p.find("ssv:Integer", ns).get("value") == "2"
     conns = [(c.get("startConnector"), c.get("endConnector")) for c in root.iterfind(".//ssd:Connection", ns)]
     assert conns == [(n, n) for n in WRENCH]
