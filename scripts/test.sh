@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # THE one test command: builds the FMU, runs every Rust test (incl. the libloading harness and
 # the valgrind cycle test), builds the omega_cable wheel with maturin, the Python tests (fmpy,
-# the package, Dask LocalCluster of 2 workers) and the examples, and the FMI fuzz script if present.
+# the package, Dask LocalCluster of 2 workers, the libcosim and Ecos engines) and the examples,
+# and the FMI fuzz script if present.
 # Prints "N passed, N failed" and exits non-zero on any failure. Missing tools fail with
 # instructions (nothing is skipped).
 set -uo pipefail
@@ -42,7 +43,14 @@ python_env() {
             return 1
         }
     fi
-    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements.txt
+    .venv/bin/python -m pip install --quiet --disable-pip-version-check -r python/requirements.txt ||
+        return 1
+    # ecospy's wheel ships its `ecos` CLI and `proxyfmu` (out-of-process FMUs) without the
+    # execute bit (docs/engines.md); libtbb.so.12 comes from the tbb wheel in .venv/lib.
+    local ecos_bin
+    ecos_bin=$(.venv/bin/python -c 'import importlib.util as u, pathlib as p; print(p.Path(u.find_spec("ecospy").origin).parent / "binaries")') ||
+        return 1
+    chmod +x "$ecos_bin/ecos" "$ecos_bin/proxyfmu"
 }
 
 # The omega_cable wheel (crates/omega-cable-py, PyO3 abi3) built by maturin from the pinned

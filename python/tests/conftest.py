@@ -9,6 +9,7 @@ import os
 import shutil
 import subprocess
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -121,3 +122,70 @@ def assert_table_equals_csv(table, header, rows) -> None:
                 assert float(cell) == value, where  # exact: bit-identical
             else:
                 assert cell == value, where
+
+
+# --- co-simulation engines (tests/test_engines.py, docs/engines.md) -----------------------------
+
+ENGINE_INSTALL = ("pip install -r python/requirements.txt (libcosimpy==0.0.6, ecospy==0.7.2, "
+                  "tbb==2023.2.0; scripts/test.sh's python_env does it into .venv/)")
+
+
+@pytest.fixture(scope="session")
+def libcosim():
+    """OSP libcosim through libcosimpy (its libcosimc is bundled in the wheel); log level ERROR."""
+    try:
+        import libcosimpy  # noqa: F401
+        from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    except ImportError as e:
+        pytest.fail(f"libcosimpy not importable ({e}): {ENGINE_INSTALL}")
+    log_output_level(CosimLogLevel.ERROR)
+    return libcosimpy
+
+
+def tbb_library_dir() -> Path:
+    """Directory of libtbb.so.12 from the `tbb` wheel (it installs into <prefix>/lib)."""
+    from importlib import metadata
+    try:
+        files = metadata.distribution("tbb").files or []
+    except metadata.PackageNotFoundError:
+        pytest.fail(f"the tbb wheel (libtbb.so.12, needed by ecospy) is not installed: {ENGINE_INSTALL}")
+    for f in files:
+        if f.name == "libtbb.so.12":
+            return Path(f.locate()).resolve().parent
+    pytest.fail("the tbb wheel carries no libtbb.so.12: pin tbb==2023.2.0 (python/requirements.txt)")
+
+
+def ecos_binaries() -> Path:
+    from importlib import util
+    spec = util.find_spec("ecospy")
+    if spec is None:
+        pytest.fail(f"ecospy not installed: {ENGINE_INSTALL}")
+    return Path(spec.origin).parent / "binaries"
+
+
+@pytest.fixture(scope="session")
+def ecos():
+    """Ecos through ecospy, set up as docs/engines.md tells a user: libtbb.so.12 loaded from the
+    tbb wheel before ecospy loads libecosc.so (LD_LIBRARY_PATH=<venv>/lib does the same for a
+    process started with it), and the bundled `ecos`/`proxyfmu` executable (pip drops the bit;
+    scripts/test.sh's python_env sets it)."""
+    import ctypes
+    tbb = tbb_library_dir() / "libtbb.so.12"
+    ctypes.CDLL(str(tbb), mode=ctypes.RTLD_GLOBAL)
+    binaries = ecos_binaries()
+    for exe in ("ecos", "proxyfmu"):
+        p = binaries / exe
+        if not os.access(p, os.X_OK):
+            pytest.fail(f"{p} is not executable (pip does not keep the bit): chmod +x {p} "
+                        "(scripts/test.sh's python_env does)")
+    try:
+        import ecospy
+    except (ImportError, OSError) as e:
+        pytest.fail(f"ecospy not loadable ({e}): {ENGINE_INSTALL}")
+    return SimpleNamespace(
+        module=ecospy,
+        cli=str(binaries / "ecos"),
+        # what the CLI needs to find libtbb.so.12
+        cli_env={**os.environ, "LD_LIBRARY_PATH": os.pathsep.join(
+            [str(tbb.parent)] + [p for p in os.environ.get("LD_LIBRARY_PATH", "").split(os.pathsep) if p])},
+    )
