@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaEnvironment" guid="{544709bc-c2bc-8ba1-8926-690369c797eb}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaEnvironment" guid="{083380e0-b339-8620-9338-6f1c3db1fa65}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="OmegaEnvironment" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OmegaEnvironment" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -44,7 +44,8 @@
     <Category name="logStatusFatal" description="Messages of calls returning fmi2Fatal (always reported)"/>
     <Category name="logAll" description="Enables every category"/>
     <Category name="logFmiCalls" description="Trace of FMI function calls"/>
-    <Category name="logTension" description="Tension allocation diagnostics (degenerate or infeasible problems)"/>
+    <Category name="logTension" description="Tension allocation diagnostics (degenerate problems solved by a fallback)"/>
+    <Category name="logConditions" description="Infeasible tension problems and capacity margins below marginWarningForce, when conditionStatus = 1 (OK)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="86400" tolerance="1E-6" stepSize="360"/>
   <ModelVariables>

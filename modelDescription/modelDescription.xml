@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{69500107-1654-8c6a-a6be-0bfd67295478}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{2c6ac107-f14d-8d7b-8923-0fc7d88828d2}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="OmegaCable" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -61,7 +61,8 @@
     <Category name="logStatusFatal" description="Messages of calls returning fmi2Fatal (always reported)"/>
     <Category name="logAll" description="Enables every category"/>
     <Category name="logFmiCalls" description="Trace of FMI function calls"/>
-    <Category name="logTension" description="Tension allocation diagnostics (degenerate or infeasible problems)"/>
+    <Category name="logTension" description="Tension allocation diagnostics (degenerate problems solved by a fallback)"/>
+    <Category name="logConditions" description="Infeasible tension problems and capacity margins below marginWarningForce, when conditionStatus = 1 (OK)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="86400" tolerance="1E-6" stepSize="360"/>
   <ModelVariables>
@@ -146,8 +147,8 @@
       <Integer min="1" max="7" start="1"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="failOnInfeasible" valueReference="20" description="Return fmi2Error instead of fmi2Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="conditionStatus" valueReference="20" description="FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce): 1 OK (default: logged in logConditions, seen in tensionFeasible, tensionResidual and intervalMinCapacityMargin), 2 Warning, 3 Error (the instance goes to the error state)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="tensionTarget" valueReference="21" description="Target tension F* (Eq. 29)" causality="parameter" variability="tunable" initial="exact">
@@ -186,7 +187,7 @@
       <Real unit="K" min="5E-324" max="1E3" start="293.15"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, each pass of intervalMinCapacityMargin below it is reported once, with the status conditionStatus chooses (0, the default: never)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 32 -->
@@ -642,7 +643,7 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a pass below marginWarningForce is reported once, with the status conditionStatus chooses)" causality="output" variability="discrete" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>

@@ -322,6 +322,7 @@ fn fmu_interval_minimum_output_and_one_warning_per_pass() {
     let f = Fmu::new("interval");
     assert_eq!(f.setup(0.0, None), Status::Ok);
     assert_eq!(f.set_real("marginWarningForce", 0.1), Status::Ok);
+    assert_eq!(f.set_integer("conditionStatus", 2), Status::Ok);
     assert_eq!(f.enter_init(), Status::Ok);
     assert_eq!(f.exit_init(), Status::Ok);
     let mut t = 0.0;
@@ -341,7 +342,25 @@ fn fmu_interval_minimum_output_and_one_warning_per_pass() {
         .filter(|m| m.contains("marginWarningForce"))
         .count();
     assert_eq!(warnings, 4, "{:?}", f.sink.messages());
-    // Default (0): the same run never warns.
+    // conditionStatus = 1 (default): the same four passes in logConditions, every status OK
+    let logged = Fmu::try_new("interval-ok", true).unwrap();
+    assert_eq!(logged.setup(0.0, None), Status::Ok);
+    assert_eq!(logged.set_real("marginWarningForce", 0.1), Status::Ok);
+    assert_eq!(logged.enter_init(), Status::Ok);
+    assert_eq!(logged.exit_init(), Status::Ok);
+    let mut t = 0.0;
+    for _ in 0..240 {
+        assert_eq!(logged.do_step(t, 360.0), Status::Ok);
+        t += 360.0;
+    }
+    let passes = logged
+        .sink
+        .records()
+        .into_iter()
+        .filter(|r| r.category == "logConditions" && r.message.contains("marginWarningForce"))
+        .count();
+    assert_eq!(passes, 4);
+    // marginWarningForce = 0 (default): the same run never warns.
     let g = Fmu::initialized("quiet");
     let mut t = 0.0;
     for _ in 0..240 {

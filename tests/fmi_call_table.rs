@@ -217,7 +217,7 @@ fn call(f: &Fmu, name: &str, blob: &[u8]) -> Status {
     let t = f.get_time_for_step();
     let input = vr("externalForce[1]");
     let out = vr("cable[1].tension");
-    let flag = vr("failOnInfeasible");
+    let flag = vr("tensionFeasible");
     unsafe {
         match name {
             "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, 1, 0, std::ptr::null()),

@@ -285,7 +285,7 @@ fn get_and_set_argument_errors_name_the_reference() {
     assert!(m.contains("fixed parameter phi"), "{m}");
     assert_eq!(f.set_real("time", 1.0), Status::Error);
     assert_eq!(f.set_integer("gravityModel", 2), Status::Error);
-    assert_eq!(f.set_boolean("failOnInfeasible", true), Status::Error);
+    assert_eq!(f.set_integer("conditionStatus", 3), Status::Error);
     // non-finite input
     assert_eq!(f.set_real("externalForce[2]", f64::NAN), Status::Error);
     let m = f.sink.last().unwrap().message;
@@ -522,8 +522,42 @@ fn tunable_parameters_take_effect_at_the_next_communication_point() {
 }
 
 #[test]
-fn huge_external_wrench_is_infeasible_with_warning_or_error() {
-    let f = Fmu::initialized("infeasible");
+fn huge_external_wrench_is_infeasible_with_the_chosen_status() {
+    // conditionStatus = 1 (default): fmi2OK, the outputs say it, the message only with logging on
+    let quiet = Fmu::initialized("infeasible-quiet");
+    assert_eq!(quiet.set_real("externalForce[1]", 1e9), Status::Ok);
+    assert_eq!(quiet.do_step(0.0, 360.0), Status::Ok);
+    assert!(!quiet.get_boolean("tensionFeasible"));
+    assert!(quiet.get_real("tensionResidual") > 0.0);
+    assert!(
+        quiet.sink.messages().is_empty(),
+        "{:?}",
+        quiet.sink.messages()
+    );
+    let logged = Fmu::try_new("infeasible-logged", true).unwrap();
+    logged.setup(0.0, None);
+    logged.enter_init();
+    assert_eq!(logged.exit_init(), Status::Ok);
+    assert_eq!(logged.set_real("externalForce[1]", 1e9), Status::Ok);
+    assert_eq!(logged.do_step(0.0, 360.0), Status::Ok);
+    let r = logged
+        .sink
+        .records()
+        .into_iter()
+        .find(|r| r.category == "logConditions")
+        .expect("a logConditions message");
+    assert_eq!(r.status, Status::Ok as c_int);
+    assert!(
+        r.message.contains("infeasible at t = 360 s"),
+        "{}",
+        r.message
+    );
+    // conditionStatus = 2: fmi2Warning with its message
+    let f = Fmu::new("infeasible");
+    f.setup(0.0, None);
+    f.enter_init();
+    assert_eq!(f.set_integer("conditionStatus", 2), Status::Ok);
+    assert_eq!(f.exit_init(), Status::Ok);
     assert_eq!(f.set_real("externalForce[1]", 1e9), Status::Ok);
     assert_eq!(f.do_step(0.0, 360.0), Status::Warning);
     let r = f.sink.last().unwrap();
@@ -547,11 +581,24 @@ fn huge_external_wrench_is_infeasible_with_warning_or_error() {
     let g = Fmu::new("strict");
     g.setup(0.0, None);
     g.enter_init();
-    assert_eq!(g.set_boolean("failOnInfeasible", true), Status::Ok);
+    assert_eq!(g.set_integer("conditionStatus", 3), Status::Ok);
     assert_eq!(g.exit_init(), Status::Ok);
     assert_eq!(g.set_real("externalTorque[2]", 1e12), Status::Ok);
     assert_eq!(g.do_step(0.0, 360.0), Status::Error);
-    assert!(g.sink.last().unwrap().message.contains("failOnInfeasible"));
+    assert!(
+        g.sink
+            .last()
+            .unwrap()
+            .message
+            .contains("conditionStatus = error")
+    );
+    // an unknown choice is refused where it is set, naming the variable
+    let h = Fmu::new("bad-choice");
+    h.setup(0.0, None);
+    h.enter_init();
+    assert_eq!(h.set_integer("conditionStatus", 4), Status::Error);
+    assert!(h.sink.last().unwrap().message.contains("conditionStatus"));
+    assert_eq!(h.exit_init(), Status::Ok);
     assert_eq!(g.state(), State::Error);
 }
 
@@ -697,11 +744,8 @@ fn extreme_finite_inputs_give_a_proper_status_and_finite_outputs() {
         let f = Fmu::initialized("extreme");
         assert_eq!(f.set_real("externalTorque[3]", x), Status::Ok);
         let s = f.do_step(0.0, 360.0);
-        assert!(
-            s == Status::Ok || s == Status::Warning,
-            "{x}: status {s} {:?}",
-            f.sink.messages()
-        );
+        // conditionStatus = 1 (default): infeasibility is in the outputs, the status is OK
+        assert_eq!(s, Status::Ok, "{x}: {:?}", f.sink.messages());
         for j in 1..=8 {
             let t = f.get_real(&format!("cable[{j}].tension"));
             assert!(
@@ -710,8 +754,11 @@ fn extreme_finite_inputs_give_a_proper_status_and_finite_outputs() {
             );
         }
         let r = f.get_real("tensionResidual");
-        assert!(!r.is_nan(), "{x}: residual {r}");
-        assert_eq!(f.get_boolean("tensionFeasible"), s == Status::Ok);
+        assert!(r.is_finite(), "{x}: residual {r}");
+        assert_eq!(f.get_boolean("tensionFeasible"), x.abs() < 1.0, "{x}");
+        if x.abs() >= 1.0 {
+            assert!(r >= x.abs().min(f64::MAX) * 0.5, "{x}: residual {r}");
+        }
         // the instance stays usable
         assert_eq!(f.set_real("externalTorque[3]", 0.0), Status::Ok);
         assert_eq!(f.do_step(360.0, 360.0), Status::Ok);

@@ -274,7 +274,7 @@ fn model_description_satisfies_static_rules() {
         "mu",
         "gravityModel",
         "allocator",
-        "failOnInfeasible",
+        "conditionStatus",
         "tensionTarget",
         "tensionMin",
         "tensionMax",

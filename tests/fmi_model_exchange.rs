@@ -51,10 +51,10 @@ fn model_exchange_misuse_names_function_and_expected_vs_actual() {
         assert_eq!(fmi2SetTime(f.c, -1.0), Status::Error);
         assert!(last(&f).contains("fmi2SetTime: expected a time after the last completed integrator step or event, t = 0, but was -1"));
         // discrete setters are not allowed in continuous-time mode, co-simulation never
-        let flag = vr("failOnInfeasible");
-        assert_eq!(fmi2SetBoolean(f.c, &flag, 1, &1), Status::Error);
+        let choice = vr("conditionStatus");
+        assert_eq!(fmi2SetInteger(f.c, &choice, 1, &2), Status::Error);
         assert!(last(&f).contains(
-            "fmi2SetBoolean: illegal call sequence: not allowed in state continuousTimeMode"
+            "fmi2SetInteger: illegal call sequence: not allowed in state continuousTimeMode"
         ));
         assert_eq!(fmi2DoStep(f.c, 0.0, 1.0, 1), Status::Error);
         assert!(last(&f).contains("fmi2DoStep: illegal call: a co-simulation function, but the instance was instantiated for Model Exchange"));

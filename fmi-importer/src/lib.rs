@@ -20,6 +20,9 @@
 //!    sequence of FMI 2.0 §3.2.4 with nx = 0: no integration, outputs at fixed points);
 //!    [`Instance::directional_derivative`] for both interfaces.
 //!
+//! 6. [`strict`]: a fixed-step master as strict as OMSimulator 3.0 (any status but `fmi2OK`, or
+//!    a non-finite value, ends the run), for FMUs alone and for SSP 1.0 systems.
+//!
 //! [`functions`] holds the one list of FMI 2.0 function names (also used by `fmu-build` to check
 //! the exported symbols of a binary). Every failing call gives an [`Error`] that names the call,
 //! the returned [`Status`] and the last log messages.
@@ -43,6 +46,7 @@ mod instance;
 mod log;
 pub mod model_description;
 mod outputs;
+pub mod strict;
 
 use std::ffi::{c_char, c_int, c_void};
 

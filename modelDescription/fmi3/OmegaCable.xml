@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{62ccafda-f968-8986-9a5a-7d8e15fb55f8}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OmegaCable" instantiationToken="{5cd2c3ba-983b-8bd3-8766-f0e41dc31665}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -67,6 +67,11 @@
       <Item name="four-norm" value="6" description="sum (F_j - F*)^4 about the target (2-D Newton, 1e-12)"/>
       <Item name="rate-limited" value="7" description="minimum variance with |dF_j| &lt;= delta1 dt/360 s per step (exact)"/>
     </EnumerationType>
+    <EnumerationType name="ConditionStatus">
+      <Item name="ok" value="1" description="return OK; the message goes to logConditions (logging on)"/>
+      <Item name="warning" value="2" description="return Warning; the message goes to logStatusWarning"/>
+      <Item name="error" value="3" description="return Error; the instance goes to the error state"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages of calls returning fmi3Warning"/>
@@ -75,7 +80,8 @@
     <Category name="logStatusFatal" description="Messages of calls returning fmi3Fatal (always reported)"/>
     <Category name="logAll" description="Enables every category"/>
     <Category name="logFmiCalls" description="Trace of FMI function calls"/>
-    <Category name="logTension" description="Tension allocation diagnostics (degenerate or infeasible problems)"/>
+    <Category name="logTension" description="Tension allocation diagnostics (degenerate problems solved by a fallback)"/>
+    <Category name="logConditions" description="Infeasible tension problems and capacity margins below marginWarningForce, when conditionStatus = 1 (OK)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="86400" tolerance="1E-6" stepSize="360"/>
   <ModelVariables>
@@ -101,7 +107,7 @@
     <Float64 name="mu" valueReference="17" description="Gravitational parameter mu of the Earth" causality="parameter" variability="fixed" initial="exact" unit="m3/s2" min="5E-324" start="3.986004418E14"/>
     <Enumeration name="gravityModel" valueReference="18" description="Gravity model: 1 uniform, 2 gradient (SPEC 5)" declaredType="GravityModel" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Enumeration name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)" declaredType="Allocator" causality="parameter" variability="fixed" initial="exact" min="1" max="7" start="1"/>
-    <Boolean name="failOnInfeasible" valueReference="20" description="Return fmi3Error instead of fmi3Warning when the tension problem is infeasible" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Enumeration name="conditionStatus" valueReference="20" description="FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce): 1 OK (default: logged in logConditions, seen in tensionFeasible, tensionResidual and intervalMinCapacityMargin), 2 Warning, 3 Error (the instance goes to the error state)" declaredType="ConditionStatus" causality="parameter" variability="fixed" initial="exact" min="1" max="3" start="1"/>
     <Float64 name="tensionTarget" valueReference="21" description="Target tension F* (Eq. 29)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="200"/>
     <Float64 name="tensionMin" valueReference="22" description="Minimum tension F_min (pretension, Eq. 28)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="1"/>
     <Float64 name="tensionMax" valueReference="23" description="Maximum tension F_max (Eq. 28)" causality="parameter" variability="tunable" initial="exact" unit="N" min="5E-324" start="1E3"/>
@@ -111,7 +117,7 @@
     <Float64 name="cableStiffness" valueReference="27" description="Axial stiffness EA of each cable for the unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T - T_ref))); the default (largest double) is a rigid cable (SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="N" min="5E-324" start="1.7976931348623157E308"/>
     <Float64 name="thermalExpansion" valueReference="28" description="Thermal expansion coefficient alpha_T of each cable (negative for aramid, UHMWPE, carbon fibre); |alpha_T| &lt; 1e-3 1/K and T, T_ref &lt;= 1000 K keep 1 + alpha_T (T - T_ref) &gt; 0; 0 = no thermal strain (SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="1/K" min="-9.999999999999998E-4" max="9.999999999999998E-4" start="0"/>
     <Float64 name="referenceTemperature" valueReference="29" description="Reference temperature T_ref at which the unstretched lengths are measured (20 degC, the usual metrology reference; SPEC 12)" causality="parameter" variability="fixed" initial="exact" unit="K" min="5E-324" max="1E3" start="293.15"/>
-    <Float64 name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0" start="0"/>
+    <Float64 name="marginWarningForce" valueReference="30" description="Disturbance force (any direction) the design must carry: when &gt; 0, each pass of intervalMinCapacityMargin below it is reported once, with the status conditionStatus chooses (0, the default: never)" causality="parameter" variability="tunable" initial="exact" unit="N" min="0" start="0"/>
     <!-- externalForce[3] -->
     <Float64 name="externalForce" valueReference="100" description="External force on concentrator + PV, X_b/Y_b/Z_b component" causality="input" variability="continuous" unit="N" start="0 0 0">
       <Dimension start="3"/>
@@ -205,7 +211,7 @@
       <Dimension start="3"/>
     </Float64>
     <Boolean name="rateLimitHeld" valueReference="438" description="Rate-limited allocator: |F_j(t) - F_j(t_prev)| &lt;= delta1 dt/360 s held at this step (always true for the other allocators)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)" causality="output" variability="discrete" initial="calculated" unit="N"/>
+    <Float64 name="intervalMinCapacityMargin" valueReference="440" description="Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a pass below marginWarningForce is reported once, with the status conditionStatus chooses)" causality="output" variability="discrete" initial="calculated" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies=""/>

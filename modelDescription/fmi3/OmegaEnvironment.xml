@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OmegaEnvironment" instantiationToken="{7d43433d-2508-8601-9fb6-a3bfa228bdfd}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="OmegaEnvironment" instantiationToken="{8f0559cc-0a61-8193-8f90-3bb47370d707}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="OmegaEnvironment" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -53,7 +53,8 @@
     <Category name="logStatusFatal" description="Messages of calls returning fmi3Fatal (always reported)"/>
     <Category name="logAll" description="Enables every category"/>
     <Category name="logFmiCalls" description="Trace of FMI function calls"/>
-    <Category name="logTension" description="Tension allocation diagnostics (degenerate or infeasible problems)"/>
+    <Category name="logTension" description="Tension allocation diagnostics (degenerate problems solved by a fallback)"/>
+    <Category name="logConditions" description="Infeasible tension problems and capacity margins below marginWarningForce, when conditionStatus = 1 (OK)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="86400" tolerance="1E-6" stepSize="360"/>
   <ModelVariables>

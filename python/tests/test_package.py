@@ -57,7 +57,7 @@ def test_parameters_agree_with_the_fmu_model_description():
             elif p.kind == "choice":
                 assert v.find("Integer") is not None, name
                 assert p.choices and p.default in p.choices
-    assert "failOnInfeasible" not in {p.fmi_name for p in oc.parameters().values()}
+    assert "conditionStatus" not in {p.fmi_name for p in oc.parameters().values()}
 
 
 def test_day_is_the_cli_day_csv_bit_for_bit(omega_cable_cli, tmp_path):

@@ -5,7 +5,7 @@
 use std::sync::OnceLock;
 
 use super::instance::{InvalidParameter, invalid_parameter};
-use super::model::{DerivativeError, FmuModel, Known, Outcome};
+use super::model::{Condition, DerivativeError, FmuModel, Known, Outcome};
 use super::variables::VariableTable;
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::inputs::{INPUT_COUNT, Inputs};
@@ -106,21 +106,26 @@ impl FmuModel for CableFmu {
     ) -> (DayRecord, Outcome) {
         let inputs = Inputs::from_vector(inputs);
         let (record, sample) = cache.mechanism.step(p, t, &inputs, running);
-        let outcome = if !record.feasible {
-            Outcome::Infeasible {
+        let condition = if !record.feasible {
+            Some(Condition::Infeasible {
                 residual: record.residual,
-                fail: p.fail_on_infeasible,
-            }
+            })
         } else if record.margin_warning {
-            Outcome::LowMargin {
+            Some(Condition::LowMargin {
                 margin: record.interval_min_capacity_margin,
                 at: running.interval().min_time(),
                 threshold: p.margin_warning_force,
-            }
-        } else if sample.status == AllocationStatus::Degenerate {
-            Outcome::Degenerate
+            })
         } else {
-            Outcome::Ok
+            None
+        };
+        let outcome = match condition {
+            Some(condition) => Outcome::Condition {
+                condition,
+                status: p.condition_status,
+            },
+            None if sample.status == AllocationStatus::Degenerate => Outcome::Degenerate,
+            None => Outcome::Ok,
         };
         (record, outcome)
     }

@@ -35,7 +35,8 @@ pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// 6: the interval rule's state in the criteria monitor (last capacity margin, its slope, the
 /// interval minimum, the warning pass flag and counts; `model::interval`) and
 /// `marginWarningForce` in the parameters.
-pub const FORMAT_VERSION: u32 = 6;
+/// 7: `conditionStatus` in the parameters, in place of `failOnInfeasible`.
+pub const FORMAT_VERSION: u32 = 7;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 

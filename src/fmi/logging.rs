@@ -7,8 +7,8 @@
 //!
 //! Policy: messages of `fmi2Error`/`fmi2Fatal` are always delivered (every non-OK status is
 //! preceded by a log call, L4); `logStatusWarning`/`logStatusDiscard` are on by default and can
-//! be switched off with `fmi2SetDebugLogging`; the debug categories `logFmiCalls` and
-//! `logTension` follow `loggingOn` of `fmi2Instantiate` and `fmi2SetDebugLogging`
+//! be switched off with `fmi2SetDebugLogging`; the debug categories `logFmiCalls`,
+//! `logTension` and `logConditions` follow `loggingOn` of `fmi2Instantiate` and `fmi2SetDebugLogging`
 //! (`nCategories = 0` applies to every category, `logAll` to every category too).
 
 use std::ffi::{CStr, CString};
@@ -31,10 +31,11 @@ pub enum Category {
     All = 4,
     FmiCalls = 5,
     Tension = 6,
+    Conditions = 7,
 }
 
 /// Number of categories.
-pub const CATEGORY_COUNT: usize = 7;
+pub const CATEGORY_COUNT: usize = 8;
 
 const CATEGORY_NAMES: [&CStr; CATEGORY_COUNT] = [
     c"logStatusWarning",
@@ -44,6 +45,7 @@ const CATEGORY_NAMES: [&CStr; CATEGORY_COUNT] = [
     c"logAll",
     c"logFmiCalls",
     c"logTension",
+    c"logConditions",
 ];
 
 impl Category {

@@ -35,8 +35,8 @@
 //! - **Rejected vs failed calls**: a call in the wrong state, with NULL/invalid arguments,
 //!   unknown value references, wrong types, non-settable variables or non-finite values logs,
 //!   returns `fmi2Error` and leaves the instance unchanged. Failures while doing the work
-//!   (invalid parameters at `fmi2ExitInitializationMode`, infeasible tensions with
-//!   `failOnInfeasible`) move it to the `error` state; a panic moves it to `fatal`.
+//!   (invalid parameters at `fmi2ExitInitializationMode`, a condition with
+//!   `conditionStatus = 3`) move it to the `error` state; a panic moves it to `fatal`.
 //! - **Parameter validation** happens at `fmi2ExitInitializationMode` (and lazily when outputs
 //!   are read in initialization mode); messages name the FMI variable (1-based indices).
 //! - **Tunable parameters** (`tensionTarget/Min/Max`, `delta1/2`) set in stepComplete are
@@ -71,11 +71,16 @@
 //! - **Models**: the layer is generic over [`model::FmuModel`]; [`cable::CableFmu`] and
 //!   [`environment::EnvironmentFmu`] are the two FMUs, each exported from its own cdylib crate
 //!   by [`crate::export_fmi2!`].
-//! - **Infeasible tensions**: `tensionFeasible = false`, `tensionResidual > 0`, a
-//!   `logStatusWarning` message and `fmi2Warning` (`fmi2Error` + error state with
-//!   `failOnInfeasible = true`). Degenerate allocations are reported in `logTension` only.
-//! - **Logging**: Error/Fatal always delivered, Warning/Discard on by default, `logFmiCalls`
-//!   and `logTension` follow `loggingOn`; messages preformatted with `%` → `%%`, `#` → `##`.
+//! - **Conditions** (infeasible tensions: `tensionFeasible = false`, `tensionResidual > 0`; a
+//!   capacity-margin pass below `marginWarningForce`: `intervalMinCapacityMargin`): always in
+//!   the outputs; the status is the user's choice, `conditionStatus` (one parameter for every
+//!   condition): 1 `fmi2OK` with a `logConditions` message (the default, because OMSimulator
+//!   ends a run on any other status from `fmi2DoStep` or a get and Ecos' proxyfmu drops the
+//!   values of a get that returns `fmi2Warning`), 2 `fmi2Warning` with a `logStatusWarning`
+//!   message, 3 `fmi2Error` + error state. Degenerate allocations are reported in
+//!   `logTension` only.
+//! - **Logging**: Error/Fatal always delivered, Warning/Discard on by default, `logFmiCalls`,
+//!   `logTension` and `logConditions` follow `loggingOn`; messages preformatted with `%` → `%%`, `#` → `##`.
 //! - **FMU state**: a deep copy of [`instance::InstanceData`]; serialized as a 40-byte header
 //!   (magic, version, GUID hash, length, FNV-1a checksum) + postcard payload, see
 //!   [`fmu_state`]. Deserialization also checks invariants the FMI layer enforces (finite

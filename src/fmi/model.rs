@@ -12,6 +12,7 @@ use serde::de::DeserializeOwned;
 
 use super::instance::InvalidParameter;
 use super::variables::VariableTable;
+pub use crate::model::parameters::ConditionStatus;
 use crate::model::record::InputSpec;
 use crate::model::table::{OutputSpec, ParameterSpec};
 use crate::model::units::Unit;
@@ -24,11 +25,22 @@ pub enum Outcome {
     Ok,
     /// A degenerate problem solved by a fallback (debug message in `logTension`, status OK).
     Degenerate,
-    /// The tension problem is infeasible: `fmi2Warning`, or `fmi2Error` + error state when
-    /// `fail` (`failOnInfeasible`).
-    Infeasible { residual: f64, fail: bool },
+    /// A condition the outputs already show, reported through the status the user chose
+    /// (`conditionStatus`, [`ConditionStatus`]): OK (message in `logConditions`), Warning, or
+    /// Error + error state.
+    Condition {
+        condition: Condition,
+        status: ConditionStatus,
+    },
+}
+
+/// A condition met by an evaluation ([`Outcome::Condition`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Condition {
+    /// The tension problem is infeasible (`tensionFeasible = false`).
+    Infeasible { residual: f64 },
     /// The continuous-time capacity margin of the last interval dropped below the warning
-    /// force (`fmi2Warning`, once per pass).
+    /// force (once per pass).
     LowMargin {
         margin: f64,
         at: f64,

@@ -46,7 +46,11 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logFmiCalls", "Trace of FMI function calls"),
     (
         "logTension",
-        "Tension allocation diagnostics (degenerate or infeasible problems)",
+        "Tension allocation diagnostics (degenerate problems solved by a fallback)",
+    ),
+    (
+        "logConditions",
+        "Infeasible tension problems and capacity margins below marginWarningForce, when conditionStatus = 1 (OK)",
     ),
 ];
 

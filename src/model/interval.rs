@@ -1,10 +1,9 @@
 //! The continuous-time minimum of the capacity margin over one communication interval (issue
 //! 13 item 3): what the FMU reports as `intervalMinCapacityMargin` and the day run as the column
-//! `interval_min_capacity_margin_N`, and the Warning once per pass below the margin of a
+//! `interval_min_capacity_margin_N`, and the report once per pass below the margin of a
 //! configurable disturbance (`marginWarningForce`, N; 0 — the default — disables it: the
 //! paper's own layout passes through singular instants four times a day, where the margin is
-//! 0, and a default that turned its runs into Warnings would change every existing master's
-//! status handling). Also the one bounded minimiser
+//! 0; the FMI status of the report is `conditionStatus`'s, OK by default). Also the one bounded minimiser
 //! ([`brent_minimize`]) the analysis layer's refinement uses ([`crate::analysis::continuous`]).
 //!
 //! # Interval rule (cheap enough for every FMU step)

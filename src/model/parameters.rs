@@ -74,6 +74,27 @@ pub enum AllocatorKind {
     RateLimited,
 }
 
+/// What an FMI call returns when it meets a *condition*: the tension problem is infeasible
+/// (`tensionFeasible = false`), or the capacity margin between communication points starts a
+/// pass below `marginWarningForce` (`intervalMinCapacityMargin`). The outputs say it in every
+/// case; this only chooses whether the master hears it through the status.
+///
+/// The default is [`ConditionStatus::Ok`]: real masters differ on `fmi2Warning`
+/// (OMSimulator ends the run on any status but fmi2OK from `fmi2DoStep` or a get, Ecos'
+/// proxyfmu drops the values of a get that returns it), and an infeasible instant is a design
+/// finding the user reads from the outputs, not a reason to lose the rest of the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum ConditionStatus {
+    /// `fmi2OK`/`fmi3OK`; the message goes to the `logConditions` category (with logging on).
+    #[default]
+    Ok,
+    /// `fmi2Warning`/`fmi3Warning`, the message in `logStatusWarning`.
+    Warning,
+    /// `fmi2Error`/`fmi3Error`; the instance goes to the error state.
+    Error,
+}
+
 /// Every parameter of the model, SI throughout (angles in rad). The documentation of each
 /// field (range, default, unit) is its [`PARAMETERS`] entry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -107,8 +128,9 @@ pub struct Parameters {
     pub gravity: GravityModel,
     /// Tension allocator (SPEC §6).
     pub allocator: AllocatorKind,
-    /// FMU only: an infeasible tension problem makes `fmi2DoStep` return `fmi2Error`.
-    pub fail_on_infeasible: bool,
+    /// FMU only: the status an FMI call returns when a condition is met (an infeasible
+    /// tension problem, a capacity-margin pass below `marginWarningForce`).
+    pub condition_status: ConditionStatus,
     /// F*: target tension (Eq. 29).
     pub tension_target: f64,
     /// F_min: minimum tension / pretension (Eq. 28).
@@ -170,7 +192,7 @@ impl Default for Parameters {
             mu: 0.0,
             gravity: GravityModel::Uniform,
             allocator: AllocatorKind::Exact,
-            fail_on_infeasible: false,
+            condition_status: ConditionStatus::Ok,
             tension_target: 0.0,
             tension_min: 0.0,
             tension_max: 0.0,
@@ -414,6 +436,25 @@ pub const ALLOCATOR_CHOICES: &[Choice] = &[
     },
 ];
 
+/// The choices of `conditionStatus` ([`ConditionStatus`]).
+pub const CONDITION_STATUS_CHOICES: &[Choice] = &[
+    Choice {
+        code: 1,
+        label: "ok",
+        description: "return OK; the message goes to logConditions (logging on)",
+    },
+    Choice {
+        code: 2,
+        label: "warning",
+        description: "return Warning; the message goes to logStatusWarning",
+    },
+    Choice {
+        code: 3,
+        label: "error",
+        description: "return Error; the instance goes to the error state",
+    },
+];
+
 /// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
 pub static PARAMETERS: [ParameterSpec; 26] = [
     real_parameter!(fmi: "phi", field: phi, config: "phi_deg", symbol: "φ",
@@ -526,23 +567,30 @@ pub static PARAMETERS: [ParameterSpec; 26] = [
     },
     ParameterSpec {
         info: ParameterInfo {
-            fmi_name: "failOnInfeasible",
-            fields: &["fail_on_infeasible"],
-            config_key: "fail_on_infeasible",
+            fmi_name: "conditionStatus",
+            fields: &["condition_status"],
+            config_key: "condition_status",
             symbol: "",
-            kind: ParameterKind::Flag,
-            defaults: &[Value::Boolean(false)],
+            kind: ParameterKind::Choice(CONDITION_STATUS_CHOICES),
+            defaults: &[Value::Integer(1)],
             tunable: false,
             exposure: Exposure::FmuOnly,
             influence: Influence::Nothing,
             value_reference: 20,
-            description: "Return fmi2Error instead of fmi2Warning when the tension problem is infeasible",
+            description: "FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce): 1 OK (default: logged in logConditions, seen in tensionFeasible, tensionResidual and intervalMinCapacityMargin), 2 Warning, 3 Error (the instance goes to the error state)",
         },
-        get: |p, _| Value::Boolean(p.fail_on_infeasible),
-        set: |p, _, v| {
-            if let Value::Boolean(b) = v {
-                p.fail_on_infeasible = b;
-            }
+        get: |p, _| {
+            Value::Integer(match p.condition_status {
+                ConditionStatus::Ok => 1,
+                ConditionStatus::Warning => 2,
+                ConditionStatus::Error => 3,
+            })
+        },
+        set: |p, _, v| match v {
+            Value::Integer(1) => p.condition_status = ConditionStatus::Ok,
+            Value::Integer(2) => p.condition_status = ConditionStatus::Warning,
+            Value::Integer(3) => p.condition_status = ConditionStatus::Error,
+            _ => {}
         },
     },
     real_parameter!(fmi: "tensionTarget", field: tension_target, config: "tension_target_n",
@@ -591,7 +639,7 @@ pub static PARAMETERS: [ParameterSpec; 26] = [
         config: "margin_warning_force_n", symbol: "f_w",
         unit: Unit::Newton, display: None, range: NON_NEGATIVE,
         default: 0.0, tunable: true, influence: Influence::Nothing, vr: 30,
-        "Disturbance force (any direction) the design must carry: when > 0, a Warning is logged once per pass when intervalMinCapacityMargin drops below it (0, the default: no warning)"),
+        "Disturbance force (any direction) the design must carry: when > 0, each pass of intervalMinCapacityMargin below it is reported once, with the status conditionStatus chooses (0, the default: never)"),
 ];
 
 /// [0, ∞).

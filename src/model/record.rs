@@ -46,7 +46,8 @@ pub struct DayRecord {
     pub wrench: [f64; 6],
     /// Tension problem feasible.
     pub feasible: bool,
-    /// |J_b F − W| (N).
+    /// |J_b F − W| (N); a residual beyond the doubles (a wrench near f64::MAX, where the
+    /// allocator's is +inf) is recorded as f64::MAX, so the output is never ±inf.
     pub residual: f64,
     /// Running Eq. 30 figure at this point (N).
     pub max_tension_step: f64,
@@ -140,7 +141,7 @@ impl DayRecord {
             winch_powers,
             wrench,
             feasible: sample.is_feasible(),
-            residual: sample.residual,
+            residual: sample.residual.min(f64::MAX),
             max_tension_step: monitor.max_tension_step(),
             max_tension_second_difference: monitor.max_tension_second_difference(),
             tension_continuous: monitor.is_continuous(parameters.delta1, parameters.delta2),
@@ -366,7 +367,7 @@ pub static OUTPUTS: [OutputSpec; 46] = [
     boolean("rateLimitHeld", "rate_limit_held", 438,
         "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
     real("intervalMinCapacityMargin", "interval_min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 440, 1,
-        "Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a Warning is logged once per pass below marginWarningForce)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
+        "Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a pass below marginWarningForce is reported once, with the status conditionStatus chooses)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

@@ -46,7 +46,7 @@ use omega_cable::model::units::{EdgeUnit, Unit};
 use omega_cable::model::{DayRecord, Model, PARAMETERS, Parameters, Vocabulary};
 use omega_cable::report::csv_header;
 
-/// The parameters exposed to Python: those with a config key (the FMU-only `failOnInfeasible`
+/// The parameters exposed to Python: those with a config key (the FMU-only `conditionStatus`
 /// changes no result of a day run or a sweep).
 fn exposed() -> impl Iterator<Item = &'static ParameterSpec> {
     PARAMETERS

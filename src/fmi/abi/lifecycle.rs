@@ -15,7 +15,7 @@ use super::guard::{Failure, c_slice, fail, guard, reject};
 use super::{Fmi2Component, Instance, TIME_TOLERANCE};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger};
-use crate::fmi::model::Outcome;
+use crate::fmi::model::{Condition, ConditionStatus, Outcome};
 use crate::fmi::model_description::guid_of;
 use crate::fmi::state::{Function, Interface, State};
 use crate::fmi::status::{FmuType, Status};
@@ -236,15 +236,17 @@ pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Stat
     }
 }
 
-/// Status of a finished evaluation (start sample, step or feedthrough re-evaluation):
-/// Warning / Error when the tensions do not solve the problem (`tensionFeasible = false`).
+/// Status of a finished evaluation (start sample, step or feedthrough re-evaluation). A
+/// [`Condition`] (infeasible tensions, a low capacity margin) returns the status the user chose
+/// with `conditionStatus`: OK with the message in `logConditions` (the default), Warning with
+/// it in `logStatusWarning`, or Error (the caller moves the instance to the error state).
 pub(super) fn evaluation_outcome(
     logger: &Logger,
     outcome: Outcome,
     t: f64,
 ) -> Result<Status, Failure> {
-    match outcome {
-        Outcome::Ok => Ok(Status::Ok),
+    let (condition, chosen) = match outcome {
+        Outcome::Ok => return Ok(Status::Ok),
         Outcome::Degenerate => {
             if logger.enabled(Category::Tension) {
                 logger.log(
@@ -253,39 +255,41 @@ pub(super) fn evaluation_outcome(
                     &format!("degenerate tension problem at t = {t} s (fallback solution used)"),
                 );
             }
-            Ok(Status::Ok)
+            return Ok(Status::Ok);
         }
-        Outcome::Infeasible {
-            residual,
-            fail: fail_on,
-        } => {
-            let msg = format!(
-                "tension distribution infeasible at t = {t} s: no tension within \
-                 [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
-            );
-            if fail_on {
-                Err(fail(format!("{msg} (failOnInfeasible = true)")))
-            } else {
-                logger.log(Status::Warning, Category::for_status(Status::Warning), &msg);
-                Ok(Status::Warning)
-            }
-        }
-        Outcome::LowMargin {
+        Outcome::Condition { condition, status } => (condition, status),
+    };
+    let message = || match condition {
+        Condition::Infeasible { residual } => format!(
+            "tension distribution infeasible at t = {t} s: no tension within \
+             [tensionMin, tensionMax] supplies the required wrench; residual |J_b F - W| = {residual} N"
+        ),
+        Condition::LowMargin {
             margin,
             at,
             threshold,
-        } => {
+        } => format!(
+            "capacity margin {margin:.3e} N at t = {at:.3} s (between communication points, \
+             intervalMinCapacityMargin) is below marginWarningForce = {threshold} N: a \
+             disturbance of that size is not carried"
+        ),
+    };
+    match chosen {
+        ConditionStatus::Ok => {
+            if logger.enabled(Category::Conditions) {
+                logger.log(Status::Ok, Category::Conditions, &message());
+            }
+            Ok(Status::Ok)
+        }
+        ConditionStatus::Warning => {
             logger.log(
                 Status::Warning,
                 Category::for_status(Status::Warning),
-                &format!(
-                    "capacity margin {margin:.3e} N at t = {at:.3} s (between communication points, \
-                     intervalMinCapacityMargin) is below marginWarningForce = {threshold} N: a \
-                     disturbance of that size is not carried"
-                ),
+                &message(),
             );
             Ok(Status::Warning)
         }
+        ConditionStatus::Error => Err(fail(format!("{} (conditionStatus = error)", message()))),
     }
 }
 

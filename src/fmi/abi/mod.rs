@@ -24,7 +24,7 @@
 //! or invalid arguments, unknown value references, wrong types, values that may not be set —
 //! logs, returns `fmi2Error` and leaves the instance unchanged (so an importer may correct the
 //! call). A call that *fails* while doing its work (invalid parameters at
-//! `fmi2ExitInitializationMode`, an infeasible tension problem with `failOnInfeasible`, a
+//! `fmi2ExitInitializationMode`, a condition with `conditionStatus = 3`, a
 //! state that cannot be rebuilt) moves the instance to the `error` state, from which only
 //! `fmi2Reset`, `fmi2SetFMUstate`, the getters "for debugging" and `fmi2FreeInstance` lead on.
 //! A panic moves it to `fatal`.

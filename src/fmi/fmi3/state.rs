@@ -20,7 +20,7 @@
 //!   `nValues`, non-finite values) returns `fmi3Error` and leaves the instance unchanged, as in
 //!   the FMI 2.0 layer; the standard then only promises `fmi3Reset`, `fmi3SetFMUState` and
 //!   `fmi3FreeInstance`, all of which work. A call that *fails* while doing its work (invalid
-//!   parameters at `fmi3ExitInitializationMode`, infeasible tensions with `failOnInfeasible`)
+//!   parameters at `fmi3ExitInitializationMode`, a condition with `conditionStatus = 3`)
 //!   moves the instance to Terminated, as FMI 3.0 §2.3 requires after `fmi3Error`.
 //! - `fmi3FreeInstance` always releases the instance (also in Fatal).
 

@@ -371,6 +371,17 @@ fn assemble<const M: usize>(
     f
 }
 
+/// ‖v‖₂ without overflow or underflow in the squares: max|v_i| · ‖v / max|v_i|‖₂ (a wrench of
+/// 1e300 N has a residual of 1e300 N, not inf).
+fn overflow_free_norm(v: &nalgebra::Vector6<f64>) -> f64 {
+    let scale = v.amax();
+    if scale > 0.0 && scale.is_finite() {
+        scale * (v / scale).norm()
+    } else {
+        scale
+    }
+}
+
 /// Residual, active flags and the final NaN guard.
 fn finish<const M: usize>(
     structure: &SMatrix<f64, 6, M>,
@@ -403,7 +414,7 @@ pub(super) fn finish_with<const M: usize>(
     }
     let residual = known_residual.unwrap_or_else(|| {
         let f = nalgebra::SVector::<f64, M>::from_column_slice(&tensions);
-        (structure * f - wrench).norm()
+        overflow_free_norm(&(structure * f - wrench))
     });
     let residual = if residual.is_finite() {
         residual

@@ -88,7 +88,7 @@ def parameters() -> Dict[str, Parameter]:
     Derived from the Rust core's one parameter table (``src/model/parameters.rs``): the same
     names, units, ranges and defaults as ``omega-cable config`` and the FMU's
     ``modelDescription.xml`` (which uses the ``fmi_name`` and SI units). The FMU-only
-    ``failOnInfeasible`` is not listed (it changes no result here).
+    ``conditionStatus`` is not listed (it changes no result here).
     """
     out: Dict[str, Parameter] = {}
     for d in _native.parameter_table():
