@@ -59,13 +59,46 @@ python_env() {
 # cargo target directory: omega-cable with the `cli` feature and the FMU's omega-cable without
 # it write the same unhashed cdylib file, so in one target directory each build would
 # invalidate the other and fmu-build would recompile the crate on every run.
+# manylinux2014 like the FMUs: linked by zig (the pinned ziglang of scripts/build-tools.sh)
+# against glibc 2.17 (maturin --zig --compatibility manylinux2014; python/tests/test_wheel.py
+# checks the extension module with fmu-build's ELF reader). Package data: every FMU and SSP
+# fmu-build wrote, copied into python/omega_cable/data/ (git-ignored). The sdist comes first and
+# the wheel is built from it alone: unpacked outside the source tree, cargo offline (crates from
+# the local registry cache), the dependencies' release builds reused from the same target dir.
 python_wheel() {
     local target="${CARGO_TARGET_DIR:-target}"
     local wheels="$target/wheels"
-    rm -f "$wheels"/omega_cable-*.whl
-    CARGO_TARGET_DIR="$target/python-wheel" .venv/bin/maturin build --release --quiet \
-        --manifest-path crates/omega-cable-py/Cargo.toml --interpreter .venv/bin/python \
-        --out "$wheels" || return 1
+    local data=crates/omega-cable-py/python/omega_cable/data
+    local zig
+    zig=$("$target/tools/venv/bin/python" -c \
+        'import os, ziglang; print(os.path.join(os.path.dirname(ziglang.__file__), "zig"))') || {
+        echo "scripts/test.sh: zig not found in $target/tools/venv: run bash scripts/build-tools.sh" >&2
+        return 1
+    }
+    rm -rf "$data" && mkdir -p "$data/fmi2" "$data/fmi3" "$data/ssp" || return 1
+    cp "$target"/fmu/*.fmu "$data/fmi2/" && cp "$target"/fmu/fmi3/*.fmu "$data/fmi3/" &&
+        cp "$target"/systems/*.ssp "$data/ssp/" || {
+        echo "scripts/test.sh: no FMUs/SSP in $target: run cargo run --release -p fmu-build" >&2
+        return 1
+    }
+    rm -f "$wheels"/omega_cable-*.whl "$wheels"/omega_cable-*.tar.gz
+    .venv/bin/maturin sdist --manifest-path crates/omega-cable-py/Cargo.toml --out "$wheels" \
+        >/dev/null || return 1
+    # outside the repository: maturin drops git-ignored files (all of target/) from a build
+    local build here=$PWD abs_target
+    abs_target=$(cd "$target" && pwd) || return 1
+    build=$(mktemp -d) || return 1
+    # touched: the sdist's fixed 2006 mtimes would let cargo reuse the crates compiled from the
+    # source tree; the workspace crates are compiled again from the sdist's sources (≈ 2 min), the
+    # crates.io dependencies are reused.
+    tar -xzf "$wheels"/omega_cable-*.tar.gz -C "$build" && find "$build" -exec touch {} + &&
+        (cd "$build"/omega_cable-* && CARGO_NET_OFFLINE=true CARGO_ZIGBUILD_ZIG_PATH="$zig" \
+            CARGO_TARGET_DIR="$abs_target/python-wheel" \
+            "$here/.venv/bin/maturin" build --release --quiet --zig --compatibility manylinux2014 \
+            --interpreter "$here/.venv/bin/python" --out "$abs_target/wheels")
+    local built=$?
+    rm -rf "$build"
+    [ "$built" -eq 0 ] || return 1
     .venv/bin/python -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps \
         "$wheels"/omega_cable-*.whl
 }

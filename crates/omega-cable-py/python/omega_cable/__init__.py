@@ -19,6 +19,10 @@ Values are bit-identical to the command line's CSV files. Numbers cross from Rus
 (numpy arrays that own the Rust buffers, wrapped by pyarrow); the GIL is released while the
 core computes. Units are in each field's metadata (``unit``: the column's unit, ``si_unit``,
 ``fmi_name``, ``description``). Distributed sweeps on Dask: :mod:`omega_cable.distributed`.
+
+The wheel also carries every FMU and SSP archive the project builds: :func:`fmu_path`
+(``fmu_path("OmegaCable", fmi_version=2)``), :func:`ssp_path` (``ssp_path("OmegaStation")``),
+:func:`artefacts` (:mod:`omega_cable.artefacts`).
 """
 
 from __future__ import annotations
@@ -32,10 +36,12 @@ import numpy as np
 import pyarrow as pa
 
 from . import _native
+from .artefacts import artefacts, fmu_path, ssp_path
 
 __version__: str = _native.__version__
 
-__all__ = ["Parameter", "parameters", "day", "sweep", "sweep_columns", "DAY_COLUMNS_NOTE"]
+__all__ = ["Parameter", "parameters", "day", "sweep", "sweep_columns", "DAY_COLUMNS_NOTE",
+           "fmu_path", "ssp_path", "artefacts"]
 
 #: A grid axis: ``"A:B:STEP"`` (inclusive, degrees — parsed exactly like the command line's
 #: ``--phi``), a single number, or a sequence of values in degrees.
