@@ -82,10 +82,10 @@ def import_omega_cable():
     try:
         import omega_cable  # noqa: F401
     except ImportError as e:
-        pytest.fail(f"omega_cable not importable ({e}): build and install the wheel with "
-                    "`CARGO_TARGET_DIR=target/python-wheel .venv/bin/maturin build --release "
-                    "--manifest-path crates/omega-cable-py/Cargo.toml --out target/wheels && .venv/bin/pip install --force-reinstall --no-deps "
-                    "target/wheels/omega_cable-*.whl` (scripts/test.sh does)")
+        pytest.fail(f"omega_cable not importable ({e}): build and install the wheel as "
+                    "scripts/test.sh's python_wheel does (README, 'Python package: omega_cable', "
+                    "Install: the FMUs copied into the package, then maturin build --zig "
+                    "--compatibility manylinux2014 and pip install target/wheels/omega_cable-*.whl)")
     return omega_cable
 
 
