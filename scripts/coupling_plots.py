@@ -14,7 +14,7 @@ libcosim and Ecos against bit for bit), plus fmpy's own simulate_ssp:
 Writes docs/coupling_default_day.png (sunLongitudeEpoch 90 deg, the default: lit all day) and
 docs/coupling_equinox_day.png (0 deg: two eclipse edges a day) and prints one summary line per
 day. Usage: .venv/bin/python scripts/coupling_plots.py [--stop 86400] [--out docs]
-(about 10 s for the two days; python/tests/test_coupling_plots.py runs it on a short window)."""
+(about 5 s for the two days; python/tests/test_coupling_plots.py runs it on a short window)."""
 
 import argparse
 import contextlib
