@@ -24,9 +24,18 @@ fn vr(name: &str) -> u32 {
     CableFmu::table3().by_name(name).unwrap().vr
 }
 
-/// Initialize, then step a quarter day under a large external force (infeasible points, where
-/// the FMU may return fmi3Warning), reading outputs after each step; the statuses returned.
+/// `conditionStatus = 2`: infeasible points return fmi3Warning.
+fn warn_on_conditions(f: &Fmu3) {
+    let vr = vr("conditionStatus");
+    // SAFETY: live instance, one value.
+    let s = unsafe { fmi3::fmi3SetInt64(f.c, &vr, 1, &2, 1) } as i32;
+    assert_eq!(s, OK, "{:?}", f.sink.records());
+}
+
+/// Initialize, then step a quarter day under a large external force (infeasible points: with
+/// `conditionStatus = 2`, fmi3Warning), reading outputs after each step; the statuses returned.
 fn run(f: &Fmu3) -> Vec<i32> {
+    warn_on_conditions(f);
     let mut statuses = vec![f.enter_init()];
     statuses.push(f.set_f64(&[vr("externalForce")], &[400.0, -300.0, 250.0]));
     statuses.push(f.exit_init());
@@ -64,6 +73,10 @@ fn logging_off_at_instantiation_delivers_only_errors() {
         "{statuses:?}"
     );
     assert!(
+        statuses.contains(&WARNING),
+        "the run meets infeasible points: {statuses:?}"
+    );
+    assert!(
         f.sink.records().is_empty(),
         "loggingOn = false: no logMessage for OK or warning statuses (returned {statuses:?}), got {:?}",
         f.sink.records()
@@ -87,6 +100,7 @@ fn logging_on_delivers_the_debug_categories_and_every_non_ok_status() {
     );
     let warnings = statuses.iter().filter(|&&s| s == WARNING).count();
     let warning_messages = records.iter().filter(|r| r.status == WARNING).count();
+    assert!(warnings > 0, "{statuses:?}");
     assert_eq!(
         warning_messages, warnings,
         "one message per fmi3Warning returned"
