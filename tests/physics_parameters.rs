@@ -238,7 +238,8 @@ fn tension_bounds_must_be_ordered() {
                 })
             )
         } else {
-            p.validate() == Err(ParameterError::InconsistentTensionBounds { min, target, max })
+            matches!(p.validate(), Err(ParameterError::InconsistentTensionBounds { min: a, target: b, max: c, .. })
+                if (a, b, c) == (min, target, max))
         };
         assert!(expected, "{min} {target} {max}: {:?}", p.validate());
     }

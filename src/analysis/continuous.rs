@@ -57,7 +57,7 @@
 use nalgebra::SMatrix;
 use serde::Serialize;
 
-use super::sweep::Disturbance;
+use super::disturbance::Disturbance;
 use crate::model::capacity::MarginAccuracy;
 pub use crate::model::interval::{TIME_TOLERANCE_S, brent_minimize};
 use crate::model::margins::DIRECTIONS;

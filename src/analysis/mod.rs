@@ -27,6 +27,7 @@ pub mod columns;
 pub mod compare;
 pub mod continuous;
 pub mod day;
+pub mod disturbance;
 pub mod figures;
 pub mod ranking;
 pub mod reference;

@@ -27,7 +27,7 @@ use super::CABLE_COUNT;
 use super::capacity::CapacityError;
 use super::interval::IntervalMinimum;
 use super::margins::DisturbanceMargins;
-use super::pipeline::Sample;
+use super::sample::Sample;
 
 /// Running design criteria over the samples pushed so far (one per communication point).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -60,6 +60,7 @@ pub mod margins;
 pub mod parameters;
 pub mod pipeline;
 pub mod record;
+pub mod sample;
 pub mod table;
 pub mod tangent;
 pub mod tension;

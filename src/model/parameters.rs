@@ -233,7 +233,12 @@ impl Parameters {
         if min > 0.0 && min <= target && target <= max {
             Ok(())
         } else {
-            Err(ParameterError::InconsistentTensionBounds { min, target, max })
+            Err(ParameterError::InconsistentTensionBounds {
+                min,
+                target,
+                max,
+                specs: [&TENSION_MIN.info, &TENSION_TARGET.info, &TENSION_MAX.info],
+            })
         }
     }
 

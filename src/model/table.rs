@@ -10,7 +10,6 @@
 //! it only when a third kind of table appears.
 
 use super::CABLE_COUNT;
-use super::parameters::{TENSION_MAX, TENSION_MIN, TENSION_TARGET};
 use super::units::{DisplayUnit, EdgeUnit, Unit};
 
 /// One end of an admissible range.
@@ -358,8 +357,14 @@ pub enum ParameterError {
         name: &'static str,
         spec: &'static ParameterInfo,
     },
-    /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max).
-    InconsistentTensionBounds { min: f64, target: f64, max: f64 },
+    /// The tension bounds are inconsistent (need 0 < F_min ≤ F* ≤ F_max); `specs` are the
+    /// table entries of F_min, F*, F_max (the rule's owner, `Parameters`, names them).
+    InconsistentTensionBounds {
+        min: f64,
+        target: f64,
+        max: f64,
+        specs: [&'static ParameterInfo; 3],
+    },
 }
 
 impl std::fmt::Display for ParameterError {
@@ -452,9 +457,13 @@ impl ParameterError {
             ParameterError::WrongKind { name, spec } => {
                 format!("{}: value of the wrong type", name_of(spec, 0, name))
             }
-            ParameterError::InconsistentTensionBounds { min, target, max } => {
-                let [a, b, c] =
-                    [TENSION_MIN, TENSION_TARGET, TENSION_MAX].map(|s| name_of(s, 0, s.fields[0]));
+            ParameterError::InconsistentTensionBounds {
+                min,
+                target,
+                max,
+                specs,
+            } => {
+                let [a, b, c] = specs.map(|s| name_of(s, 0, s.fields[0]));
                 format!(
                     "{a}, {b}, {c}: expected 0 < {a} <= {b} <= {c} but was {min} <= {target} <= {max}"
                 )
@@ -469,9 +478,7 @@ impl ParameterError {
             | ParameterError::OutOfRange { spec, .. }
             | ParameterError::UnknownChoice { spec, .. }
             | ParameterError::WrongKind { spec, .. } => vec![*spec],
-            ParameterError::InconsistentTensionBounds { .. } => {
-                vec![&TENSION_MIN.info, &TENSION_TARGET.info, &TENSION_MAX.info]
-            }
+            ParameterError::InconsistentTensionBounds { specs, .. } => specs.to_vec(),
         }
     }
 }

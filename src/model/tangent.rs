@@ -33,8 +33,9 @@
 
 use super::criteria::CriteriaMonitor;
 use super::margins::DisturbanceMargins;
-use super::pipeline::{Mechanism, Sample, tension_bounds};
+use super::pipeline::{Mechanism, tension_bounds};
 use super::record::DayRecord;
+use super::sample::Sample;
 use super::tension::sensitivity::{NotDifferentiable, TensionSensitivity, sensitivity_at};
 use super::tension::solve_exact;
 use super::{AllocatorKind, CABLE_COUNT, INPUT_COUNT, Inputs, Parameters, winch};

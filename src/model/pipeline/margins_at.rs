@@ -14,7 +14,7 @@ impl Mechanism {
     pub fn sun_direction(&self, t: f64) -> nalgebra::Vector3<f64> {
         let a = &self.attitude;
         let e = a.obliquity();
-        crate::environment::sun::sun_direction_body(
+        super::super::attitude::sun_direction_body(
             a.orbit_rate() * (t - a.time_origin()),
             std::f64::consts::FRAC_PI_2,
             e.cos(),
