@@ -14,7 +14,7 @@ use omega_test_support::timing::per_call;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi_importer::{Fmu, packaged_fmu};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 
 const TARGET: f64 = 2.0e-6;
 

@@ -10,7 +10,7 @@ use omega_test_support::timing::per_call;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi_importer::{Fmu, VariableType, packaged_fmu};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 use omega_cable::model::{CriteriaMonitor, Model, Parameters, Wrench};
 
 /// Target for step + get-all (s) and for its ratio to the evaluation alone.

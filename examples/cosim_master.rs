@@ -16,7 +16,7 @@
 //! `cargo run --example cosim_master [-- <fmu>]`
 
 use fmi_importer::{Fmu, OutputReader, Sample, packaged_fmu};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 use std::f64::consts::PI;
 use std::path::PathBuf;
 

@@ -9,7 +9,7 @@ mod fmi3_support;
 use fmi3_support::*;
 use omega_cable::fmi::abi::fmi3;
 use omega_cable::fmi::cable::CableFmu;
-use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::tables::Fmu;
 
 fn vr(name: &str) -> (u32, usize) {
     let v = CableFmu::table3().by_name(name).unwrap();

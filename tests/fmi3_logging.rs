@@ -12,7 +12,7 @@ use fmi3_support::*;
 use omega_cable::fmi::abi::fmi3;
 use omega_cable::fmi::cable::CableFmu;
 use omega_cable::fmi::fmi3::model_description::token_of;
-use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::tables::Fmu;
 
 /// fmi3Status values as the callback receives them.
 const OK: i32 = 0;

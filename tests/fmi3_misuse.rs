@@ -10,7 +10,7 @@ use omega_cable::fmi::abi::fmi3;
 use omega_cable::fmi::cable::CableFmu;
 use omega_cable::fmi::fmi3::model_description::token_of;
 use omega_cable::fmi::fmi3::state::State;
-use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::tables::Fmu;
 
 fn vr(name: &str) -> (u32, usize) {
     let v = CableFmu::table3().by_name(name).unwrap();

@@ -9,8 +9,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 
 use omega_cable::fmi::cable::CableFmu;
+use omega_cable::fmi::cable::guid;
 use omega_cable::fmi::fmi3::model_description::{render_of, token_of};
-use omega_cable::fmi::model_description::guid;
 use quick_xml::Reader;
 use quick_xml::events::Event;
 
@@ -56,7 +56,7 @@ fn checked_in_environment_fmi3_model_description_equals_generated() {
     assert_eq!(els[0].attrs["fmiVersion"], "3.0");
     let vars = variables(&els);
     let elements: usize = vars.iter().map(|v| v.dimension.unwrap_or(1)).sum();
-    use omega_cable::fmi::model::FmuModel;
+    use omega_cable::fmi::tables::Fmu;
     assert_eq!(elements, EnvironmentFmu::table().variables().len());
     for name in ["externalForce", "externalTorque"] {
         let v = vars.iter().find(|v| v.attrs["name"] == name).unwrap();
@@ -242,7 +242,7 @@ fn fmi3_description_follows_the_standard() {
         assert_eq!(v.dimension, Some(n), "{name}");
     }
     // the same scalars as the FMI 2.0 description
-    let fmi2 = omega_cable::fmi::variables::variables().len();
+    let fmi2 = omega_cable::fmi::cable::variables().len();
     let elements: usize = vars.iter().map(|v| v.dimension.unwrap_or(1)).sum();
     assert_eq!(elements, fmi2, "FMI 3.0 elements vs FMI 2.0 scalars");
     // ModelStructure: every output once, in order; dependencies name inputs / parameters

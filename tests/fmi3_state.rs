@@ -63,7 +63,7 @@ fn restored_step_mode_continues_identically() {
     }
     let saved = a.snapshot();
     let (tension, n) = {
-        let v = omega_cable::fmi::model::FmuModel::table3();
+        let v = <omega_cable::fmi::cable::CableFmu as omega_cable::fmi::tables::Fmu>::table3();
         let _: &omega_cable::fmi::fmi3::variables::Table3<omega_cable::fmi::cable::CableFmu> = v;
         let t = v.by_name("cable.tension").unwrap();
         (t.vr, t.len())

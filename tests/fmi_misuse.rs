@@ -12,7 +12,7 @@ use std::ffi::{CString, c_int};
 
 use fmi_support::*;
 use omega_cable::fmi::abi::*;
-use omega_cable::fmi::model_description::{guid, render};
+use omega_cable::fmi::cable::{guid, render};
 use omega_cable::fmi::state::State;
 
 fn instantiate_with(
@@ -622,7 +622,7 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
     f.setup(0.0, None);
     f.enter_init(); // GetXXX is legal from initialization mode on
     let mut checked = 0;
-    for v in omega_cable::fmi::variables::variables().iter() {
+    for v in omega_cable::fmi::cable::variables().iter() {
         // find `name="<name>"` ... `start="<x>"` in the XML text
         let at = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
         let close = xml[at..].find("</ScalarVariable>").unwrap();

@@ -7,7 +7,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::PathBuf;
 
-use omega_cable::fmi::model_description::{MODEL_IDENTIFIER, guid, render};
+use omega_cable::fmi::cable::{MODEL_IDENTIFIER, guid, render};
 use quick_xml::Reader;
 use quick_xml::events::Event;
 use sha2::{Digest, Sha256};
@@ -26,7 +26,7 @@ fn checked_in_model_description_equals_generated() {
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         on_disk == generated,
-        "{} differs from fmi::model_description::render(); regenerate it with \
+        "{} differs from fmi::cable::render(); regenerate it with \
          `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi_model_description` \
          (or `cargo run -p fmu-build`) and commit it",
         path.display()

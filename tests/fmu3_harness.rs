@@ -8,7 +8,7 @@
 use fmi_importer::fmi3::{Fmu3, packaged_fmu3};
 use fmi_importer::{Fmu, packaged_fmu};
 use omega_cable::fmi::cable::CableFmu;
-use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::tables::Fmu as _;
 
 fn close(a: f64, b: f64) -> bool {
     a == b || (a - b).abs() <= 1e-9 * a.abs().max(b.abs())

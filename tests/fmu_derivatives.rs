@@ -8,7 +8,7 @@
 //! Run `cargo run --release -p fmu-build` first (scripts/test.sh does); a missing FMU fails.
 
 use fmi_importer::{Fmu, Instance, Status, packaged_fmu};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 
 fn load() -> Fmu {
     match Fmu::load(&packaged_fmu(MODEL_IDENTIFIER)) {

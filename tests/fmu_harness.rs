@@ -5,7 +5,7 @@
 //! Run `cargo run --release -p fmu-build` first (scripts/test.sh does); a missing FMU fails.
 
 use fmi_importer::{Fmu, OutputReader, Sample, Status, functions, packaged_fmu, run_fixed};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 use std::f64::consts::PI;
 use std::ffi::{CStr, c_int};
 

@@ -9,7 +9,7 @@
 
 use fmi_importer::run_model_exchange;
 use fmi_importer::{Fmu, Instance, OutputReader, Sample, Status, packaged_fmu, run_fixed};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 
 fn load() -> Fmu {
     match Fmu::load(&packaged_fmu(MODEL_IDENTIFIER)) {

@@ -14,8 +14,9 @@ use std::ffi::{CString, c_char, c_int, c_void};
 
 use libfuzzer_sys::fuzz_target;
 use omega_cable::fmi::abi::*;
-use omega_cable::fmi::fmu_state::{FORMAT_VERSION, MAGIC, fnv1a64};
-use omega_cable::fmi::model_description::guid;
+use omega_cable::fmi::cable::MAGIC;
+use omega_cable::fmi::fmu_state::{FORMAT_VERSION, fnv1a64};
+use omega_cable::fmi::cable::guid;
 
 unsafe extern "C" fn quiet_logger(
     _env: *mut c_void,
@@ -82,7 +83,7 @@ fuzz_target!(|data: &[u8]| {
             let _ = fmi2GetReal(c, &r, 1, &mut t);
             let st = fmi2DoStep(c, t, 360.0, 1);
             assert!(st <= Status::Fatal, "{st}");
-            let vrs: Vec<u32> = omega_cable::fmi::variables::variables()
+            let vrs: Vec<u32> = omega_cable::fmi::cable::variables()
                 .iter()
                 .map(|v| v.vr)
                 .collect();

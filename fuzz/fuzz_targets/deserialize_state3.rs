@@ -11,7 +11,8 @@ use omega_cable::fmi::abi::Status;
 use omega_cable::fmi::abi::fmi3::*;
 use omega_cable::fmi::cable::CableFmu;
 use omega_cable::fmi::fmi3::model_description::token_of;
-use omega_cable::fmi::fmu_state::{FORMAT_VERSION, MAGIC, fnv1a64};
+use omega_cable::fmi::cable::MAGIC;
+use omega_cable::fmi::fmu_state::{FORMAT_VERSION, fnv1a64};
 
 unsafe extern "C" fn quiet(_env: *mut c_void, _s: c_int, _c: *const c_char, _m: *const c_char) {}
 
@@ -66,7 +67,7 @@ fuzz_target!(|data: &[u8]| {
             let (mut a, mut b, mut e, mut last) = (0u8, 0u8, 0u8, 0.0);
             let st = fmi3DoStep(c, t, 360.0, 1, &mut a, &mut b, &mut e, &mut last);
             assert!(st <= Status::Fatal, "{st}");
-            let table = omega_cable::fmi::model::FmuModel::table3();
+            let table = <omega_cable::fmi::cable::CableFmu as omega_cable::fmi::tables::Fmu>::table3();
             let _: &omega_cable::fmi::fmi3::variables::Table3<CableFmu> = table;
             for v in table.variables() {
                 if v.type_name() == "Float64" {

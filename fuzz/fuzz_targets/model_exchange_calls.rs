@@ -13,7 +13,7 @@ use std::ffi::{CString, c_char, c_int, c_void};
 
 use libfuzzer_sys::fuzz_target;
 use omega_cable::fmi::abi::*;
-use omega_cable::fmi::model_description::guid;
+use omega_cable::fmi::cable::guid;
 
 unsafe extern "C" fn quiet_logger(
     _env: *mut c_void,
@@ -56,7 +56,7 @@ fuzz_target!(|data: &[u8]| {
         )
     };
     assert!(!c.is_null());
-    let vars = omega_cable::fmi::variables::variables();
+    let vars = omega_cable::fmi::cable::variables();
     let vrs: Vec<u32> = vars.iter().map(|v| v.vr).collect();
     let mut time = 0.0;
     let mut state: Fmi2FmuState = std::ptr::null_mut();

@@ -9,7 +9,7 @@
 //! main job compiles no dev-dependency.
 
 use fmi_importer::{Fmu, OutputReader, Sample, packaged_fmu, run_fixed};
-use omega_cable::fmi::model_description::MODEL_IDENTIFIER;
+use omega_cable::fmi::cable::MODEL_IDENTIFIER;
 use omega_cable::model::record::OutputKind;
 use omega_cable::report::{DayFigures, DayRecord, plot_day, write_csv};
 use std::path::{Path, PathBuf};

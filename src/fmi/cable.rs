@@ -2,11 +2,12 @@
 //! model's own ([`PARAMETERS`], [`INPUTS`], [`OUTPUTS`]); its step is the one pipeline
 //! ([`Mechanism::step`]).
 
-use std::sync::OnceLock;
-
-use super::instance::{InvalidParameter, invalid_parameter};
-use super::model::{Condition, DerivativeError, FmuModel, Known, Outcome};
-use super::variables::VariableTable;
+use super::model::{
+    Condition, DerivativeError, FmuModel, InvalidParameter, Known, Outcome, invalid_parameter,
+};
+use super::model_description::{guid_of, render_of};
+use super::tables::Fmu;
+use super::variables::Variable;
 use crate::model::criteria::CriteriaMonitor;
 use crate::model::inputs::{INPUT_COUNT, Inputs};
 use crate::model::parameters::TENSION_TARGET;
@@ -51,6 +52,42 @@ impl LinearizationKey {
 #[derive(Debug, Clone, Copy)]
 pub struct CableFmu;
 
+crate::fmu_tables!(CableFmu);
+
+/// OmegaCable's model identifier (binary base name, `CoSimulation/@modelIdentifier`).
+pub const MODEL_IDENTIFIER: &str = CableFmu::MODEL_IDENTIFIER;
+
+/// OmegaCable's model name.
+pub const MODEL_NAME: &str = CableFmu::MODEL_NAME;
+
+/// Magic bytes at the start of a serialized OmegaCable state.
+pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
+
+/// OmegaCable's GUID.
+pub fn guid() -> &'static str {
+    guid_of::<CableFmu>()
+}
+
+/// OmegaCable's complete FMI 2.0 modelDescription.xml text.
+pub fn render() -> String {
+    render_of::<CableFmu>()
+}
+
+/// OmegaCable's variables in `ModelVariables` order.
+pub fn variables() -> &'static [Variable<CableFmu>] {
+    CableFmu::table().variables()
+}
+
+/// OmegaCable's variable of a value reference.
+pub fn by_vr(vr: u32) -> Option<&'static Variable<CableFmu>> {
+    CableFmu::table().by_vr(vr)
+}
+
+/// OmegaCable's variable of a name.
+pub fn by_name(name: &str) -> Option<&'static Variable<CableFmu>> {
+    CableFmu::table().by_name(name)
+}
+
 impl FmuModel for CableFmu {
     type Parameters = Parameters;
     type Record = DayRecord;
@@ -76,14 +113,6 @@ impl FmuModel for CableFmu {
     }
     fn units() -> &'static [Unit] {
         &Unit::ALL
-    }
-    fn table() -> &'static VariableTable<Self> {
-        static TABLE: OnceLock<VariableTable<CableFmu>> = OnceLock::new();
-        TABLE.get_or_init(VariableTable::build)
-    }
-    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self> {
-        static TABLE: OnceLock<crate::fmi::fmi3::variables::Table3<CableFmu>> = OnceLock::new();
-        TABLE.get_or_init(crate::fmi::fmi3::variables::Table3::build)
     }
     fn validate(p: &Parameters) -> Result<(), InvalidParameter> {
         p.validate().map_err(|e| invalid_parameter(&e))

@@ -16,9 +16,7 @@ use std::sync::OnceLock;
 
 use serde::{Deserialize, Serialize};
 
-use super::instance::{InvalidParameter, invalid_parameter};
-use super::model::{FmuModel, Outcome};
-use super::variables::VariableTable;
+use super::model::{FmuModel, InvalidParameter, Outcome, invalid_parameter};
 use crate::environment::{
     ENVIRONMENT_PARAMETERS, EnvironmentModel, EnvironmentParameterError, EnvironmentParameters,
     EnvironmentSample,
@@ -242,6 +240,8 @@ fn invalid(e: &EnvironmentParameterError) -> InvalidParameter {
 #[derive(Debug, Clone, Copy)]
 pub struct EnvironmentFmu;
 
+crate::fmu_tables!(EnvironmentFmu);
+
 impl FmuModel for EnvironmentFmu {
     type Parameters = EnvironmentFmuParameters;
     type Record = EnvironmentSample;
@@ -267,15 +267,6 @@ impl FmuModel for EnvironmentFmu {
     }
     fn units() -> &'static [Unit] {
         &ALL_UNITS
-    }
-    fn table() -> &'static VariableTable<Self> {
-        static TABLE: OnceLock<VariableTable<EnvironmentFmu>> = OnceLock::new();
-        TABLE.get_or_init(VariableTable::build)
-    }
-    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self> {
-        static TABLE: OnceLock<crate::fmi::fmi3::variables::Table3<EnvironmentFmu>> =
-            OnceLock::new();
-        TABLE.get_or_init(crate::fmi::fmi3::variables::Table3::build)
     }
     fn validate(p: &EnvironmentFmuParameters) -> Result<(), InvalidParameter> {
         Self::build(p).map(|_| ())

@@ -17,15 +17,11 @@
 //! FNV-1a-64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) is a tiny documented hash;
 //! it detects truncation and random corruption, it is not a cryptographic signature.
 
-use super::cable::CableFmu;
 use super::instance::InstanceData;
-use super::model::FmuModel;
 use super::model_description::guid_of;
 use super::state::State;
+use super::tables::Fmu;
 
-/// Magic bytes at the start of a serialized OmegaCable state (each model has its own,
-/// [`FmuModel::STATE_MAGIC`]).
-pub const MAGIC: [u8; 8] = CableFmu::STATE_MAGIC;
 /// Version of the serialized layout and payload schema.
 /// 2: parameter table (time origin, cable stiffness, failOnInfeasible inside the parameters),
 /// criteria monitor without thresholds, unstretched lengths in the record.
@@ -48,7 +44,7 @@ pub const SNAPSHOT_TAG: u64 = 0x4f4d_4547_4153_5441; // "OMEGASTA"
 /// What `fmi2FMUstate` points to.
 #[derive(Debug, Clone)]
 #[repr(C)]
-pub struct Snapshot<M: FmuModel> {
+pub struct Snapshot<M: Fmu> {
     pub tag: u64,
     pub data: InstanceData<M>,
 }
@@ -64,14 +60,14 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 }
 
 /// Serialize instance data (header + payload).
-pub fn encode<M: FmuModel>(data: &InstanceData<M>) -> Result<Vec<u8>, String> {
+pub fn encode<M: Fmu>(data: &InstanceData<M>) -> Result<Vec<u8>, String> {
     encode_with::<M, _>(data, guid_of::<M>())
 }
 
 /// Serialize any payload of model `M` under the header of an FMU state of the interface
 /// whose GUID / instantiation token is `token` (FMI 2.0: [`encode`]; FMI 3.0:
 /// `fmi3::fmu_state`).
-pub fn encode_with<M: FmuModel, T: serde::Serialize>(
+pub fn encode_with<M: Fmu, T: serde::Serialize>(
     payload: &T,
     token: &str,
 ) -> Result<Vec<u8>, String> {
@@ -97,7 +93,7 @@ fn u64_at(bytes: &[u8], at: usize) -> u64 {
 }
 
 /// Parse and validate a serialized state. Never panics on any input.
-pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
+pub fn decode<M: Fmu>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
     let data: InstanceData<M> = decode_with::<M, _>(bytes, guid_of::<M>())?;
     check_data(&data)?;
     Ok(data)
@@ -105,7 +101,7 @@ pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<InstanceData<M>, String> {
 
 /// Check the header (magic, version, token hash, length, checksum) of a serialized state of
 /// the interface with GUID / instantiation token `token` and decode its payload. Never panics.
-pub fn decode_with<M: FmuModel, T: serde::de::DeserializeOwned>(
+pub fn decode_with<M: Fmu, T: serde::de::DeserializeOwned>(
     bytes: &[u8],
     token: &str,
 ) -> Result<T, String> {
@@ -162,7 +158,7 @@ pub fn decode_with<M: FmuModel, T: serde::de::DeserializeOwned>(
 }
 
 /// Invariants every state produced by this FMU satisfies (either interface).
-pub fn check_data<M: FmuModel>(data: &InstanceData<M>) -> Result<(), String> {
+pub fn check_data<M: Fmu>(data: &InstanceData<M>) -> Result<(), String> {
     // invariants every state produced by this FMU satisfies (a crafted payload with a valid
     // checksum must not reach the model with values the FMI layer never lets through)
     let times = [data.time, data.start_time, data.last_successful_time];

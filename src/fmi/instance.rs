@@ -19,45 +19,13 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::{FmuModel, Outcome};
+pub use super::model::{InvalidParameter, invalid_parameter};
 use super::state::State;
 use super::variables::{Accessor, Causality, VarType, Variability, Variable};
+use crate::model::Vocabulary;
 use crate::model::parameters::Value;
-use crate::model::{ParameterError, Vocabulary};
 
 mod derivative;
-
-/// Why a parameter set is not usable, with the FMI variable name(s).
-#[derive(Debug, Clone, PartialEq)]
-pub struct InvalidParameter {
-    /// FMI variable name(s), e.g. `concentratorRadius` or `tensionMin, tensionTarget, tensionMax`.
-    pub variable: String,
-    /// The message naming the variable(s), expected vs actual.
-    pub message: String,
-}
-
-impl std::fmt::Display for InvalidParameter {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "invalid parameter {}", self.message)
-    }
-}
-
-/// Translate a [`ParameterError`] into FMI terms.
-pub fn invalid_parameter(e: &ParameterError) -> InvalidParameter {
-    let variable = match e {
-        ParameterError::NonFinite { spec, index, .. }
-        | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
-        _ => e
-            .parameters()
-            .iter()
-            .map(|s| s.fmi_name)
-            .collect::<Vec<_>>()
-            .join(", "),
-    };
-    InvalidParameter {
-        variable,
-        message: e.describe(Vocabulary::Fmi),
-    }
-}
 
 /// Everything an FMU state holds: the complete, pointer-free instance data (the cached
 /// model is rebuilt from the parameters when missing).

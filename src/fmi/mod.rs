@@ -2,6 +2,9 @@
 //! instance core for both. Translates between C and [`crate::model`]; dependencies point
 //! fmi → model only.
 //!
+//! - [`model`]: [`model::FmuModel`], what the layer needs from a model (depends on nothing
+//!   else in `fmi`); [`tables`]: [`tables::Fmu`], a model with its FMI 2.0 and 3.0 variable
+//!   tables, what everything below is generic over.
 //! - [`variables`]: the variable table, single source of truth for value references, the XML
 //!   and get/set dispatch.
 //! - [`model_description`]: `modelDescription.xml` and the GUID generated from the table.
@@ -113,5 +116,7 @@ pub mod model_description;
 pub mod state;
 #[forbid(unsafe_code)]
 pub mod status;
+#[forbid(unsafe_code)]
+pub mod tables;
 #[forbid(unsafe_code)]
 pub mod variables;

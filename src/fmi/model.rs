@@ -1,21 +1,55 @@
-//! What the FMI layer needs from a model: [`FmuModel`]. The whole C ABI (`abi`), the variable
-//! table (`variables`), `modelDescription.xml` (`model_description`), the instance data
-//! (`instance`) and FMU states (`fmu_state`) are generic over it; the two FMUs of this
-//! workspace are [`crate::fmi::cable::CableFmu`] (`OmegaCable`) and
-//! [`crate::fmi::environment::EnvironmentFmu`] (`OmegaEnvironment`). Each cdylib exports the
-//! `fmi2*` symbols of one model with [`crate::export_fmi2!`].
+//! What the FMI layer needs from a model: [`FmuModel`]. This module depends on nothing else in
+//! `fmi`: the variable tables derived from a model's tables (`variables`, `fmi3::variables`)
+//! and the [`crate::fmi::tables::Fmu`] trait that hands them out are built on top of it, and
+//! the whole C ABI (`abi`), `modelDescription.xml` (`model_description`), the instance data
+//! (`instance`) and FMU states (`fmu_state`) are generic over that. The two FMUs of this
+//! workspace are `cable::CableFmu` (`OmegaCable`) and `environment::EnvironmentFmu`
+//! (`OmegaEnvironment`). Each cdylib exports the `fmi2*` symbols of one model with
+//! `export_fmi2!`.
 
 use std::fmt::Debug;
 
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
-use super::instance::InvalidParameter;
-use super::variables::VariableTable;
 pub use crate::model::parameters::ConditionStatus;
 use crate::model::record::InputSpec;
 use crate::model::table::{OutputSpec, ParameterSpec};
 use crate::model::units::Unit;
+use crate::model::{ParameterError, Vocabulary};
+
+/// Why a parameter set is not usable, with the FMI variable name(s).
+#[derive(Debug, Clone, PartialEq)]
+pub struct InvalidParameter {
+    /// FMI variable name(s), e.g. `concentratorRadius` or `tensionMin, tensionTarget, tensionMax`.
+    pub variable: String,
+    /// The message naming the variable(s), expected vs actual.
+    pub message: String,
+}
+
+impl std::fmt::Display for InvalidParameter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "invalid parameter {}", self.message)
+    }
+}
+
+/// Translate a [`ParameterError`] into FMI terms.
+pub fn invalid_parameter(e: &ParameterError) -> InvalidParameter {
+    let variable = match e {
+        ParameterError::NonFinite { spec, index, .. }
+        | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
+        _ => e
+            .parameters()
+            .iter()
+            .map(|s| s.fmi_name)
+            .collect::<Vec<_>>()
+            .join(", "),
+    };
+    InvalidParameter {
+        variable,
+        message: e.describe(Vocabulary::Fmi),
+    }
+}
 
 /// How an evaluation ended (besides its record). Carries no heap data: the messages are
 /// formatted by the FMI layer, only when logged.
@@ -123,11 +157,6 @@ pub trait FmuModel: Sized + Copy + Debug + 'static {
     fn outputs() -> &'static [OutputSpec<Self::Record>];
     /// The `UnitDefinitions`, in order.
     fn units() -> &'static [Unit];
-    /// The variable table and GUID of this model (a `static` in the implementation).
-    fn table() -> &'static VariableTable<Self>;
-    /// The FMI 3.0 variable table and instantiation token of this model (a `static` in the
-    /// implementation, derived from [`Self::table`]).
-    fn table3() -> &'static crate::fmi::fmi3::variables::Table3<Self>;
 
     /// Check a whole parameter set; errors name the FMI variable(s).
     fn validate(p: &Self::Parameters) -> Result<(), InvalidParameter>;

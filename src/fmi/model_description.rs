@@ -13,16 +13,9 @@ use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
 use sha2::{Digest, Sha256};
 
-use super::cable::CableFmu;
 use super::instance::InstanceData;
-use super::model::FmuModel;
+use super::tables::Fmu;
 use super::variables::{Causality, Variable, VariableTable, format_real};
-
-/// OmegaCable's model identifier (binary base name, `CoSimulation/@modelIdentifier`).
-pub const MODEL_IDENTIFIER: &str = CableFmu::MODEL_IDENTIFIER;
-
-/// OmegaCable's model name.
-pub const MODEL_NAME: &str = CableFmu::MODEL_NAME;
 
 /// Log categories (standard names first, then project ones) with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -70,19 +63,9 @@ pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()
     Ok(())
 }
 
-/// OmegaCable's GUID.
-pub fn guid() -> &'static str {
-    guid_of::<CableFmu>()
-}
-
-/// OmegaCable's complete modelDescription.xml text.
-pub fn render() -> String {
-    render_of::<CableFmu>()
-}
-
 /// The GUID of model `M`, derived from its variable table (content hash of the XML without
 /// the GUID).
-pub fn guid_of<M: FmuModel>() -> &'static str {
+pub fn guid_of<M: Fmu>() -> &'static str {
     M::table().guid.get_or_init(|| {
         let canonical = render_with_guid::<M>("").unwrap_or_default();
         uuid_of_text(&canonical)
@@ -110,7 +93,7 @@ pub(crate) fn uuid_of_text(text: &str) -> String {
 }
 
 /// The complete modelDescription.xml text of model `M`.
-pub fn render_of<M: FmuModel>() -> String {
+pub fn render_of<M: Fmu>() -> String {
     render_with_guid::<M>(guid_of::<M>()).unwrap_or_default()
 }
 
@@ -123,7 +106,7 @@ fn attr_dependencies(deps: &[usize]) -> String {
 
 /// One `ModelStructure` list (`Outputs` or `InitialUnknowns`): an `Unknown` per variable with
 /// its 1-based index and `dependencies` (M13).
-fn write_unknowns<M: FmuModel>(
+fn write_unknowns<M: Fmu>(
     w: &mut Writer<Vec<u8>>,
     list: &str,
     table: &VariableTable<M>,
@@ -144,7 +127,7 @@ fn write_unknowns<M: FmuModel>(
     Ok(())
 }
 
-fn write_variable<M: FmuModel>(
+fn write_variable<M: Fmu>(
     w: &mut Writer<Vec<u8>>,
     v: &Variable<M>,
     defaults: &InstanceData<M>,
@@ -190,7 +173,7 @@ fn write_variable<M: FmuModel>(
 }
 
 /// `UnitDefinitions` from the model's units (the same element in FMI 2.0 and 3.0).
-pub(crate) fn write_unit_definitions<M: FmuModel>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+pub(crate) fn write_unit_definitions<M: Fmu>(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     w.create_element("UnitDefinitions")
         .write_inner_content(|w| {
             for u in M::units() {
@@ -246,7 +229,7 @@ pub(crate) fn write_log_categories(w: &mut Writer<Vec<u8>>, fmi3: bool) -> io::R
 
 /// The `fmiModelDescription` element with the attributes both FMI versions share; `id` is
 /// the version's identity attribute (`guid` in FMI 2.0, `instantiationToken` in FMI 3.0).
-pub(crate) fn model_description_root<'w, M: FmuModel>(
+pub(crate) fn model_description_root<'w, M: Fmu>(
     w: &'w mut Writer<Vec<u8>>,
     fmi_version: &str,
     id: (&str, &str),
@@ -267,7 +250,7 @@ pub(crate) fn model_description_root<'w, M: FmuModel>(
         .with_attribute(("variableNamingConvention", "structured"))
 }
 
-fn render_with_guid<M: FmuModel>(guid: &str) -> io::Result<String> {
+fn render_with_guid<M: Fmu>(guid: &str) -> io::Result<String> {
     let defaults = InstanceData::<M>::instantiated();
     let table = M::table();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);

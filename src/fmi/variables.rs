@@ -20,7 +20,6 @@
 
 use std::sync::OnceLock;
 
-use super::cable::CableFmu;
 use super::model::FmuModel;
 use crate::model::parameters::{Influence, ParameterKind, Value};
 use crate::model::record::InputSpec;
@@ -123,7 +122,7 @@ impl<M: FmuModel> Copy for Accessor<M> {}
 
 /// One scalar variable of the FMU.
 #[derive(Debug, Clone)]
-pub struct Variable<M: FmuModel = CableFmu> {
+pub struct Variable<M: FmuModel> {
     pub name: String,
     pub vr: u32,
     pub var_type: VarType,
@@ -239,7 +238,7 @@ fn output_variable<M: FmuModel>(spec: &'static OutputSpec<M::Record>, k: usize) 
     }
 }
 
-/// The variable table of a model (built once per process, see [`FmuModel::table`]) and its
+/// The variable table of a model (built once per process, see `tables::Fmu::table`) and its
 /// GUID cache.
 pub struct VariableTable<M: FmuModel> {
     variables: Vec<Variable<M>>,
@@ -349,36 +348,6 @@ impl<M: FmuModel> VariableTable<M> {
 fn input_reaches<M: FmuModel>(i: usize, level: Influence) -> bool {
     matches!(level, Influence::Wrench | Influence::Temperature)
         && M::input_spec(i).is_some_and(|s| s.influence <= level)
-}
-
-/// OmegaCable's variables in `ModelVariables` order.
-pub fn variables() -> &'static [Variable] {
-    CableFmu::table().variables()
-}
-
-/// OmegaCable's variable of a value reference.
-pub fn by_vr(vr: u32) -> Option<&'static Variable> {
-    CableFmu::table().by_vr(vr)
-}
-
-/// OmegaCable's variable of a name.
-pub fn by_name(name: &str) -> Option<&'static Variable> {
-    CableFmu::table().by_name(name)
-}
-
-/// 1-based `ModelVariables` index of an OmegaCable variable.
-pub fn index_of(v: &Variable) -> usize {
-    CableFmu::table().index_of(v)
-}
-
-/// OmegaCable's `Outputs` dependencies of `v`.
-pub fn output_dependencies(v: &Variable) -> Vec<usize> {
-    CableFmu::table().output_dependencies(v)
-}
-
-/// OmegaCable's `InitialUnknowns` dependencies of `v`.
-pub fn initial_dependencies(v: &Variable) -> Vec<usize> {
-    CableFmu::table().initial_dependencies(v)
 }
 
 /// The XML start value text of a parameter or input component, from its value.

@@ -7,8 +7,8 @@ use std::ffi::{CString, c_int};
 
 pub use fmi_importer::LogSink;
 use omega_cable::fmi::abi::*;
-use omega_cable::fmi::model_description::guid;
-use omega_cable::fmi::variables::by_name;
+use omega_cable::fmi::cable::by_name;
+use omega_cable::fmi::cable::guid;
 
 /// The FMU's `fmi2CallbackFunctions` with the importer crate's logger, collecting into `sink`.
 pub fn callbacks(sink: &LogSink) -> CallbackFunctions {
@@ -151,7 +151,7 @@ impl Fmu {
     }
     /// Every Real variable, in table order (bit patterns).
     pub fn all_reals(&self) -> Vec<u64> {
-        let vrs: Vec<u32> = omega_cable::fmi::variables::variables()
+        let vrs: Vec<u32> = omega_cable::fmi::cable::variables()
             .iter()
             .filter(|v| v.var_type == omega_cable::fmi::variables::VarType::Real)
             .map(|v| v.vr)

@@ -8,9 +8,9 @@
 use super::guard::{c_slice, c_slice_mut, guard, reject};
 use super::values::refresh_for_get;
 use super::{Fmi2Component, Fmi2ValueReference};
-use crate::fmi::model::FmuModel;
 use crate::fmi::state::Function;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// `fmi2GetDirectionalDerivative`: `dvUnknown = (∂ unknowns / ∂ knowns) · dvKnown` at the
 /// current point (outputs re-evaluated first when inputs changed, as a get would).
@@ -18,7 +18,7 @@ use crate::fmi::status::Status;
 /// # Safety
 /// `c` NULL or a live instance; `vUnknown_ref`/`dvUnknown` NULL or arrays of `nUnknown`,
 /// `vKnown_ref`/`dvKnown` NULL or arrays of `nKnown` elements.
-pub unsafe fn fmi2GetDirectionalDerivative<M: FmuModel>(
+pub unsafe fn fmi2GetDirectionalDerivative<M: Fmu>(
     c: Fmi2Component,
     vUnknown_ref: *const Fmi2ValueReference,
     nUnknown: usize,

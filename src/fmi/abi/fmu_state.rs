@@ -2,7 +2,7 @@
 //! A state pointer is a boxed [`Snapshot`] (see [`crate::fmi::fmu_state`]), recognised by its
 //! tag.
 
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 use std::ffi::c_void;
 
 use super::guard::{Failure, c_slice, c_slice_mut, guard, reject, write_out};
@@ -16,7 +16,7 @@ use crate::fmi::status::Status;
 ///
 /// # Safety
 /// `s` NULL or a pointer from fmi2GetFMUstate/fmi2DeSerializeFMUstate not yet freed.
-unsafe fn snapshot<'a, M: FmuModel>(s: Fmi2FmuState) -> Result<&'a mut Snapshot<M>, Failure> {
+unsafe fn snapshot<'a, M: Fmu>(s: Fmi2FmuState) -> Result<&'a mut Snapshot<M>, Failure> {
     if s.is_null() {
         return Err(reject("FMUstate is NULL"));
     }
@@ -34,7 +34,7 @@ unsafe fn snapshot<'a, M: FmuModel>(s: Fmi2FmuState) -> Result<&'a mut Snapshot<
 ///
 /// # Safety
 /// `out` NULL or valid for reads and writes; `*out` NULL or a live state of this FMU.
-unsafe fn store_state<M: FmuModel>(
+unsafe fn store_state<M: Fmu>(
     out: *mut Fmi2FmuState,
     data: InstanceData<M>,
 ) -> Result<(), Failure> {
@@ -62,10 +62,7 @@ unsafe fn store_state<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or valid, `*FMUstate` NULL or a live state.
-pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
-    c: Fmi2Component,
-    FMUstate: *mut Fmi2FmuState,
-) -> Status {
+pub unsafe fn fmi2GetFMUstate<M: Fmu>(c: Fmi2Component, FMUstate: *mut Fmi2FmuState) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::GetFMUstate, |inst| {
@@ -81,7 +78,7 @@ pub unsafe fn fmi2GetFMUstate<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state.
-pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Status {
+pub unsafe fn fmi2SetFMUstate<M: Fmu>(c: Fmi2Component, FMUstate: Fmi2FmuState) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::SetFMUstate, |inst| {
@@ -106,10 +103,7 @@ pub unsafe fn fmi2SetFMUstate<M: FmuModel>(c: Fmi2Component, FMUstate: Fmi2FmuSt
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or valid; `*FMUstate` NULL or a live state.
-pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
-    c: Fmi2Component,
-    FMUstate: *mut Fmi2FmuState,
-) -> Status {
+pub unsafe fn fmi2FreeFMUstate<M: Fmu>(c: Fmi2Component, FMUstate: *mut Fmi2FmuState) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::FreeFMUstate, |_inst| {
@@ -131,7 +125,7 @@ pub unsafe fn fmi2FreeFMUstate<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state; `size` NULL or valid.
-pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
+pub unsafe fn fmi2SerializedFMUstateSize<M: Fmu>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     size: *mut usize,
@@ -157,7 +151,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmuModel>(
 /// # Safety
 /// `c` NULL or a live instance; `FMUstate` NULL or a live state; `serializedState` NULL or
 /// `size` writable bytes.
-pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
+pub unsafe fn fmi2SerializeFMUstate<M: Fmu>(
     c: Fmi2Component,
     FMUstate: Fmi2FmuState,
     serializedState: *mut u8,
@@ -188,7 +182,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmuModel>(
 /// # Safety
 /// `c` NULL or a live instance; `serializedState` NULL or `size` readable bytes; `FMUstate`
 /// NULL or valid, `*FMUstate` NULL or a live state.
-pub unsafe fn fmi2DeSerializeFMUstate<M: FmuModel>(
+pub unsafe fn fmi2DeSerializeFMUstate<M: Fmu>(
     c: Fmi2Component,
     serializedState: *const u8,
     size: usize,

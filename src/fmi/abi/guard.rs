@@ -11,9 +11,9 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::{Fmi2Component, Fmi2ValueReference, Instance};
 use crate::fmi::logging::Category;
-use crate::fmi::model::FmuModel;
 use crate::fmi::state::{Function, State, is_allowed, is_available};
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 use crate::fmi::variables::Variable;
 
 /// How an instance function ends when it does not succeed.
@@ -67,7 +67,7 @@ pub(super) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, not used
 /// concurrently from another thread (FMI 2.0: instance functions need not be thread-safe).
-pub(super) unsafe fn instance<'a, M: FmuModel>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
+pub(super) unsafe fn instance<'a, M: Fmu>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
     if c.is_null() {
         return None;
     }
@@ -87,7 +87,7 @@ pub(super) unsafe fn instance<'a, M: FmuModel>(c: Fmi2Component) -> Option<&'a m
 ///
 /// # Safety
 /// As [`instance`]: `c` NULL or a live instance, not used concurrently.
-pub(super) unsafe fn guard<M: FmuModel, F>(c: Fmi2Component, f: Function, body: F) -> Status
+pub(super) unsafe fn guard<M: Fmu, F>(c: Fmi2Component, f: Function, body: F) -> Status
 where
     F: FnOnce(&mut Instance<M>) -> Result<Status, Failure>,
 {
@@ -198,7 +198,7 @@ pub(super) unsafe fn write_out<T>(p: *mut T, value: T, what: &str) -> Result<(),
 }
 
 /// The variable of a value reference.
-pub(super) fn lookup<M: FmuModel>(vr: Fmi2ValueReference) -> Result<&'static Variable<M>, Failure> {
+pub(super) fn lookup<M: Fmu>(vr: Fmi2ValueReference) -> Result<&'static Variable<M>, Failure> {
     M::table()
         .by_vr(vr)
         .ok_or_else(|| reject(format!("unknown value reference {vr}")))

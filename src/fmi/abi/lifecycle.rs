@@ -6,7 +6,7 @@
 //! be finite; the step ends exactly at `tc + h` (the master's time), snapped to `stopTime` when
 //! within the same tolerance of it.
 
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 use std::ffi::{CStr, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
@@ -35,7 +35,7 @@ pub fn fmi2GetVersion() -> *const c_char {
 /// # Safety
 /// `c` NULL or a live instance; `categories` NULL or `nCategories` valid pointers to
 /// NUL-terminated strings.
-pub unsafe fn fmi2SetDebugLogging<M: FmuModel>(
+pub unsafe fn fmi2SetDebugLogging<M: Fmu>(
     c: Fmi2Component,
     loggingOn: c_int,
     nCategories: usize,
@@ -98,7 +98,7 @@ fn is_blank(s: &CStr) -> bool {
 /// String arguments NULL or NUL-terminated; `functions` NULL or a valid
 /// `fmi2CallbackFunctions` whose logger stays callable while the instance lives. All are
 /// copied; none is kept after the call.
-pub unsafe fn fmi2Instantiate<M: FmuModel>(
+pub unsafe fn fmi2Instantiate<M: Fmu>(
     instanceName: *const c_char,
     fmuType: c_int,
     fmuGUID: *const c_char,
@@ -182,7 +182,7 @@ pub unsafe fn fmi2Instantiate<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; it must not be used afterwards.
-pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: Fmu>(c: Fmi2Component) {
     // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
     let Some(instance) = (unsafe { super::guard::instance::<M>(c) }) else {
         return;
@@ -199,7 +199,7 @@ pub unsafe fn fmi2FreeInstance<M: FmuModel>(c: Fmi2Component) {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
+pub unsafe fn fmi2SetupExperiment<M: Fmu>(
     c: Fmi2Component,
     toleranceDefined: c_int,
     tolerance: f64,
@@ -226,7 +226,7 @@ pub unsafe fn fmi2SetupExperiment<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2EnterInitializationMode<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2EnterInitializationMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterInitializationMode, |inst| {
@@ -298,7 +298,7 @@ pub(super) fn evaluation_outcome(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2ExitInitializationMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::ExitInitializationMode, |inst| {
@@ -324,7 +324,7 @@ pub unsafe fn fmi2ExitInitializationMode<M: FmuModel>(c: Fmi2Component) -> Statu
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2Terminate<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2Terminate<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::Terminate, |inst| {
@@ -338,7 +338,7 @@ pub unsafe fn fmi2Terminate<M: FmuModel>(c: Fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2Reset<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2Reset<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::Reset, |inst| {
@@ -357,11 +357,7 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 /// The end of a step `tc + h`, or why the step is rejected (instance unchanged).
-pub(super) fn step_end<M: FmuModel>(
-    data: &InstanceData<M>,
-    tc: f64,
-    h: f64,
-) -> Result<f64, Failure> {
+pub(super) fn step_end<M: Fmu>(data: &InstanceData<M>, tc: f64, h: f64) -> Result<f64, Failure> {
     if !tc.is_finite() {
         return Err(reject(format!(
             "expected a finite currentCommunicationPoint but was {tc}"
@@ -398,7 +394,7 @@ pub(super) fn step_end<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2DoStep<M: FmuModel>(
+pub unsafe fn fmi2DoStep<M: Fmu>(
     c: Fmi2Component,
     currentCommunicationPoint: f64,
     communicationStepSize: f64,

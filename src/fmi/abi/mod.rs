@@ -35,8 +35,8 @@ use std::ffi::{CString, c_void};
 
 use super::instance::InstanceData;
 use super::logging::{Category, Logger};
-use super::model::FmuModel;
 use super::state::Interface;
+use super::tables::Fmu;
 
 mod callbacks;
 mod derivatives;
@@ -87,7 +87,7 @@ pub const TIME_TOLERANCE: f64 = 1e-9;
 /// One FMU instance (what `fmi2Component` points to); `tag` is [`FmuModel::INSTANCE_TAG`]
 /// while it lives (best-effort detection of foreign or freed pointers).
 #[repr(C)]
-struct Instance<M: FmuModel> {
+struct Instance<M: Fmu> {
     tag: u64,
     data: InstanceData<M>,
     /// Co-simulation or Model Exchange (`fmuType` of `fmi2Instantiate`), fixed for its life.
@@ -101,7 +101,7 @@ struct Instance<M: FmuModel> {
     panic_in_next_step: bool,
 }
 
-impl<M: FmuModel> Instance<M> {
+impl<M: Fmu> Instance<M> {
     fn log(&self, status: Status, message: &str) {
         self.logger
             .log(status, Category::for_status(status), message);

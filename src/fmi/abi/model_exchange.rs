@@ -28,9 +28,9 @@ use std::ffi::{c_int, c_void};
 
 use super::guard::{Failure, guard, reject, write_out};
 use super::{Fmi2Component, Instance};
-use crate::fmi::model::FmuModel;
 use crate::fmi::state::{Function, State};
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// `fmi2EventInfo` (FMI 2.0 §3.2.2).
 #[repr(C)]
@@ -45,7 +45,7 @@ pub struct EventInfo {
 }
 
 /// Commit the current point (see the module docs) with the status of its evaluation.
-fn commit<M: FmuModel>(inst: &mut Instance<M>) -> Result<Status, Failure> {
+fn commit<M: Fmu>(inst: &mut Instance<M>) -> Result<Status, Failure> {
     let outcome = inst
         .data
         .commit()
@@ -74,7 +74,7 @@ fn expect_empty(what: &str, n: usize) -> Result<(), Failure> {
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2EnterEventMode<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2EnterEventMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterEventMode, |inst| {
@@ -88,10 +88,7 @@ pub unsafe fn fmi2EnterEventMode<M: FmuModel>(c: Fmi2Component) -> Status {
 ///
 /// # Safety
 /// `c` NULL or a live instance; `eventInfo` NULL or a writable `fmi2EventInfo`.
-pub unsafe fn fmi2NewDiscreteStates<M: FmuModel>(
-    c: Fmi2Component,
-    eventInfo: *mut c_void,
-) -> Status {
+pub unsafe fn fmi2NewDiscreteStates<M: Fmu>(c: Fmi2Component, eventInfo: *mut c_void) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::NewDiscreteStates, |inst| {
@@ -114,7 +111,7 @@ pub unsafe fn fmi2NewDiscreteStates<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2EnterContinuousTimeMode<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2EnterContinuousTimeMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterContinuousTimeMode, |inst| {
@@ -129,7 +126,7 @@ pub unsafe fn fmi2EnterContinuousTimeMode<M: FmuModel>(c: Fmi2Component) -> Stat
 ///
 /// # Safety
 /// `c` NULL or a live instance; `enterEventMode`, `terminateSimulation` NULL or writable.
-pub unsafe fn fmi2CompletedIntegratorStep<M: FmuModel>(
+pub unsafe fn fmi2CompletedIntegratorStep<M: Fmu>(
     c: Fmi2Component,
     noSetFMUStatePriorToCurrentPoint: c_int,
     enterEventMode: *mut c_int,
@@ -159,7 +156,7 @@ pub unsafe fn fmi2CompletedIntegratorStep<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2SetTime<M: FmuModel>(c: Fmi2Component, time: f64) -> Status {
+pub unsafe fn fmi2SetTime<M: Fmu>(c: Fmi2Component, time: f64) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::SetTime, |inst| {
@@ -173,7 +170,7 @@ pub unsafe fn fmi2SetTime<M: FmuModel>(c: Fmi2Component, time: f64) -> Status {
 ///
 /// # Safety
 /// `c` NULL or a live instance (`x` is not read).
-pub unsafe fn fmi2SetContinuousStates<M: FmuModel>(
+pub unsafe fn fmi2SetContinuousStates<M: Fmu>(
     c: Fmi2Component,
     x: *const f64,
     nx: usize,
@@ -192,7 +189,7 @@ pub unsafe fn fmi2SetContinuousStates<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (the array is not written).
-unsafe fn empty_vector<M: FmuModel>(
+unsafe fn empty_vector<M: Fmu>(
     c: Fmi2Component,
     f: Function,
     what: &'static str,
@@ -211,7 +208,7 @@ unsafe fn empty_vector<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (`derivatives` is not written).
-pub unsafe fn fmi2GetDerivatives<M: FmuModel>(
+pub unsafe fn fmi2GetDerivatives<M: Fmu>(
     c: Fmi2Component,
     derivatives: *mut f64,
     nx: usize,
@@ -225,7 +222,7 @@ pub unsafe fn fmi2GetDerivatives<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (`eventIndicators` is not written).
-pub unsafe fn fmi2GetEventIndicators<M: FmuModel>(
+pub unsafe fn fmi2GetEventIndicators<M: Fmu>(
     c: Fmi2Component,
     eventIndicators: *mut f64,
     ni: usize,
@@ -239,11 +236,7 @@ pub unsafe fn fmi2GetEventIndicators<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (`x` is not written).
-pub unsafe fn fmi2GetContinuousStates<M: FmuModel>(
-    c: Fmi2Component,
-    x: *mut f64,
-    nx: usize,
-) -> Status {
+pub unsafe fn fmi2GetContinuousStates<M: Fmu>(c: Fmi2Component, x: *mut f64, nx: usize) -> Status {
     let _ = x;
     // SAFETY: forwarded caller contract.
     unsafe { empty_vector::<M>(c, Function::GetContinuousStates, "nx", nx) }
@@ -253,7 +246,7 @@ pub unsafe fn fmi2GetContinuousStates<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (`x_nominal` is not written).
-pub unsafe fn fmi2GetNominalsOfContinuousStates<M: FmuModel>(
+pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Fmu>(
     c: Fmi2Component,
     x_nominal: *mut f64,
     nx: usize,

@@ -3,7 +3,7 @@
 //! `fmi2LastSuccessfulTime` (Real) and `fmi2Terminated` (Boolean) are available; other kinds
 //! return `fmi2Discard` with a log message (FMI 2.0 §4.2.3).
 
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 use std::ffi::{c_char, c_int};
 
 use super::Fmi2Component;
@@ -19,7 +19,7 @@ fn kind(raw: c_int) -> Result<StatusKind, Failure> {
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid for a write.
-unsafe fn status_query<M: FmuModel, T>(
+unsafe fn status_query<M: Fmu, T>(
     c: Fmi2Component,
     f: Function,
     s: c_int,
@@ -53,7 +53,7 @@ unsafe fn status_query<M: FmuModel, T>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-pub unsafe fn fmi2GetStatus<M: FmuModel>(c: Fmi2Component, s: c_int, value: *mut c_int) -> Status {
+pub unsafe fn fmi2GetStatus<M: Fmu>(c: Fmi2Component, s: c_int, value: *mut c_int) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         status_query::<M, _>(
@@ -71,11 +71,7 @@ pub unsafe fn fmi2GetStatus<M: FmuModel>(c: Fmi2Component, s: c_int, value: *mut
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
-    c: Fmi2Component,
-    s: c_int,
-    value: *mut f64,
-) -> Status {
+pub unsafe fn fmi2GetRealStatus<M: Fmu>(c: Fmi2Component, s: c_int, value: *mut f64) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         status_query::<M, _>(
@@ -95,7 +91,7 @@ pub unsafe fn fmi2GetRealStatus<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
+pub unsafe fn fmi2GetIntegerStatus<M: Fmu>(
     c: Fmi2Component,
     s: c_int,
     value: *mut c_int,
@@ -117,7 +113,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
+pub unsafe fn fmi2GetBooleanStatus<M: Fmu>(
     c: Fmi2Component,
     s: c_int,
     value: *mut c_int,
@@ -140,7 +136,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `value` NULL or valid.
-pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
+pub unsafe fn fmi2GetStringStatus<M: Fmu>(
     c: Fmi2Component,
     s: c_int,
     value: *mut *const c_char,
@@ -162,7 +158,7 @@ pub unsafe fn fmi2GetStringStatus<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-pub unsafe fn fmi2CancelStep<M: FmuModel>(c: Fmi2Component) -> Status {
+pub unsafe fn fmi2CancelStep<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::CancelStep, |_inst| {

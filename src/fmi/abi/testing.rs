@@ -5,11 +5,11 @@
 use super::guard::instance;
 use super::{Fmi2Component, Instance, TEST_HOOKS_MARKER};
 use crate::fmi::cable::CableFmu;
-use crate::fmi::model::FmuModel;
 use crate::fmi::state::State;
+use crate::fmi::tables::Fmu;
 
 /// Panic if [`arm_panic_in_next_step`] was called (inside the guard of `fmi2DoStep`).
-pub(super) fn panic_if_armed<M: FmuModel>(inst: &mut Instance<M>) {
+pub(super) fn panic_if_armed<M: Fmu>(inst: &mut Instance<M>) {
     if inst.panic_in_next_step {
         inst.panic_in_next_step = false;
         #[allow(clippy::panic)]

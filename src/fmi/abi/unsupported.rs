@@ -1,7 +1,7 @@
 //! What this FMU does not provide: the input/output derivative functions of co-simulation (`canInterpolateInputs="false"`,
 //! `maxOutputDerivativeOrder="0"`). None reads its array arguments.
 
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 use std::ffi::c_int;
 
 use super::guard::{guard, reject};
@@ -14,7 +14,7 @@ use crate::fmi::status::Status;
 ///
 /// # Safety
 /// `c` NULL or a live instance.
-unsafe fn not_provided<M: FmuModel>(c: Fmi2Component, f: Function, reason: &'static str) -> Status {
+unsafe fn not_provided<M: Fmu>(c: Fmi2Component, f: Function, reason: &'static str) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe { guard::<M, _>(c, f, |_inst| Err(reject(reason))) }
 }
@@ -23,7 +23,7 @@ unsafe fn not_provided<M: FmuModel>(c: Fmi2Component, f: Function, reason: &'sta
 ///
 /// # Safety
 /// `c` NULL or a live instance (the arrays are not read).
-pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
+pub unsafe fn fmi2SetRealInputDerivatives<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -45,7 +45,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance (the arrays are not read).
-pub unsafe fn fmi2GetRealOutputDerivatives<M: FmuModel>(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,

@@ -5,7 +5,7 @@
 //! output is requested. Setters check every value before any is stored (a rejected call leaves
 //! the instance unchanged).
 
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 use std::ffi::{c_char, c_int};
 
 use super::guard::{Failure, c_slice, c_slice_mut, fail, guard, lookup, reject};
@@ -25,10 +25,9 @@ trait BaseType {
     const SET: Function;
     /// Whether a get may need the outputs (false for a type without variables).
     const HAS_VARIABLES: bool = true;
-    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<Self::C, String>;
-    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: Self::C) -> Result<(), String>;
-    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: Self::C)
-    -> Result<(), String>;
+    fn get<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>) -> Result<Self::C, String>;
+    fn check<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>, x: Self::C) -> Result<(), String>;
+    fn set<M: Fmu>(d: &mut InstanceData<M>, v: &Variable<M>, x: Self::C) -> Result<(), String>;
 }
 
 /// `fmi2Real`.
@@ -44,13 +43,13 @@ impl BaseType for Real {
     type C = f64;
     const GET: Function = Function::GetReal;
     const SET: Function = Function::SetReal;
-    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<f64, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>) -> Result<f64, String> {
         d.get_real(v)
     }
-    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
+    fn check<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
         d.check_real(v, x)
     }
-    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
+    fn set<M: Fmu>(d: &mut InstanceData<M>, v: &Variable<M>, x: f64) -> Result<(), String> {
         d.set_real(v, x)
     }
 }
@@ -59,13 +58,13 @@ impl BaseType for Integer {
     type C = c_int;
     const GET: Function = Function::GetInteger;
     const SET: Function = Function::SetInteger;
-    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
         d.get_integer(v)
     }
-    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
+    fn check<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.check_integer(v, x)
     }
-    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
+    fn set<M: Fmu>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.set_integer(v, x)
     }
 }
@@ -74,13 +73,13 @@ impl BaseType for Boolean {
     type C = c_int;
     const GET: Function = Function::GetBoolean;
     const SET: Function = Function::SetBoolean;
-    fn get<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>) -> Result<c_int, String> {
         d.get_boolean(v).map(c_int::from)
     }
-    fn check<M: FmuModel>(d: &InstanceData<M>, v: &Variable<M>, _x: c_int) -> Result<(), String> {
+    fn check<M: Fmu>(d: &InstanceData<M>, v: &Variable<M>, _x: c_int) -> Result<(), String> {
         d.check_boolean(v)
     }
-    fn set<M: FmuModel>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
+    fn set<M: Fmu>(d: &mut InstanceData<M>, v: &Variable<M>, x: c_int) -> Result<(), String> {
         d.set_boolean(v, x != 0)
     }
 }
@@ -90,17 +89,17 @@ impl BaseType for Text {
     const GET: Function = Function::GetString;
     const SET: Function = Function::SetString;
     const HAS_VARIABLES: bool = false;
-    fn get<M: FmuModel>(_d: &InstanceData<M>, v: &Variable<M>) -> Result<*const c_char, String> {
+    fn get<M: Fmu>(_d: &InstanceData<M>, v: &Variable<M>) -> Result<*const c_char, String> {
         Err(wrong_type_name(v, "String"))
     }
-    fn check<M: FmuModel>(
+    fn check<M: Fmu>(
         _d: &InstanceData<M>,
         v: &Variable<M>,
         _x: *const c_char,
     ) -> Result<(), String> {
         Err(wrong_type_name(v, "String"))
     }
-    fn set<M: FmuModel>(
+    fn set<M: Fmu>(
         _d: &mut InstanceData<M>,
         v: &Variable<M>,
         _x: *const c_char,
@@ -112,7 +111,7 @@ impl BaseType for Text {
 /// Before outputs are read: recompute them once if inputs or parameters changed since they
 /// were computed (initialization: lazily, G4; at a communication point: direct feedthrough
 /// of the inputs, see `instance`). Returns the status of that evaluation (OK when none).
-pub(super) fn refresh_for_get<M: FmuModel>(
+pub(super) fn refresh_for_get<M: Fmu>(
     inst: &mut Instance<M>,
     vrs: &[Fmi2ValueReference],
 ) -> Result<Status, Failure> {
@@ -126,7 +125,7 @@ pub(super) fn refresh_for_get<M: FmuModel>(
 
 /// The refresh before a get of outputs (`wants_output`), shared by FMI 2.0 and 3.0: a no-op
 /// when the outputs are valid or the state computes none.
-pub(super) fn refresh_outputs<M: FmuModel>(
+pub(super) fn refresh_outputs<M: Fmu>(
     data: &mut InstanceData<M>,
     logger: &Logger,
     wants_output: bool,
@@ -160,7 +159,7 @@ pub(super) fn refresh_outputs<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn get_values<M: FmuModel, T: BaseType>(
+unsafe fn get_values<M: Fmu, T: BaseType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -189,7 +188,7 @@ unsafe fn get_values<M: FmuModel, T: BaseType>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-unsafe fn set_values<M: FmuModel, T: BaseType>(
+unsafe fn set_values<M: Fmu, T: BaseType>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -216,7 +215,7 @@ unsafe fn set_values<M: FmuModel, T: BaseType>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2GetReal<M: FmuModel>(
+pub unsafe fn fmi2GetReal<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -230,7 +229,7 @@ pub unsafe fn fmi2GetReal<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2GetInteger<M: FmuModel>(
+pub unsafe fn fmi2GetInteger<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -244,7 +243,7 @@ pub unsafe fn fmi2GetInteger<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2GetBoolean<M: FmuModel>(
+pub unsafe fn fmi2GetBoolean<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -258,7 +257,7 @@ pub unsafe fn fmi2GetBoolean<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2GetString<M: FmuModel>(
+pub unsafe fn fmi2GetString<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -272,7 +271,7 @@ pub unsafe fn fmi2GetString<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2SetReal<M: FmuModel>(
+pub unsafe fn fmi2SetReal<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -286,7 +285,7 @@ pub unsafe fn fmi2SetReal<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2SetInteger<M: FmuModel>(
+pub unsafe fn fmi2SetInteger<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -300,7 +299,7 @@ pub unsafe fn fmi2SetInteger<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2SetBoolean<M: FmuModel>(
+pub unsafe fn fmi2SetBoolean<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -314,7 +313,7 @@ pub unsafe fn fmi2SetBoolean<M: FmuModel>(
 ///
 /// # Safety
 /// `c` NULL or a live instance; `vr` and `value` NULL or arrays of `nvr` elements.
-pub unsafe fn fmi2SetString<M: FmuModel>(
+pub unsafe fn fmi2SetString<M: Fmu>(
     c: Fmi2Component,
     vr: *const Fmi2ValueReference,
     nvr: usize,

@@ -7,15 +7,15 @@ use super::model_description::token_of;
 use super::state::State;
 use crate::fmi::fmu_state::{check_data, decode_with, encode_with};
 use crate::fmi::instance::InstanceData;
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 
 /// Serialize an FMI 3.0 instance's state.
-pub fn encode<M: FmuModel>(state: State, data: &InstanceData<M>) -> Result<Vec<u8>, String> {
+pub fn encode<M: Fmu>(state: State, data: &InstanceData<M>) -> Result<Vec<u8>, String> {
     encode_with::<M, _>(&(state, data), token_of::<M>())
 }
 
 /// Parse and validate a serialized FMI 3.0 state. Never panics on any input.
-pub fn decode<M: FmuModel>(bytes: &[u8]) -> Result<(State, InstanceData<M>), String> {
+pub fn decode<M: Fmu>(bytes: &[u8]) -> Result<(State, InstanceData<M>), String> {
     let (state, data): (State, InstanceData<M>) = decode_with::<M, _>(bytes, token_of::<M>())?;
     check_data(&data)?;
     if state == State::Fatal {

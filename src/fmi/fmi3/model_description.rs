@@ -15,15 +15,15 @@ use quick_xml::events::{BytesDecl, BytesText, Event};
 
 use super::variables::Variable3;
 use crate::fmi::instance::InstanceData;
-use crate::fmi::model::FmuModel;
 use crate::fmi::model_description::{
     model_description_root, uuid_of_text, write_default_experiment, write_log_categories,
     write_unit_definitions,
 };
+use crate::fmi::tables::Fmu;
 use crate::fmi::variables::{Causality, Initial, format_real};
 
 /// The instantiation token of model `M` (content hash of its FMI 3.0 XML without the token).
-pub fn token_of<M: FmuModel>() -> &'static str {
+pub fn token_of<M: Fmu>() -> &'static str {
     M::table3().token.get_or_init(|| {
         let canonical = render_with_token::<M>("").unwrap_or_default();
         uuid_of_text(&canonical)
@@ -31,7 +31,7 @@ pub fn token_of<M: FmuModel>() -> &'static str {
 }
 
 /// The complete FMI 3.0 modelDescription.xml text of model `M`.
-pub fn render_of<M: FmuModel>() -> String {
+pub fn render_of<M: Fmu>() -> String {
     render_with_token::<M>(token_of::<M>()).unwrap_or_default()
 }
 
@@ -43,7 +43,7 @@ fn vr_list(vrs: &[u32]) -> String {
 }
 
 /// The start attribute: the elements' start values, space separated (FMI 3.0 arrays).
-fn start_text<M: FmuModel>(v: &Variable3<M>, defaults: &InstanceData<M>) -> Option<String> {
+fn start_text<M: Fmu>(v: &Variable3<M>, defaults: &InstanceData<M>) -> Option<String> {
     let parts: Option<Vec<String>> = v
         .elements
         .iter()
@@ -52,7 +52,7 @@ fn start_text<M: FmuModel>(v: &Variable3<M>, defaults: &InstanceData<M>) -> Opti
     parts.map(|p| p.join(" "))
 }
 
-fn write_variable<M: FmuModel>(
+fn write_variable<M: Fmu>(
     w: &mut Writer<Vec<u8>>,
     v: &Variable3<M>,
     defaults: &InstanceData<M>,
@@ -114,7 +114,7 @@ fn write_unknown(w: &mut Writer<Vec<u8>>, element: &str, vr: u32, deps: &[u32]) 
     Ok(())
 }
 
-fn render_with_token<M: FmuModel>(token: &str) -> io::Result<String> {
+fn render_with_token<M: Fmu>(token: &str) -> io::Result<String> {
     let defaults = InstanceData::<M>::instantiated();
     let table = M::table3();
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);

@@ -18,7 +18,9 @@
 use std::sync::OnceLock;
 
 use crate::fmi::model::FmuModel;
-use crate::fmi::variables::{Accessor, Causality, Initial, VarType, Variability, Variable};
+use crate::fmi::variables::{
+    Accessor, Causality, Initial, VarType, Variability, Variable, VariableTable,
+};
 use crate::model::parameters::ParameterKind;
 use crate::model::table::Choice;
 
@@ -102,13 +104,15 @@ fn type_name_of(fmi_name: &'static str) -> &'static str {
     Box::leak(name.into_boxed_str())
 }
 
-/// The FMI 3.0 variables of a model (built once per process, see [`FmuModel::table3`]).
+/// The FMI 3.0 variables of a model (built once per process, see `tables::Fmu::table3`).
 pub struct Table3<M: FmuModel + 'static> {
     variables: Vec<Variable3<M>>,
     /// Position in `variables` by FMI 3.0 value reference (`u16::MAX` = none).
     by_vr: Vec<u16>,
     /// Position in `variables` of the variable holding an FMI 2.0 value reference.
     owner: Vec<u16>,
+    /// The FMI 2.0 table the variables are grouped from.
+    table2: &'static VariableTable<M>,
     pub(crate) token: OnceLock<String>,
 }
 
@@ -121,9 +125,8 @@ fn array_text(description: &str, parameter: bool) -> String {
 }
 
 impl<M: FmuModel> Table3<M> {
-    /// Group the FMI 2.0 variables of `M` by table entry.
-    pub fn build() -> Self {
-        let t2 = M::table();
+    /// Group the FMI 2.0 variables of `t2` (the table of `M`) by table entry.
+    pub fn build(t2: &'static VariableTable<M>) -> Self {
         let mut groups: Vec<(String, String, bool, Vec<u32>)> = Vec::new();
         groups.push(("time".into(), String::new(), false, vec![0]));
         for p in M::parameters() {
@@ -219,6 +222,7 @@ impl<M: FmuModel> Table3<M> {
             variables,
             by_vr,
             owner,
+            table2: t2,
             token: OnceLock::new(),
         }
     }
@@ -259,9 +263,9 @@ impl<M: FmuModel> Table3<M> {
     fn map_dependencies(
         &self,
         v: &Variable3<M>,
-        f: fn(&crate::fmi::variables::VariableTable<M>, &Variable<M>) -> Vec<usize>,
+        f: fn(&VariableTable<M>, &Variable<M>) -> Vec<usize>,
     ) -> Vec<u32> {
-        let t2 = M::table();
+        let t2 = self.table2;
         let mut out: Vec<u32> = Vec::new();
         for e in &v.elements {
             for index in f(t2, e) {
@@ -283,15 +287,12 @@ impl<M: FmuModel> Table3<M> {
     /// Value references of the knowns an output depends on at communication points
     /// (`<Output dependencies>`).
     pub fn output_dependencies(&self, v: &Variable3<M>) -> Vec<u32> {
-        self.map_dependencies(v, crate::fmi::variables::VariableTable::output_dependencies)
+        self.map_dependencies(v, VariableTable::output_dependencies)
     }
 
     /// Value references of the knowns an output depends on in Initialization Mode
     /// (`<InitialUnknown dependencies>`).
     pub fn initial_dependencies(&self, v: &Variable3<M>) -> Vec<u32> {
-        self.map_dependencies(
-            v,
-            crate::fmi::variables::VariableTable::initial_dependencies,
-        )
+        self.map_dependencies(v, VariableTable::initial_dependencies)
     }
 }

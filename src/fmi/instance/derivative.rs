@@ -1,11 +1,12 @@
 //! Directional derivatives of the outputs ([`InstanceData::directional_derivative`]): the
 //! argument checks and the mapping of value references to the model's knowns and unknowns.
 
-use super::super::model::{DerivativeError, FmuModel, Known};
+use super::super::model::{DerivativeError, Known};
+use super::super::tables::Fmu;
 use super::super::variables::{Accessor, Causality, VarType, Variable};
 use super::InstanceData;
 
-impl<M: FmuModel> InstanceData<M> {
+impl<M: Fmu> InstanceData<M> {
     /// Directional derivatives of the outputs at the current point (FMI 2.0
     /// `fmi2GetDirectionalDerivative`; FMI 3.0 `fmi3GetDirectionalDerivative` can call the same):
     /// `sensitivity[i] = Σ_k ∂unknown_i/∂known_k · seed[k]`. Unknowns are Real outputs, knowns
@@ -136,7 +137,7 @@ impl<M: FmuModel> InstanceData<M> {
 }
 
 /// The known of a directional derivative behind a Real input or parameter.
-fn known_of<M: FmuModel>(v: &Variable<M>) -> Option<Known<M>> {
+fn known_of<M: Fmu>(v: &Variable<M>) -> Option<Known<M>> {
     if v.var_type != VarType::Real {
         return None;
     }

@@ -10,11 +10,11 @@ use super::{Fmi3Instance, Fmi3ValueReference, Instance3, guard3};
 use crate::fmi::abi::guard::{Failure, c_slice, c_slice_mut, reject};
 use crate::fmi::abi::values::refresh_outputs;
 use crate::fmi::fmi3::state::Function;
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// The FMI 2.0 scalar value references of the elements of `vrs`, in order.
-fn elements<M: FmuModel>(vrs: &[Fmi3ValueReference], what: &str) -> Result<Vec<u32>, Failure> {
+fn elements<M: Fmu>(vrs: &[Fmi3ValueReference], what: &str) -> Result<Vec<u32>, Failure> {
     let mut out = Vec::new();
     for &vr in vrs {
         let v = M::table3()
@@ -32,7 +32,7 @@ fn elements<M: FmuModel>(vrs: &[Fmi3ValueReference], what: &str) -> Result<Vec<u
 /// `instance` NULL or live; `unknowns` NULL or `nUnknowns` elements, `knowns` NULL or
 /// `nKnowns`, `seed` NULL or `nSeed`, `sensitivity` NULL or `nSensitivity` elements.
 #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
-pub unsafe fn fmi3GetDirectionalDerivative<M: FmuModel>(
+pub unsafe fn fmi3GetDirectionalDerivative<M: Fmu>(
     instance: Fmi3Instance,
     unknowns: *const Fmi3ValueReference,
     nUnknowns: usize,

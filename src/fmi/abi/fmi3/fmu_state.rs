@@ -10,24 +10,24 @@ use crate::fmi::fmi3::fmu_state::{decode, encode};
 use crate::fmi::fmi3::state::{Function, State};
 use crate::fmi::fmu_state::SNAPSHOT_TAG;
 use crate::fmi::instance::InstanceData;
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// What `fmi3FMUState` points to.
 #[repr(C)]
-struct Snapshot3<M: FmuModel> {
+struct Snapshot3<M: Fmu> {
     tag: u64,
     state: State,
     data: InstanceData<M>,
 }
 
-fn snapshot_tag<M: FmuModel>() -> u64 {
+fn snapshot_tag<M: Fmu>() -> u64 {
     SNAPSHOT_TAG ^ instance_tag::<M>()
 }
 
 /// # Safety
 /// `s` NULL or a pointer from fmi3GetFMUState/fmi3DeserializeFMUState not yet freed.
-unsafe fn snapshot<'a, M: FmuModel>(s: Fmi3FmuState) -> Result<&'a mut Snapshot3<M>, Failure> {
+unsafe fn snapshot<'a, M: Fmu>(s: Fmi3FmuState) -> Result<&'a mut Snapshot3<M>, Failure> {
     if s.is_null() {
         return Err(reject("FMUState is NULL"));
     }
@@ -42,7 +42,7 @@ unsafe fn snapshot<'a, M: FmuModel>(s: Fmi3FmuState) -> Result<&'a mut Snapshot3
 
 /// # Safety
 /// `out` NULL or valid; `*out` NULL or a live state of this FMU.
-unsafe fn store_state<M: FmuModel>(
+unsafe fn store_state<M: Fmu>(
     out: *mut Fmi3FmuState,
     state: State,
     data: InstanceData<M>,
@@ -73,7 +73,7 @@ unsafe fn store_state<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; `FMUState` NULL or valid, `*FMUState` NULL or a live state.
-pub unsafe fn fmi3GetFMUState<M: FmuModel>(
+pub unsafe fn fmi3GetFMUState<M: Fmu>(
     instance: Fmi3Instance,
     FMUState: *mut Fmi3FmuState,
 ) -> Status {
@@ -91,10 +91,7 @@ pub unsafe fn fmi3GetFMUState<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; `FMUState` NULL or a live state.
-pub unsafe fn fmi3SetFMUState<M: FmuModel>(
-    instance: Fmi3Instance,
-    FMUState: Fmi3FmuState,
-) -> Status {
+pub unsafe fn fmi3SetFMUState<M: Fmu>(instance: Fmi3Instance, FMUState: Fmi3FmuState) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::SetFMUState, |inst| {
@@ -111,7 +108,7 @@ pub unsafe fn fmi3SetFMUState<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; `FMUState` NULL or valid; `*FMUState` NULL or a live state.
-pub unsafe fn fmi3FreeFMUState<M: FmuModel>(
+pub unsafe fn fmi3FreeFMUState<M: Fmu>(
     instance: Fmi3Instance,
     FMUState: *mut Fmi3FmuState,
 ) -> Status {
@@ -136,7 +133,7 @@ pub unsafe fn fmi3FreeFMUState<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; `FMUState` NULL or a live state; `size` NULL or valid.
-pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
+pub unsafe fn fmi3SerializedFMUStateSize<M: Fmu>(
     instance: Fmi3Instance,
     FMUState: Fmi3FmuState,
     size: *mut usize,
@@ -157,7 +154,7 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: FmuModel>(
 /// # Safety
 /// `instance` NULL or live; `FMUState` NULL or a live state; `serializedState` NULL or `size`
 /// writable bytes.
-pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
+pub unsafe fn fmi3SerializeFMUState<M: Fmu>(
     instance: Fmi3Instance,
     FMUState: Fmi3FmuState,
     serializedState: *mut u8,
@@ -186,7 +183,7 @@ pub unsafe fn fmi3SerializeFMUState<M: FmuModel>(
 /// # Safety
 /// `instance` NULL or live; `serializedState` NULL or `size` readable bytes; `FMUState` NULL or
 /// valid, `*FMUState` NULL or a live state.
-pub unsafe fn fmi3DeserializeFMUState<M: FmuModel>(
+pub unsafe fn fmi3DeserializeFMUState<M: Fmu>(
     instance: Fmi3Instance,
     serializedState: *const u8,
     size: usize,

@@ -16,11 +16,11 @@ use crate::fmi::fmi3::model_description::token_of;
 use crate::fmi::fmi3::state::{Function, State};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger, MessageSink};
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// `fmi3GetVersion`: `"3.0"`.
-pub fn fmi3GetVersion<M: FmuModel>() -> *const c_char {
+pub fn fmi3GetVersion<M: Fmu>() -> *const c_char {
     c"3.0".as_ptr()
 }
 
@@ -28,7 +28,7 @@ pub fn fmi3GetVersion<M: FmuModel>() -> *const c_char {
 ///
 /// # Safety
 /// `instance` NULL or live; `categories` NULL or `nCategories` NUL-terminated strings.
-pub unsafe fn fmi3SetDebugLogging<M: FmuModel>(
+pub unsafe fn fmi3SetDebugLogging<M: Fmu>(
     instance: Fmi3Instance,
     loggingOn: Fmi3Boolean,
     nCategories: usize,
@@ -89,7 +89,7 @@ fn fmi3_logger(sink: Box<dyn MessageSink>, name: CString, logging_on: bool) -> L
 /// # Safety
 /// Strings NULL or NUL-terminated; `logMessage` NULL or callable while the instance lives.
 #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
-pub unsafe fn fmi3InstantiateCoSimulation<M: FmuModel>(
+pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu>(
     instanceName: *const c_char,
     instantiationToken: *const c_char,
     resourcePath: *const c_char,
@@ -192,7 +192,7 @@ fn refuse_interface(
 ///
 /// # Safety
 /// `instanceName` NULL or NUL-terminated; `logMessage` NULL or callable.
-pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
+pub unsafe fn fmi3InstantiateModelExchange<M: Fmu>(
     instanceName: *const c_char,
     instantiationToken: *const c_char,
     resourcePath: *const c_char,
@@ -216,7 +216,7 @@ pub unsafe fn fmi3InstantiateModelExchange<M: FmuModel>(
 /// # Safety
 /// `instanceName` NULL or NUL-terminated; `logMessage` NULL or callable.
 #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
-pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
+pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmu>(
     instanceName: *const c_char,
     instantiationToken: *const c_char,
     resourcePath: *const c_char,
@@ -250,7 +250,7 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; not used afterwards.
-pub unsafe fn fmi3FreeInstance<M: FmuModel>(instance: Fmi3Instance) {
+pub unsafe fn fmi3FreeInstance<M: Fmu>(instance: Fmi3Instance) {
     // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
     let Some(inst) = (unsafe { instance3::<M>(instance) }) else {
         return;
@@ -267,7 +267,7 @@ pub unsafe fn fmi3FreeInstance<M: FmuModel>(instance: Fmi3Instance) {
 ///
 /// # Safety
 /// `instance` NULL or live.
-pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
+pub unsafe fn fmi3EnterInitializationMode<M: Fmu>(
     instance: Fmi3Instance,
     toleranceDefined: Fmi3Boolean,
     tolerance: f64,
@@ -296,7 +296,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live.
-pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(instance: Fmi3Instance) -> Status {
+pub unsafe fn fmi3ExitInitializationMode<M: Fmu>(instance: Fmi3Instance) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::ExitInitializationMode, |inst| {
@@ -318,7 +318,7 @@ pub unsafe fn fmi3ExitInitializationMode<M: FmuModel>(instance: Fmi3Instance) ->
 ///
 /// # Safety
 /// `instance` NULL or live.
-pub unsafe fn fmi3Terminate<M: FmuModel>(instance: Fmi3Instance) -> Status {
+pub unsafe fn fmi3Terminate<M: Fmu>(instance: Fmi3Instance) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::Terminate, |inst| {
@@ -332,7 +332,7 @@ pub unsafe fn fmi3Terminate<M: FmuModel>(instance: Fmi3Instance) -> Status {
 ///
 /// # Safety
 /// `instance` NULL or live.
-pub unsafe fn fmi3Reset<M: FmuModel>(instance: Fmi3Instance) -> Status {
+pub unsafe fn fmi3Reset<M: Fmu>(instance: Fmi3Instance) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::Reset, |inst| {
@@ -354,7 +354,7 @@ pub unsafe fn fmi3Reset<M: FmuModel>(instance: Fmi3Instance) -> Status {
 /// # Safety
 /// `instance` NULL or live; the out pointers NULL or valid for one write.
 #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
-pub unsafe fn fmi3DoStep<M: FmuModel>(
+pub unsafe fn fmi3DoStep<M: Fmu>(
     instance: Fmi3Instance,
     currentCommunicationPoint: f64,
     communicationStepSize: f64,
@@ -402,7 +402,7 @@ mod tests {
 
     impl MessageSink for Recorder {
         fn deliver(&self, _: &CStr, status: Status, _: &CStr, _: &CStr) {
-            self.0.lock().unwrap().push(status);
+            self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(status);
         }
     }
 
@@ -423,7 +423,7 @@ mod tests {
             logger.log(status, Category::for_status(status), "m");
         }
         logger.log(Status::Ok, Category::Tension, "debug");
-        seen.lock().unwrap().clone()
+        seen.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clone()
     }
 
     #[test]

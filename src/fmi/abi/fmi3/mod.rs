@@ -17,8 +17,8 @@ use super::guard::{Failure, panic_text};
 use crate::fmi::fmi3::state::{Function, Kind, State, is_allowed};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger, MessageSink};
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 mod derivatives;
 mod export;
@@ -61,13 +61,13 @@ pub type LogMessageFn = unsafe extern "C" fn(
 );
 
 /// The tag of a live FMI 3.0 instance of `M` (differs from the FMI 2.0 one).
-pub const fn instance_tag<M: FmuModel>() -> u64 {
+pub const fn instance_tag<M: Fmu>() -> u64 {
     M::INSTANCE_TAG ^ 0x0000_0003_0000_0003
 }
 
 /// One FMI 3.0 instance (what `fmi3Instance` points to).
 #[repr(C)]
-pub(crate) struct Instance3<M: FmuModel> {
+pub(crate) struct Instance3<M: Fmu> {
     tag: u64,
     /// The FMI 3.0 state; `data.state` is always `state.core()`.
     state: State,
@@ -79,7 +79,7 @@ pub(crate) struct Instance3<M: FmuModel> {
     panic_in_next_step: bool,
 }
 
-impl<M: FmuModel> Instance3<M> {
+impl<M: Fmu> Instance3<M> {
     fn log(&self, status: Status, message: &str) {
         self.logger
             .log(status, Category::for_status(status), message);
@@ -124,7 +124,7 @@ impl MessageSink for Discard {
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi3InstantiateCoSimulation` and not yet freed,
 /// not used concurrently.
-pub(super) unsafe fn instance3<'a, M: FmuModel>(c: Fmi3Instance) -> Option<&'a mut Instance3<M>> {
+pub(super) unsafe fn instance3<'a, M: Fmu>(c: Fmi3Instance) -> Option<&'a mut Instance3<M>> {
     if c.is_null() {
         return None;
     }
@@ -141,7 +141,7 @@ pub(super) unsafe fn instance3<'a, M: FmuModel>(c: Fmi3Instance) -> Option<&'a m
 ///
 /// # Safety
 /// As [`instance3`].
-pub(super) unsafe fn guard3<M: FmuModel, F>(c: Fmi3Instance, f: Function, body: F) -> Status
+pub(super) unsafe fn guard3<M: Fmu, F>(c: Fmi3Instance, f: Function, body: F) -> Status
 where
     F: FnOnce(&mut Instance3<M>) -> Result<Status, Failure>,
 {

@@ -5,10 +5,10 @@ use super::{Fmi3Instance, Instance3, instance3};
 use crate::fmi::abi::TEST_HOOKS_MARKER;
 use crate::fmi::cable::CableFmu;
 use crate::fmi::fmi3::state::State;
-use crate::fmi::model::FmuModel;
+use crate::fmi::tables::Fmu;
 
 /// Panic if [`arm_panic_in_next_step`] was called (inside the guard of `fmi3DoStep`).
-pub(super) fn panic_if_armed<M: FmuModel>(inst: &mut Instance3<M>) {
+pub(super) fn panic_if_armed<M: Fmu>(inst: &mut Instance3<M>) {
     if inst.panic_in_next_step {
         inst.panic_in_next_step = false;
         #[allow(clippy::panic)]

@@ -5,14 +5,14 @@
 use super::{Fmi3Boolean, Fmi3Instance, Fmi3ValueReference, guard3};
 use crate::fmi::abi::guard::reject;
 use crate::fmi::fmi3::state::Function;
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 
 /// Log `reason` and return `fmi3Error`, unless the guard refuses the call first.
 ///
 /// # Safety
 /// `instance` NULL or live.
-unsafe fn not_provided<M: FmuModel>(
+unsafe fn not_provided<M: Fmu>(
     instance: Fmi3Instance,
     f: Function,
     reason: &'static str,
@@ -28,7 +28,7 @@ macro_rules! stub {
         /// # Safety
         /// `instance` NULL or live (other arguments are not read).
         #[allow(clippy::too_many_arguments)] // the signature of fmi3FunctionTypes.h
-        pub unsafe fn $fname<M: FmuModel>(instance: Fmi3Instance $(, $arg: $ty)*) -> Status {
+        pub unsafe fn $fname<M: Fmu>(instance: Fmi3Instance $(, $arg: $ty)*) -> Status {
             $(let _ = $arg;)*
             // SAFETY: forwarded caller contract.
             unsafe { not_provided::<M>(instance, Function::$func, $reason) }

@@ -13,8 +13,8 @@ use crate::fmi::abi::values::refresh_outputs;
 use crate::fmi::fmi3::state::Function;
 use crate::fmi::fmi3::variables::{Type3, Variable3};
 use crate::fmi::instance::InstanceData;
-use crate::fmi::model::FmuModel;
 use crate::fmi::status::Status;
+use crate::fmi::tables::Fmu;
 use crate::fmi::variables::{Causality, Variable};
 use crate::model::parameters::Value;
 
@@ -26,7 +26,7 @@ trait Base3 {
     const NAME: &'static str;
     const GET: Function;
     const SET: Function;
-    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Self::C, String>;
+    fn get<M: Fmu>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Self::C, String>;
     fn value(x: Self::C) -> Value;
 }
 
@@ -42,7 +42,7 @@ impl Base3 for Int64 {
     const TYPE: Type3 = Type3::Enumeration;
     const GET: Function = Function::GetInt64;
     const SET: Function = Function::SetInt64;
-    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i64, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i64, String> {
         d.get_integer(e).map(i64::from)
     }
     fn value(x: i64) -> Value {
@@ -56,7 +56,7 @@ impl Base3 for Float64 {
     const TYPE: Type3 = Type3::Float64;
     const GET: Function = Function::GetFloat64;
     const SET: Function = Function::SetFloat64;
-    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<f64, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, e: &Variable<M>) -> Result<f64, String> {
         d.get_real(e)
     }
     fn value(x: f64) -> Value {
@@ -70,7 +70,7 @@ impl Base3 for Int32 {
     const TYPE: Type3 = Type3::Int32;
     const GET: Function = Function::GetInt32;
     const SET: Function = Function::SetInt32;
-    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i32, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, e: &Variable<M>) -> Result<i32, String> {
         d.get_integer(e)
     }
     fn value(x: i32) -> Value {
@@ -84,7 +84,7 @@ impl Base3 for Boolean {
     const TYPE: Type3 = Type3::Boolean;
     const GET: Function = Function::GetBoolean;
     const SET: Function = Function::SetBoolean;
-    fn get<M: FmuModel>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Fmi3Boolean, String> {
+    fn get<M: Fmu>(d: &InstanceData<M>, e: &Variable<M>) -> Result<Fmi3Boolean, String> {
         d.get_boolean(e).map(Fmi3Boolean::from)
     }
     fn value(x: Fmi3Boolean) -> Value {
@@ -93,7 +93,7 @@ impl Base3 for Boolean {
 }
 
 /// The variable of a value reference, of type `ty` (`requested` names the function's type).
-fn lookup3<M: FmuModel>(
+fn lookup3<M: Fmu>(
     vr: Fmi3ValueReference,
     ty: Option<Type3>,
     requested: &str,
@@ -112,7 +112,7 @@ fn lookup3<M: FmuModel>(
 }
 
 /// Every variable exists with the right type; returns the sum of their element counts.
-fn count_values<M: FmuModel>(
+fn count_values<M: Fmu>(
     vrs: &[Fmi3ValueReference],
     ty: Type3,
     requested: &str,
@@ -136,7 +136,7 @@ fn check_n_values(expected: usize, actual: usize, nvr: usize) -> Result<(), Fail
 
 /// An FMI 2.0 element message in FMI 3.0 terms: `(vr = <element vr>)` becomes the variable's
 /// value reference and the 1-based element index.
-fn element_message<M: FmuModel>(message: String, v: &Variable3<M>, k: usize) -> String {
+fn element_message<M: Fmu>(message: String, v: &Variable3<M>, k: usize) -> String {
     let e = v.elements.get(k).map_or(0, |e| e.vr);
     let what = if v.array {
         format!("(vr = {}, element {} of {})", v.vr, k + 1, v.name)
@@ -152,7 +152,7 @@ fn element_message<M: FmuModel>(message: String, v: &Variable3<M>, k: usize) -> 
 ///
 /// # Safety
 /// `instance` NULL or live; `vr` NULL or `nvr` elements; `values` NULL or `nValues` elements.
-unsafe fn get_values<M: FmuModel, T: Base3>(
+unsafe fn get_values<M: Fmu, T: Base3>(
     instance: Fmi3Instance,
     vr: *const Fmi3ValueReference,
     nvr: usize,
@@ -193,7 +193,7 @@ unsafe fn get_values<M: FmuModel, T: Base3>(
 ///
 /// # Safety
 /// `instance` NULL or live; `vr` NULL or `nvr` elements; `values` NULL or `nValues` elements.
-unsafe fn set_values<M: FmuModel, T: Base3>(
+unsafe fn set_values<M: Fmu, T: Base3>(
     instance: Fmi3Instance,
     vr: *const Fmi3ValueReference,
     nvr: usize,
@@ -239,7 +239,7 @@ unsafe fn set_values<M: FmuModel, T: Base3>(
 ///
 /// # Safety
 /// `instance` NULL or live; `vr` NULL or `nvr` elements (the values are never touched).
-unsafe fn no_variables<M: FmuModel>(
+unsafe fn no_variables<M: Fmu>(
     instance: Fmi3Instance,
     f: Function,
     requested: &'static str,
@@ -267,7 +267,7 @@ macro_rules! typed {
         ///
         /// # Safety
         /// `instance` NULL or live; arrays NULL or of the given lengths.
-        pub unsafe fn $get<M: FmuModel>(
+        pub unsafe fn $get<M: Fmu>(
             instance: Fmi3Instance,
             vr: *const Fmi3ValueReference,
             nvr: usize,
@@ -281,7 +281,7 @@ macro_rules! typed {
         ///
         /// # Safety
         /// `instance` NULL or live; arrays NULL or of the given lengths.
-        pub unsafe fn $set<M: FmuModel>(
+        pub unsafe fn $set<M: Fmu>(
             instance: Fmi3Instance,
             vr: *const Fmi3ValueReference,
             nvr: usize,
@@ -305,7 +305,7 @@ macro_rules! untyped {
         ///
         /// # Safety
         /// `instance` NULL or live; `vr` NULL or `nvr` elements.
-        pub unsafe fn $get<M: FmuModel>(
+        pub unsafe fn $get<M: Fmu>(
             instance: Fmi3Instance,
             vr: *const Fmi3ValueReference,
             nvr: usize,
@@ -320,7 +320,7 @@ macro_rules! untyped {
         ///
         /// # Safety
         /// `instance` NULL or live; `vr` NULL or `nvr` elements.
-        pub unsafe fn $set<M: FmuModel>(
+        pub unsafe fn $set<M: Fmu>(
             instance: Fmi3Instance,
             vr: *const Fmi3ValueReference,
             nvr: usize,
@@ -382,7 +382,7 @@ untyped!(
 ///
 /// # Safety
 /// `instance` NULL or live; `vr` NULL or `nvr` elements.
-pub unsafe fn fmi3GetBinary<M: FmuModel>(
+pub unsafe fn fmi3GetBinary<M: Fmu>(
     instance: Fmi3Instance,
     vr: *const Fmi3ValueReference,
     nvr: usize,
@@ -399,7 +399,7 @@ pub unsafe fn fmi3GetBinary<M: FmuModel>(
 ///
 /// # Safety
 /// `instance` NULL or live; `vr` NULL or `nvr` elements.
-pub unsafe fn fmi3SetBinary<M: FmuModel>(
+pub unsafe fn fmi3SetBinary<M: Fmu>(
     instance: Fmi3Instance,
     vr: *const Fmi3ValueReference,
     nvr: usize,
