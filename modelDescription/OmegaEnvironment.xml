@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaEnvironment" guid="{083380e0-b339-8620-9338-6f1c3db1fa65}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaEnvironment" guid="{219bf8e4-83ec-8c15-893c-4db4bc2066e5}" description="SSPS-OMEGA environment at GEO: Sun direction, Earth&apos;s shadow and the solar-radiation-pressure wrench on the concentrator + PV (SPEC.md 10)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="OmegaEnvironment" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OmegaEnvironment" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -86,7 +86,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="shadowModel" valueReference="42" description="Earth shadow: 1 cylindrical (factor 0/1), 2 conical umbra + penumbra (Montenbruck &amp; Gill 3.4.2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="shadowModel" valueReference="42" description="Earth shadow model (SPEC 10): 1 cylindrical (cylinder of radius R_E, factor 0 or 1), 2 conical (umbra and penumbra (Montenbruck &amp; Gill 3.4.2))" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 11 -->
@@ -158,7 +158,7 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="reactionMode" valueReference="60" description="1 free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna); 2 antenna held by its own station keeping: W_ext = F_a (SPEC 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reactionMode" valueReference="60" description="How the rest of the station reacts to its own solar pressure (SPEC 10): 1 free-flying (free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna)), 2 antenna-station-keeping (antenna held by its own station keeping: W_ext = F_a)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <!-- index 29 -->

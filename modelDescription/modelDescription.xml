@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{2c6ac107-f14d-8d7b-8923-0fc7d88828d2}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OmegaCable" guid="{d2df444a-c4de-89d8-bcb7-0de20d92b761}" description="SSPS-OMEGA parallel cable mechanism: attitudes, cable lengths and tensions (SPEC.md)" author="omega-cable contributors" version="0.1.0" copyright="omega-cable contributors" license="MIT OR Apache-2.0" generationTool="omega-cable 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="OmegaCable" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="OmegaCable" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -139,15 +139,15 @@
       <Real unit="m3/s2" min="5E-324" start="3.986004418E14"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="gravityModel" valueReference="18" description="Gravity model: 1 uniform, 2 gradient (SPEC 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gravityModel" valueReference="18" description="Gravity model (SPEC 5): 1 uniform (uniform field, no gravity-gradient torque (the paper&apos;s case)), 2 gradient (point-mass gravity and gravity-gradient torque)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="allocator" valueReference="19" description="Tension allocator (SPEC 6, issue 14): 1 exact (exact 2-D null-space QP, minimum variance), 2 clarabel (Clarabel interior-point QP, the reference solver of exact), 3 min-norm (minimum 2-norm sum F_j^2 (exact 2-D QP)), 4 centroid (area centroid of the feasible polygon (exact)), 5 chebyshev (Chebyshev centre of the feasible polygon (exact LP)), 6 four-norm (sum (F_j - F*)^4 about the target (2-D Newton, 1e-12)), 7 rate-limited (minimum variance with |dF_j| &lt;= delta1 dt/360 s per step (exact))" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="7" start="1"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="conditionStatus" valueReference="20" description="FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce): 1 OK (default: logged in logConditions, seen in tensionFeasible, tensionResidual and intervalMinCapacityMargin), 2 Warning, 3 Error (the instance goes to the error state)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="conditionStatus" valueReference="20" description="FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce; the outputs tensionFeasible, tensionResidual and intervalMinCapacityMargin show it whatever the status): 1 ok (return OK; the message goes to logConditions (logging on)), 2 warning (return Warning; the message goes to logStatusWarning), 3 error (return Error; the instance goes to the error state)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 22 -->

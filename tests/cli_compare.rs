@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use assert_cmd::Command;
-use omega_cable::analysis::compare::{COMPARED, compare_strategies};
+use omega_cable::analysis::compare::{compare_strategies, compared};
 use omega_cable::analysis::{GridAxis, LayoutClass, SweepGrid, run_sweep};
 use omega_cable::model::Parameters;
 use omega_cable::report::compare::markdown_table;
@@ -48,13 +48,13 @@ fn compare_writes_the_table_the_plot_and_the_per_strategy_sweep() {
     assert_eq!(md, markdown_table(&rows));
     // One 380-px panel per strategy below a title band.
     let (w, h) = png_size(&dir.path().join("compare_tensions.png"));
-    assert_eq!((w, h), (1200, 380 * COMPARED.len() as u32 + 50));
+    assert_eq!((w, h), (1200, 380 * compared().len() as u32 + 50));
 
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.path().join("compare_sweep.json")).unwrap())
             .unwrap();
     let sweeps = json.as_array().unwrap();
-    assert_eq!(sweeps.len(), COMPARED.len());
+    assert_eq!(sweeps.len(), compared().len());
     let grid = SweepGrid::new(
         &GridAxis {
             start: 40.0,
@@ -69,7 +69,7 @@ fn compare_writes_the_table_the_plot_and_the_per_strategy_sweep() {
         &GridAxis::single(60.0),
     );
     let mut feasible_counts = Vec::new();
-    for (s, (kind, label)) in sweeps.iter().zip(COMPARED) {
+    for (s, (kind, label)) in sweeps.iter().zip(compared()) {
         assert_eq!(s["strategy"], label);
         assert_eq!(s["layouts"], 9);
         let p = Parameters {

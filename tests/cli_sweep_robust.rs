@@ -70,7 +70,10 @@ fn robust_ranking_carry_and_csv_columns() {
 fn srp_and_constant_disturbance_reduce_the_margins() {
     let dir = tempfile::tempdir().unwrap();
     let plain = sweep(&dir.path().join("plain"), &[]);
-    let srp = sweep(&dir.path().join("srp"), &["--srp", "mode2"]);
+    let srp = sweep(
+        &dir.path().join("srp"),
+        &["--srp", "antenna-station-keeping"],
+    );
     let push = sweep(
         &dir.path().join("force"),
         &["--disturbance-force", "0,0,-3"],

@@ -1,7 +1,7 @@
 //! Tension-distribution strategies side by side over a day (issue 14, item 4).
 //!
 //! [`compare_strategies`] runs the day of one parameter set once per strategy of
-//! [`COMPARED`] through the model's own pipeline ([`Model::step`] with a fresh criteria
+//! [`compared`] through the model's own pipeline ([`Model::step`] with a fresh criteria
 //! monitor, like the `day` command) and reduces each run to [`StrategyFigures`]. The worst-case
 //! capacity margin is that of the wrench-feasible set, which depends on `J_b`, `W` and the
 //! bounds only — it is the same for every strategy and reported as such; what differs between
@@ -13,20 +13,23 @@
 use serde::Serialize;
 
 use crate::model::pipeline::time_grid;
+use crate::model::table::ChoiceEnum;
 use crate::model::{AllocatorKind, CriteriaMonitor, Model, ParameterError, Parameters, Wrench};
 
 use super::DAY_S;
 use super::sweep::{LayoutClass, LayoutSummary, SweepGrid, SweepOptions, run_sweep_with};
 
-/// The strategies compared, with their CLI / config labels.
-pub const COMPARED: [(AllocatorKind, &str); 6] = [
-    (AllocatorKind::Exact, "exact"),
-    (AllocatorKind::MinNorm, "min-norm"),
-    (AllocatorKind::Centroid, "centroid"),
-    (AllocatorKind::Chebyshev, "chebyshev"),
-    (AllocatorKind::FourNorm, "four-norm"),
-    (AllocatorKind::RateLimited, "rate-limited"),
-];
+/// The strategies compared: every allocator of [`AllocatorKind`]'s declaration but the
+/// reference solver of the default strategy (Clarabel solves the same problem as `Exact`), in
+/// code order, with their labels.
+pub fn compared() -> std::vec::IntoIter<(AllocatorKind, &'static str)> {
+    AllocatorKind::VARIANTS
+        .iter()
+        .filter(|&&k| k != AllocatorKind::Clarabel)
+        .map(|&k| (k, k.label()))
+        .collect::<Vec<_>>()
+        .into_iter()
+}
 
 /// The figures of one strategy over the run.
 #[derive(Debug, Clone, Serialize)]
@@ -69,8 +72,8 @@ pub fn compare_strategies(
     step: f64,
     days: f64,
 ) -> Result<Vec<StrategyFigures>, ParameterError> {
-    let mut out = Vec::with_capacity(COMPARED.len());
-    for (kind, label) in COMPARED {
+    let mut out = Vec::with_capacity(compared().len());
+    for (kind, label) in compared() {
         let mut p = *base;
         p.allocator = kind;
         let mut model = Model::new(p)?;
@@ -144,7 +147,7 @@ pub struct StrategySweep {
 }
 
 /// The sweep of `grid` (other parameters from `base`, no margins: they do not depend on the
-/// strategy) once per strategy of [`COMPARED`], through [`run_sweep_with`].
+/// strategy) once per strategy of [`compared`], through [`run_sweep_with`].
 pub fn compare_sweeps(
     base: &Parameters,
     grid: &SweepGrid,
@@ -155,9 +158,8 @@ pub fn compare_sweeps(
         margins: false,
         ..SweepOptions::default()
     };
-    COMPARED
-        .iter()
-        .map(|&(kind, label)| {
+    compared()
+        .map(|(kind, label)| {
             let p = Parameters {
                 allocator: kind,
                 ..*base

@@ -2,13 +2,15 @@
 //!
 //! ```text
 //! omega-cable day   [--phi DEG --theta DEG --latitude DEG --step S --days N
-//!                    --gravity uniform|gradient --allocator exact|clarabel|min-norm|centroid|chebyshev|four-norm|rate-limited --config FILE] --out DIR
+//!                    --gravity CHOICE --allocator CHOICE --config FILE] --out DIR
 //! omega-cable sweep --phi A:B:STEP --theta A:B:STEP [--latitude A:B:STEP|DEG] [--step S]
 //!                   [--days N] [--config FILE] [--top N] [--no-plots] [--rank lightweight|robust]
-//!                   [--disturbance-force FX,FY,FZ] [--srp mode1|mode2] [--no-margins]
+//!                   [--disturbance-force FX,FY,FZ] [--srp CHOICE] [--no-margins]
 //!                   [--carry N] --out DIR
 //! omega-cable config            # print a config file with every key at its default
 //! ```
+//! A CHOICE is a label of the parameter's declaration (`gravityModel`, `allocator`,
+//! `reactionMode`: [`crate::model::table::ChoiceEnum`]); `--help` lists them with their meaning.
 //! Parameters: paper defaults (SPEC §9), overridden by `--config FILE` (see [`config`]),
 //! overridden by flags. Angles on the command line and in the config file are in degrees.
 //! `--quiet` hides the progress bar and the summary (errors still go to stderr); the progress
@@ -27,6 +29,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use rayon::prelude::*;
@@ -37,6 +40,7 @@ use crate::analysis::{
 };
 use crate::environment::ReactionMode;
 use crate::model::DayRecord;
+use crate::model::table::ChoiceEnum;
 use crate::model::{AllocatorKind, GravityModel, Model, Parameters};
 use crate::report::{self, sweep_heat_maps, sweep_summary, write_sweep_csv};
 use config::{ConfigFile, describe_parameter_error};
@@ -88,11 +92,11 @@ pub struct ModelArgs {
     )]
     pub days: f64,
     /// Gravity model (SPEC §5).
-    #[arg(long, value_enum)]
-    pub gravity: Option<GravityArg>,
+    #[arg(long, value_parser = choice::<GravityModel>())]
+    pub gravity: Option<GravityModel>,
     /// Tension allocator (SPEC §6).
-    #[arg(long, value_enum)]
-    pub allocator: Option<AllocatorArg>,
+    #[arg(long, value_parser = choice::<AllocatorKind>())]
+    pub allocator: Option<AllocatorKind>,
     /// Model parameters from a TOML or JSON file (keys: `omega-cable config`); flags override.
     #[arg(long, value_name = "FILE")]
     pub config: Option<PathBuf>,
@@ -156,9 +160,9 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FX,FY,FZ", allow_hyphen_values = true)]
     pub disturbance_force: Option<String>,
     /// Solar-radiation pressure of the environment model (SPEC §10, paper's fixed Sun) at
-    /// every step: reaction mode 1 (free-flying) or 2 (antenna station keeping).
-    #[arg(long, value_enum)]
-    pub srp: Option<SrpArg>,
+    /// every step, with this reaction mode.
+    #[arg(long, value_parser = choice::<ReactionMode>())]
+    pub srp: Option<ReactionMode>,
     /// Skip the SPEC §11 margins (faster; no robust ranking).
     #[arg(long)]
     pub no_margins: bool,
@@ -170,22 +174,19 @@ pub struct SweepArgs {
     pub model: ModelArgs,
 }
 
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum GravityArg {
-    Uniform,
-    Gradient,
-}
-
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum RankArg {
     Lightweight,
     Robust,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SrpArg {
-    Mode1,
-    Mode2,
+/// The value parser of a choice parameter's flag: its labels, each with its description as
+/// help, from the one declaration ([`ChoiceEnum`]).
+fn choice<K: ChoiceEnum + Send + Sync>() -> impl TypedValueParser<Value = K> {
+    let values = K::CHOICES
+        .iter()
+        .map(|c| PossibleValue::new(c.label).help(c.description));
+    PossibleValuesParser::new(values).map(|label| K::from_label(&label).unwrap_or(K::DEFAULT))
 }
 
 /// `FX,FY,FZ` (N), three finite numbers.
@@ -204,17 +205,6 @@ fn parse_force(text: &str) -> Result<[f64; 3], CliError> {
         [x, y, z] if parts.iter().all(|v| v.is_finite()) => Ok([*x, *y, *z]),
         _ => Err(bad()),
     }
-}
-
-#[derive(Debug, Clone, Copy, ValueEnum)]
-pub enum AllocatorArg {
-    Exact,
-    Clarabel,
-    MinNorm,
-    Centroid,
-    Chebyshev,
-    FourNorm,
-    RateLimited,
 }
 
 /// A failed run.
@@ -306,21 +296,10 @@ fn parameters(
         p.latitude = v.to_radians();
     }
     if let Some(g) = model.gravity {
-        p.gravity = match g {
-            GravityArg::Uniform => GravityModel::Uniform,
-            GravityArg::Gradient => GravityModel::Gradient,
-        };
+        p.gravity = g;
     }
     if let Some(a) = model.allocator {
-        p.allocator = match a {
-            AllocatorArg::Exact => AllocatorKind::Exact,
-            AllocatorArg::Clarabel => AllocatorKind::Clarabel,
-            AllocatorArg::MinNorm => AllocatorKind::MinNorm,
-            AllocatorArg::Centroid => AllocatorKind::Centroid,
-            AllocatorArg::Chebyshev => AllocatorKind::Chebyshev,
-            AllocatorArg::FourNorm => AllocatorKind::FourNorm,
-            AllocatorArg::RateLimited => AllocatorKind::RateLimited,
-        };
+        p.allocator = a;
     }
     p.validate()
         .map_err(|e| CliError::Parameters(describe_parameter_error(&e)))?;
@@ -597,10 +576,7 @@ fn sweep_command(args: &SweepArgs, quiet: bool) -> Result<(), CliError> {
         Some(text) => parse_force(text)?,
         None => [0.0; 3],
     };
-    let srp = args.srp.map(|m| match m {
-        SrpArg::Mode1 => ReactionMode::FreeFlying,
-        SrpArg::Mode2 => ReactionMode::AntennaStationKeeping,
-    });
+    let srp = args.srp;
     let disturbance =
         Disturbance::new(&base, force, srp).map_err(|e| CliError::Parameters(e.to_string()))?;
     if let Some(n) = args.carry {

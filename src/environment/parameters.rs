@@ -10,9 +10,10 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::model::table::ChoiceEnum;
 use crate::model::table::{
-    Bound, Choice, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind,
-    ParameterSpec, Range, Value, Vocabulary,
+    Bound, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind, ParameterSpec, Range,
+    Value, Vocabulary, choice_enum, choice_parameter,
 };
 use crate::model::units::{DisplayUnit, Unit};
 
@@ -87,66 +88,26 @@ impl Default for Optics {
     }
 }
 
-/// Earth-shadow model (SPEC §10). FMI Integer `shadowModel`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum ShadowModel {
-    /// 1: cylinder of radius R_E along −ŝ; illuminated fraction 0 or 1 (default).
-    #[default]
-    Cylindrical = 1,
-    /// 2: conical umbra and penumbra (Montenbruck & Gill §3.4.2); fraction in [0, 1].
-    Conical = 2,
-}
-
-impl ShadowModel {
-    /// Its FMI Integer code.
-    pub const fn code(self) -> i32 {
-        self as i32
+choice_enum! {
+    /// Earth-shadow model (SPEC §10). FMI Integer `shadowModel`.
+    pub enum ShadowModel default Cylindrical {
+        /// Cylinder of radius R_E along −ŝ; illuminated fraction 0 or 1 (default).
+        Cylindrical = 1, "cylindrical", "cylinder of radius R_E, factor 0 or 1";
+        /// Conical umbra and penumbra (Montenbruck & Gill §3.4.2); fraction in [0, 1].
+        Conical = 2, "conical", "umbra and penumbra (Montenbruck & Gill 3.4.2)";
     }
 }
 
-impl TryFrom<i32> for ShadowModel {
-    /// The code that has no meaning.
-    type Error = i32;
-    fn try_from(code: i32) -> Result<Self, i32> {
-        match code {
-            1 => Ok(Self::Cylindrical),
-            2 => Ok(Self::Conical),
-            _ => Err(code),
-        }
-    }
-}
-
-/// How the rest of the station reacts to its own solar pressure (SPEC §10). FMI Integer
-/// `reactionMode`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum ReactionMode {
-    /// 1: free-flying station of mass m = m_a + m_antenna, accelerated as a whole by its total
-    /// SRP: W_ext = F_assembly − (m_a/m)(F_assembly + F_antenna).
-    FreeFlying = 1,
-    /// 2: the antenna is held by its own station keeping: W_ext = F_assembly (default: the
-    /// upper bound of what the cables carry, and no assumed antenna mass).
-    #[default]
-    AntennaStationKeeping = 2,
-}
-
-impl ReactionMode {
-    /// Its FMI Integer code.
-    pub const fn code(self) -> i32 {
-        self as i32
-    }
-}
-
-impl TryFrom<i32> for ReactionMode {
-    /// The code that has no meaning.
-    type Error = i32;
-    fn try_from(code: i32) -> Result<Self, i32> {
-        match code {
-            1 => Ok(Self::FreeFlying),
-            2 => Ok(Self::AntennaStationKeeping),
-            _ => Err(code),
-        }
+choice_enum! {
+    /// How the rest of the station reacts to its own solar pressure (SPEC §10). FMI Integer
+    /// `reactionMode`.
+    pub enum ReactionMode default AntennaStationKeeping {
+        /// Free-flying station of mass m = m_a + m_antenna, accelerated as a whole by its total
+        /// SRP: W_ext = F_assembly − (m_a/m)(F_assembly + F_antenna).
+        FreeFlying = 1, "free-flying", "free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna)";
+        /// The antenna is held by its own station keeping: W_ext = F_assembly (default: the
+        /// upper bound of what the cables carry, and no assumed antenna mass).
+        AntennaStationKeeping = 2, "antenna-station-keeping", "antenna held by its own station keeping: W_ext = F_a";
     }
 }
 
@@ -195,7 +156,7 @@ impl Default for EnvironmentParameters {
         Self {
             sun_longitude_epoch: FRAC_PI_2,
             annual_motion: true,
-            shadow_model: ShadowModel::Cylindrical,
+            shadow_model: ShadowModel::DEFAULT,
             earth_radius: EARTH_RADIUS,
             solar_pressure: SOLAR_PRESSURE_1AU,
             concentrator_area: DEFAULT_CONCENTRATOR_AREA,
@@ -205,7 +166,7 @@ impl Default for EnvironmentParameters {
             antenna_area: DEFAULT_ANTENNA_AREA,
             antenna_optics: Optics::ABSORBING,
             pressure_centre: [0.0; 3],
-            reaction_mode: ReactionMode::AntennaStationKeeping,
+            reaction_mode: ReactionMode::DEFAULT,
             antenna_mass: 1.0e6,
         }
     }
@@ -411,34 +372,6 @@ const PV_OPTICS_ROWS: [ParameterSpec<EnvironmentParameters>; 3] =
 const ANTENNA_OPTICS_ROWS: [ParameterSpec<EnvironmentParameters>; 3] =
     env_optics!(antenna_optics, "antenna", "antenna plate", 54);
 
-/// The choices of `shadowModel`.
-pub const SHADOW_CHOICES: &[Choice] = &[
-    Choice {
-        code: 1,
-        label: "cylindrical",
-        description: "cylinder of radius R_E, factor 0 or 1",
-    },
-    Choice {
-        code: 2,
-        label: "conical",
-        description: "umbra and penumbra (Montenbruck & Gill 3.4.2)",
-    },
-];
-
-/// The choices of `reactionMode`.
-pub const REACTION_CHOICES: &[Choice] = &[
-    Choice {
-        code: 1,
-        label: "free-flying",
-        description: "free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna)",
-    },
-    Choice {
-        code: 2,
-        label: "antenna-station-keeping",
-        description: "antenna held by its own station keeping: W_ext = F_a",
-    },
-];
-
 /// The FMI names of each surface's optical fractions (absorbed, specular, diffuse).
 const CONCENTRATOR_OPTICS_NAMES: [&str; 3] = [
     "concentratorAbsorbed",
@@ -488,30 +421,9 @@ pub static ENVIRONMENT_PARAMETERS: [ParameterSpec<EnvironmentParameters>; 20] = 
             }
         },
     },
-    ParameterSpec {
-        info: ParameterInfo {
-            fmi_name: "shadowModel",
-            fields: &["shadow_model"],
-            config_key: "shadow_model",
-            symbol: "",
-            kind: ParameterKind::Choice(SHADOW_CHOICES),
-            defaults: &[Value::Integer(1)],
-            tunable: false,
-            exposure: Exposure::FmuOnly,
-            influence: Influence::Geometry,
-            value_reference: 42,
-            description: "Earth shadow: 1 cylindrical (factor 0/1), 2 conical umbra + penumbra \
-                          (Montenbruck & Gill 3.4.2)",
-        },
-        get: |p, _| Value::Integer(p.shadow_model.code()),
-        set: |p, _, v| {
-            if let Value::Integer(c) = v
-                && let Ok(m) = ShadowModel::try_from(c)
-            {
-                p.shadow_model = m;
-            }
-        },
-    },
+    choice_parameter!(fmi: "shadowModel", field: shadow_model, choice: ShadowModel,
+        config: "shadow_model", exposure: Exposure::FmuOnly, influence: Influence::Geometry, vr: 42,
+        "Earth shadow model (SPEC 10)"),
     env_real!(
         "earthRadius",
         earth_radius,
@@ -608,30 +520,9 @@ pub static ENVIRONMENT_PARAMETERS: [ParameterSpec<EnvironmentParameters>; 20] = 
             }
         },
     },
-    ParameterSpec {
-        info: ParameterInfo {
-            fmi_name: "reactionMode",
-            fields: &["reaction_mode"],
-            config_key: "reaction_mode",
-            symbol: "",
-            kind: ParameterKind::Choice(REACTION_CHOICES),
-            defaults: &[Value::Integer(2)],
-            tunable: false,
-            exposure: Exposure::FmuOnly,
-            influence: Influence::Wrench,
-            value_reference: 60,
-            description: "1 free-flying station: W_ext = F_a - (m_a/m)(F_a + F_antenna); 2 \
-                          antenna held by its own station keeping: W_ext = F_a (SPEC 10)",
-        },
-        get: |p, _| Value::Integer(p.reaction_mode.code()),
-        set: |p, _, v| {
-            if let Value::Integer(c) = v
-                && let Ok(m) = ReactionMode::try_from(c)
-            {
-                p.reaction_mode = m;
-            }
-        },
-    },
+    choice_parameter!(fmi: "reactionMode", field: reaction_mode, choice: ReactionMode,
+        config: "reaction_mode", exposure: Exposure::FmuOnly, influence: Influence::Wrench, vr: 60,
+        "How the rest of the station reacts to its own solar pressure (SPEC 10)"),
     env_real!(
         "antennaMass",
         antenna_mass,

@@ -23,9 +23,10 @@
 use serde::{Deserialize, Serialize};
 
 pub use super::table::{
-    Bound, Choice, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind, Range, Value,
-    Vocabulary, component_label, edge_value_text, tidy,
+    Bound, Choice, ChoiceEnum, Exposure, Influence, ParameterError, ParameterInfo, ParameterKind,
+    Range, Value, Vocabulary, component_label, edge_value_text, tidy,
 };
+use super::table::{choice_enum, choice_parameter};
 use super::units::{DEG_PER_RAD, DisplayUnit, EdgeUnit, Unit};
 
 /// Mass properties of one rigid body: mass and principal inertia about its own centre of mass,
@@ -39,60 +40,57 @@ pub struct RigidBody {
     pub inertia: [f64; 3],
 }
 
-/// Gravity model of SPEC §5.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum GravityModel {
-    /// Uniform field: F_gi = M_i R̈_b, no gravity-gradient torque (reproduces the paper).
-    #[default]
-    Uniform,
-    /// Point-mass gravity at each centre of mass plus the gravity-gradient torque.
-    Gradient,
+choice_enum! {
+    /// Gravity model of SPEC §5 (`gravityModel`).
+    pub enum GravityModel default Uniform {
+        /// Uniform field: F_gi = M_i R̈_b, no gravity-gradient torque (reproduces the paper).
+        Uniform = 1, "uniform", "uniform field, no gravity-gradient torque (the paper's case)";
+        /// Point-mass gravity at each centre of mass plus the gravity-gradient torque.
+        Gradient = 2, "gradient", "point-mass gravity and gravity-gradient torque";
+    }
 }
 
-/// Which tension allocator solves Eq. 29.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum AllocatorKind {
-    /// Exact 2-D null-space QP (default).
-    #[default]
-    Exact,
-    /// Clarabel interior-point solver (independent reference).
-    Clarabel,
-    /// Minimum 2-norm Σ F_j² (exact 2-D QP with target 0).
-    #[serde(rename = "min-norm")]
-    MinNorm,
-    /// Area centroid of the feasible polygon (Gouttefarde et al. 2015).
-    Centroid,
-    /// Chebyshev centre of the feasible polygon (largest inscribed disc, LP).
-    Chebyshev,
-    /// Σ (F_j − F*)⁴ about the target (Gosselin & Grenier), Newton in 2-D.
-    #[serde(rename = "four-norm")]
-    FourNorm,
-    /// Minimum variance with |F_j(t) − F_j(t_prev)| ≤ δ1·Δt/360 s (issue 14).
-    #[serde(rename = "rate-limited")]
-    RateLimited,
+choice_enum! {
+    /// Which tension allocator solves Eq. 29 (`allocator`, SPEC §6). Adding one: a variant
+    /// here and its arm in the pipeline's `Allocator::new`.
+    pub enum AllocatorKind default Exact {
+        /// Exact 2-D null-space QP (default).
+        Exact = 1, "exact", "exact 2-D null-space QP, minimum variance";
+        /// Clarabel interior-point solver (independent reference of `Exact`).
+        Clarabel = 2, "clarabel", "Clarabel interior-point QP, the reference solver of exact";
+        /// Minimum 2-norm Σ F_j² (exact 2-D QP with target 0).
+        MinNorm = 3, "min-norm", "minimum 2-norm sum F_j^2 (exact 2-D QP)";
+        /// Area centroid of the feasible polygon (Gouttefarde et al. 2015).
+        Centroid = 4, "centroid", "area centroid of the feasible polygon (exact)";
+        /// Chebyshev centre of the feasible polygon (largest inscribed disc, LP).
+        Chebyshev = 5, "chebyshev", "Chebyshev centre of the feasible polygon (exact LP)";
+        /// Σ (F_j − F*)⁴ about the target (Gosselin & Grenier), Newton in 2-D.
+        FourNorm = 6, "four-norm", "sum (F_j - F*)^4 about the target (2-D Newton, 1e-12)";
+        /// Minimum variance with |F_j(t) − F_j(t_prev)| ≤ δ1·Δt/360 s (issue 14).
+        RateLimited = 7, "rate-limited", "minimum variance with |dF_j| <= delta1 dt/360 s per step (exact)";
+    }
 }
 
-/// What an FMI call returns when it meets a *condition*: the tension problem is infeasible
-/// (`tensionFeasible = false`), or the capacity margin between communication points starts a
-/// pass below `marginWarningForce` (`intervalMinCapacityMargin`). The outputs say it in every
-/// case; this only chooses whether the master hears it through the status.
-///
-/// The default is [`ConditionStatus::Ok`]: real masters differ on `fmi2Warning`
-/// (OMSimulator ends the run on any status but fmi2OK from `fmi2DoStep` or a get, Ecos'
-/// proxyfmu drops the values of a get that returns it), and an infeasible instant is a design
-/// finding the user reads from the outputs, not a reason to lose the rest of the run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum ConditionStatus {
-    /// `fmi2OK`/`fmi3OK`; the message goes to the `logConditions` category (with logging on).
-    #[default]
-    Ok,
-    /// `fmi2Warning`/`fmi3Warning`, the message in `logStatusWarning`.
-    Warning,
-    /// `fmi2Error`/`fmi3Error`; the instance goes to the error state.
-    Error,
+choice_enum! {
+    /// What an FMI call returns when it meets a *condition* (`conditionStatus`): the tension
+    /// problem is infeasible (`tensionFeasible = false`), or the capacity margin between
+    /// communication points starts a pass below `marginWarningForce`
+    /// (`intervalMinCapacityMargin`). The outputs say it in every case; this only chooses
+    /// whether the master hears it through the status.
+    ///
+    /// The default is [`ConditionStatus::Ok`]: real masters differ on `fmi2Warning`
+    /// (OMSimulator ends the run on any status but fmi2OK from `fmi2DoStep` or a get, Ecos'
+    /// proxyfmu drops the values of a get that returns it), and an infeasible instant is a
+    /// design finding the user reads from the outputs, not a reason to lose the rest of the
+    /// run.
+    pub enum ConditionStatus default Ok {
+        /// `fmi2OK`/`fmi3OK`; the message goes to the `logConditions` category (with logging on).
+        Ok = 1, "ok", "return OK; the message goes to logConditions (logging on)";
+        /// `fmi2Warning`/`fmi3Warning`, the message in `logStatusWarning`.
+        Warning = 2, "warning", "return Warning; the message goes to logStatusWarning";
+        /// `fmi2Error`/`fmi3Error`; the instance goes to the error state.
+        Error = 3, "error", "return Error; the instance goes to the error state";
+    }
 }
 
 /// Every parameter of the model, SI throughout (angles in rad). The documentation of each
@@ -388,78 +386,6 @@ const PV_BODY: [ParameterSpec; 2] = body_parameters!(
     10
 );
 
-/// The choices of `gravityModel` (SPEC §5).
-pub const GRAVITY_CHOICES: &[Choice] = &[
-    Choice {
-        code: 1,
-        label: "uniform",
-        description: "uniform field, no gravity-gradient torque (the paper's case)",
-    },
-    Choice {
-        code: 2,
-        label: "gradient",
-        description: "point-mass gravity and gravity-gradient torque",
-    },
-];
-
-/// The choices of `allocator` (SPEC §6).
-pub const ALLOCATOR_CHOICES: &[Choice] = &[
-    Choice {
-        code: 1,
-        label: "exact",
-        description: "exact 2-D null-space QP",
-    },
-    Choice {
-        code: 2,
-        label: "clarabel",
-        description: "Clarabel interior-point QP (reference)",
-    },
-    Choice {
-        code: 3,
-        label: "min-norm",
-        description: "minimum 2-norm sum F_j^2 (exact 2-D QP)",
-    },
-    Choice {
-        code: 4,
-        label: "centroid",
-        description: "area centroid of the feasible polygon (exact)",
-    },
-    Choice {
-        code: 5,
-        label: "chebyshev",
-        description: "Chebyshev centre of the feasible polygon (exact LP)",
-    },
-    Choice {
-        code: 6,
-        label: "four-norm",
-        description: "sum (F_j - F*)^4 about the target (2-D Newton, 1e-12)",
-    },
-    Choice {
-        code: 7,
-        label: "rate-limited",
-        description: "minimum variance with |dF_j| <= delta1 dt/360 s per step (exact)",
-    },
-];
-
-/// The choices of `conditionStatus` ([`ConditionStatus`]).
-pub const CONDITION_STATUS_CHOICES: &[Choice] = &[
-    Choice {
-        code: 1,
-        label: "ok",
-        description: "return OK; the message goes to logConditions (logging on)",
-    },
-    Choice {
-        code: 2,
-        label: "warning",
-        description: "return Warning; the message goes to logStatusWarning",
-    },
-    Choice {
-        code: 3,
-        label: "error",
-        description: "return Error; the instance goes to the error state",
-    },
-];
-
 /// Every parameter, in FMI `ModelVariables` order. **The one declaration of each parameter.**
 pub static PARAMETERS: [ParameterSpec; 26] = [
     real_parameter!(fmi: "phi", field: phi, config: "phi_deg", symbol: "φ",
@@ -508,96 +434,15 @@ pub static PARAMETERS: [ParameterSpec; 26] = [
         unit: Unit::Metre3PerSecond2, display: None, range: Range::POSITIVE,
         default: 3.986004418e14, tunable: false, influence: Influence::Wrench, vr: 17,
         "Gravitational parameter mu of the Earth"),
-    ParameterSpec {
-        info: ParameterInfo {
-            fmi_name: "gravityModel",
-            fields: &["gravity"],
-            config_key: "gravity",
-            symbol: "",
-            kind: ParameterKind::Choice(GRAVITY_CHOICES),
-            defaults: &[Value::Integer(1)],
-            tunable: false,
-            exposure: Exposure::Everywhere,
-            influence: Influence::Wrench,
-            value_reference: 18,
-            description: "Gravity model: 1 uniform, 2 gradient (SPEC 5)",
-        },
-        get: |p, _| {
-            Value::Integer(match p.gravity {
-                GravityModel::Uniform => 1,
-                GravityModel::Gradient => 2,
-            })
-        },
-        set: |p, _, v| match v {
-            Value::Integer(1) => p.gravity = GravityModel::Uniform,
-            Value::Integer(2) => p.gravity = GravityModel::Gradient,
-            _ => {}
-        },
-    },
-    ParameterSpec {
-        info: ParameterInfo {
-            fmi_name: "allocator",
-            fields: &["allocator"],
-            config_key: "allocator",
-            symbol: "",
-            kind: ParameterKind::Choice(ALLOCATOR_CHOICES),
-            defaults: &[Value::Integer(1)],
-            tunable: false,
-            exposure: Exposure::Everywhere,
-            influence: Influence::Wrench,
-            value_reference: 19,
-            description: "Tension allocator: 1 exact 2-D QP (minimum variance), 2 Clarabel, 3 minimum 2-norm, 4 polygon centroid, 5 Chebyshev centre, 6 4-norm, 7 rate-limited minimum variance (SPEC 6, issue 14)",
-        },
-        get: |p, _| {
-            Value::Integer(match p.allocator {
-                AllocatorKind::Exact => 1,
-                AllocatorKind::Clarabel => 2,
-                AllocatorKind::MinNorm => 3,
-                AllocatorKind::Centroid => 4,
-                AllocatorKind::Chebyshev => 5,
-                AllocatorKind::FourNorm => 6,
-                AllocatorKind::RateLimited => 7,
-            })
-        },
-        set: |p, _, v| match v {
-            Value::Integer(1) => p.allocator = AllocatorKind::Exact,
-            Value::Integer(2) => p.allocator = AllocatorKind::Clarabel,
-            Value::Integer(3) => p.allocator = AllocatorKind::MinNorm,
-            Value::Integer(4) => p.allocator = AllocatorKind::Centroid,
-            Value::Integer(5) => p.allocator = AllocatorKind::Chebyshev,
-            Value::Integer(6) => p.allocator = AllocatorKind::FourNorm,
-            Value::Integer(7) => p.allocator = AllocatorKind::RateLimited,
-            _ => {}
-        },
-    },
-    ParameterSpec {
-        info: ParameterInfo {
-            fmi_name: "conditionStatus",
-            fields: &["condition_status"],
-            config_key: "condition_status",
-            symbol: "",
-            kind: ParameterKind::Choice(CONDITION_STATUS_CHOICES),
-            defaults: &[Value::Integer(1)],
-            tunable: false,
-            exposure: Exposure::FmuOnly,
-            influence: Influence::Nothing,
-            value_reference: 20,
-            description: "FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce): 1 OK (default: logged in logConditions, seen in tensionFeasible, tensionResidual and intervalMinCapacityMargin), 2 Warning, 3 Error (the instance goes to the error state)",
-        },
-        get: |p, _| {
-            Value::Integer(match p.condition_status {
-                ConditionStatus::Ok => 1,
-                ConditionStatus::Warning => 2,
-                ConditionStatus::Error => 3,
-            })
-        },
-        set: |p, _, v| match v {
-            Value::Integer(1) => p.condition_status = ConditionStatus::Ok,
-            Value::Integer(2) => p.condition_status = ConditionStatus::Warning,
-            Value::Integer(3) => p.condition_status = ConditionStatus::Error,
-            _ => {}
-        },
-    },
+    choice_parameter!(fmi: "gravityModel", field: gravity, choice: GravityModel, config: "gravity",
+        exposure: Exposure::Everywhere, influence: Influence::Wrench, vr: 18,
+        "Gravity model (SPEC 5)"),
+    choice_parameter!(fmi: "allocator", field: allocator, choice: AllocatorKind, config: "allocator",
+        exposure: Exposure::Everywhere, influence: Influence::Wrench, vr: 19,
+        "Tension allocator (SPEC 6, issue 14)"),
+    choice_parameter!(fmi: "conditionStatus", field: condition_status, choice: ConditionStatus,
+        config: "condition_status", exposure: Exposure::FmuOnly, influence: Influence::Nothing, vr: 20,
+        "FMI status of a call that meets a condition (tension problem infeasible, capacity margin below marginWarningForce; the outputs tensionFeasible, tensionResidual and intervalMinCapacityMargin show it whatever the status)"),
     real_parameter!(fmi: "tensionTarget", field: tension_target, config: "tension_target_n",
         symbol: "F*",
         unit: Unit::Newton, display: None, range: Range::POSITIVE,
