@@ -21,12 +21,50 @@ use omega_cable::fmi::cable::CableFmu;
 use omega_cable::fmi::environment::EnvironmentFmu;
 use omega_cable::fmi::fmi3::model_description::{render_of, token_of};
 use omega_cable::fmi::model::FmuModel;
+use omega_cable::fmi::model_description as fmi2;
 
-use crate::{
-    Error, check_no_test_hooks, dependencies_and_glibc, esc, lint_zip, tool_output, write_zip,
-};
+use crate::archive::{Entry, lint_zip, write_zip};
+use crate::binary::{check_no_test_hooks, dependencies_and_glibc, tool_output};
+use crate::{Error, esc};
 
 const PLATFORM: &str = "x86_64-linux";
+
+/// One FMI 3.0 archive: its model's identifier, cdylib and generated XML. Built from the
+/// concrete models only (no generic bound on the FMI layer's traits).
+struct Fmi3Target {
+    /// `modelIdentifier`.
+    id: &'static str,
+    /// The cdylib crate (`-p`).
+    package: &'static str,
+    /// `render_of` of the model.
+    xml: String,
+    /// `token_of` of the model.
+    token: &'static str,
+    /// The number of scalars of the model's FMI 2.0 XML (the FMI 3.0 values must match it).
+    scalars: usize,
+}
+
+fn targets() -> Result<[Fmi3Target; 2], Error> {
+    let scalars = |xml: &str| -> Result<usize, Error> {
+        Ok(fmi_importer::ModelDescription::parse(xml)?.variables.len())
+    };
+    Ok([
+        Fmi3Target {
+            id: CableFmu::MODEL_IDENTIFIER,
+            package: "omega-cable-fmu3",
+            xml: render_of::<CableFmu>(),
+            token: token_of::<CableFmu>(),
+            scalars: scalars(&fmi2::render_of::<CableFmu>())?,
+        },
+        Fmi3Target {
+            id: EnvironmentFmu::MODEL_IDENTIFIER,
+            package: "omega-environment-fmu3",
+            xml: render_of::<EnvironmentFmu>(),
+            token: token_of::<EnvironmentFmu>(),
+            scalars: scalars(&fmi2::render_of::<EnvironmentFmu>())?,
+        },
+    ])
+}
 
 /// Check and package both FMI 3.0 archives.
 pub fn package_all(
@@ -35,16 +73,13 @@ pub fn package_all(
     update: bool,
     licenses: &BTreeMap<String, Vec<u8>>,
 ) -> Result<(), Error> {
-    let license_txt = |package: &str| {
-        licenses
-            .get(package)
-            .map(Vec::as_slice)
-            .ok_or_else(|| format!("no licence file collected for {package}"))
-    };
-    let cable = license_txt("omega-cable-fmu3")?;
-    package::<CableFmu>(root, target, update, cable, "omega_cable_fmu3")?;
-    let environment = license_txt("omega-environment-fmu3")?;
-    package::<EnvironmentFmu>(root, target, update, environment, "omega_environment_fmu3")
+    for t in targets()? {
+        let license_txt = licenses
+            .get(t.package)
+            .ok_or_else(|| format!("no licence file collected for {}", t.package))?;
+        package(root, target, update, license_txt, t)?;
+    }
+    Ok(())
 }
 
 /// (package, archive path of the binary) of each FMI 3.0 cdylib, for [`crate::licenses`].
@@ -58,24 +93,25 @@ pub fn cdylibs() -> Vec<(&'static str, String)> {
     .collect()
 }
 
-/// Check and package the FMI 3.0 archive of `M` from the cdylib `lib<crate_name>.so`.
-fn package<M: FmuModel>(
+/// Check and package the FMI 3.0 archive of `t` from the cdylib `lib<crate name>.so`.
+fn package(
     root: &Path,
     target: &Path,
     update: bool,
     license_txt: &[u8],
-    crate_name: &str,
+    t: Fmi3Target,
 ) -> Result<(), Error> {
-    let id = M::MODEL_IDENTIFIER;
+    let id = t.id;
+    let crate_name = t.package.replace('-', "_");
     let so_path = crate::zigbuild::release_dir(target).join(format!("lib{crate_name}.so"));
     let binary = std::fs::read(&so_path).map_err(|e| {
         format!(
             "cannot read {} ({e}); build it with `cargo build --release --lib -p {}`",
             so_path.display(),
-            crate_name.replace('_', "-")
+            t.package
         )
     })?;
-    let xml = render_of::<M>();
+    let xml = t.xml;
     let checked_in = root.join(format!("modelDescription/fmi3/{id}.xml"));
     if update {
         std::fs::create_dir_all(checked_in.parent().ok_or("no parent")?)?;
@@ -106,7 +142,7 @@ fn package<M: FmuModel>(
         "3.0",
         md.root.get("fmiVersion").map(String::as_str),
     )?;
-    expect("instantiationToken", token_of::<M>(), Some(md.token()))?;
+    expect("instantiationToken", t.token, Some(md.token()))?;
     expect("CoSimulation/@modelIdentifier", id, md.model_identifier())?;
     let mut seen = BTreeSet::new();
     for v in &md.variables {
@@ -119,7 +155,7 @@ fn package<M: FmuModel>(
         }
     }
     let values: usize = md.variables.iter().map(|v| v.len).sum();
-    let scalars = M::table().variables().len();
+    let scalars = t.scalars;
     if values != scalars {
         return Err(format!(
             "modelDescription (FMI 3.0): expected {scalars} values (the FMI 2.0 scalars) but the \
@@ -155,7 +191,7 @@ fn package<M: FmuModel>(
     let (needed, max_glibc) = dependencies_and_glibc(&so_path)?;
     {
         let b = Binary3::load(&so_path).map_err(|e| format!("FMI 3.0 binary: {e}"))?;
-        if let Err(e) = b.instantiate("fmu-build", token_of::<M>(), "/tmp/", false) {
+        if let Err(e) = b.instantiate("fmu-build", t.token, "/tmp/", false) {
             return Err(
                 format!("FMI 3.0 binary: refused the XML's instantiationToken ({e})").into(),
             );
@@ -180,7 +216,7 @@ fn package<M: FmuModel>(
     std::fs::create_dir_all(&dir)?;
     let fmu_path = dir.join(format!("{id}.fmu"));
     let binary_entry = format!("binaries/{PLATFORM}/{id}.so");
-    let entries: Vec<(String, Vec<u8>, u32)> = vec![
+    let entries: Vec<Entry> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
         (binary_entry.clone(), binary, 0o755),
         ("documentation/index.html".into(), index.into_bytes(), 0o644),

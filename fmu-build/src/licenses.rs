@@ -318,7 +318,7 @@ mod tests {
         for not_linked in ["clap", "plotters", "serde_derive", "zip", "fmu-build"] {
             assert!(!names.contains(not_linked), "{not_linked} in {names:?}");
         }
-        let metadata = crate::cargo_metadata().unwrap();
+        let metadata = crate::paths::cargo_metadata().unwrap();
         let list = crates(&metadata, &set).unwrap();
         assert_eq!(list.len(), set.len());
         let nalgebra = list.iter().find(|c| c.name == "nalgebra").unwrap();

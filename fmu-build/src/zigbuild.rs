@@ -168,6 +168,51 @@ impl Tools {
     }
 }
 
+/// Step 1: build the FMU cdylibs against the glibc baseline, in one cargo invocation (the
+/// omega-cable rlib is compiled once for all four).
+pub fn build_cdylibs(root: &Path, target: &Path) -> Result<(), crate::Error> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let tools = find_tools(target)?;
+    println!("fmu-build: {}", tools.describe());
+    let args = [
+        "--lib",
+        "-p",
+        "omega-cable-fmu",
+        "-p",
+        "omega-environment-fmu",
+        "-p",
+        "omega-cable-fmu3",
+        "-p",
+        "omega-environment-fmu3",
+        // The FMU links only the physics and FMI dependencies, not the CLI's.
+        "--no-default-features",
+    ];
+    println!(
+        "fmu-build: cargo zigbuild --release --target {} {}",
+        zigbuild_target(),
+        args.join(" ")
+    );
+    let status = tools
+        .command(&cargo, &args)
+        .current_dir(root)
+        .status()
+        .map_err(|e| {
+            format!(
+                "cannot run {} ({e}); {}",
+                tools.cargo_zigbuild.display(),
+                INSTALL_HINT
+            )
+        })?;
+    if !status.success() {
+        return Err(format!(
+            "cargo zigbuild --release --target {} of the FMU crates failed ({status})",
+            zigbuild_target()
+        )
+        .into());
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
