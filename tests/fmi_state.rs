@@ -339,17 +339,17 @@ fn crafted_states_violating_invariants_are_rejected() {
     );
     let monitor: CriteriaMonitor =
         postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
-    data.criteria = monitor;
+    data.force_running(monitor);
     let g = Fmu::new("target");
     g.sink.clear();
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("implausible"));
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
-    data.time = f64::NAN;
+    data.force_time(f64::NAN);
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite time"));
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
-    data.inputs[4] = f64::INFINITY;
+    data.force_input(4, f64::INFINITY);
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert_eq!(g.state(), State::Instantiated);
     // a NaN margin in the running minima would reach minCapacityMargin: rejected
@@ -365,7 +365,7 @@ fn crafted_states_violating_invariants_are_rejected() {
         INTERVAL_PART,
     );
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
-    data.criteria = postcard::from_bytes(&postcard::to_stdvec(&nan_margin).unwrap()).unwrap();
+    data.force_running(postcard::from_bytes(&postcard::to_stdvec(&nan_margin).unwrap()).unwrap());
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(g.sink.last().unwrap().message.contains("non-finite margin"));
     // a NaN interval minimum would reach intervalMinCapacityMargin: rejected
@@ -383,7 +383,7 @@ fn crafted_states_violating_invariants_are_rejected() {
         nan_interval,
     );
     let mut data = decode::<omega_cable::fmi::cable::CableFmu>(&good).unwrap();
-    data.criteria = postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap();
+    data.force_running(postcard::from_bytes(&postcard::to_stdvec(&fields).unwrap()).unwrap());
     assert_eq!(g.restore(&encode(&data).unwrap()), Status::Error);
     assert!(
         g.sink

@@ -23,7 +23,7 @@ use crate::environment::{
 };
 use crate::model::record::InputSpec;
 use crate::model::table::{
-    Influence, Layout, OutputKind, OutputSpec, ParameterInfo, ParameterSpec, Value,
+    Derivative, Influence, Layout, OutputKind, OutputSpec, ParameterInfo, ParameterSpec, Value,
 };
 use crate::model::units::{DisplayUnit, Unit};
 use crate::model::{PARAMETERS, Parameters};
@@ -159,6 +159,7 @@ const fn output(
         depends_on,
         value_reference,
         vr_stride: 1,
+        derivative: Derivative::Refused("OmegaEnvironment provides no directional derivatives"),
         description,
         read,
         write,

@@ -26,40 +26,103 @@ use crate::model::Vocabulary;
 use crate::model::parameters::Value;
 
 mod derivative;
+mod plausible;
+#[cfg(feature = "test-hooks")]
+mod testing;
 
 /// Everything an FMU state holds: the complete, pointer-free instance data (the cached
 /// model is rebuilt from the parameters when missing).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
 pub struct InstanceData<M: FmuModel> {
-    pub state: State,
+    /// The state-machine state; written only by [`InstanceData::enter`].
+    state: State,
     /// The parameters (the one place they live; tunables included).
-    pub parameters: M::Parameters,
+    parameters: M::Parameters,
     /// The inputs (OmegaCable: W_ext = [externalForce; externalTorque], body frame, about O_b).
-    pub inputs: M::Inputs,
+    inputs: M::Inputs,
     /// Current time = last communication point (start time before the first step).
-    pub time: f64,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub outputs: M::Record,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    outputs: M::Record,
     /// False when parameters/inputs changed since the outputs were computed: the next get
     /// of an output re-evaluates at the current time (initialization: lazily, G4; after
     /// `fmi2ExitInitializationMode`: direct feedthrough of the inputs).
-    pub outputs_valid: bool,
+    outputs_valid: bool,
     /// Tunable parameters changed in stepComplete; validated once, at the next step.
-    pub tunables_pending: bool,
+    tunables_pending: bool,
     /// The running criteria, the sample at the current communication point included.
-    pub criteria: M::Running,
+    criteria: M::Running,
     /// The running criteria before the current communication point's sample (restored when
     /// that sample is re-evaluated with new inputs).
-    pub criteria_before: M::Running,
-    pub last_successful_time: f64,
+    criteria_before: M::Running,
+    last_successful_time: f64,
     /// Cache built from the fixed parameters (not part of the state).
     #[serde(skip)]
-    pub model: Option<M::Cache>,
+    model: Option<M::Cache>,
 }
 
 impl<M: FmuModel> InstanceData<M> {
+    /// The state-machine state.
+    pub fn state(&self) -> State {
+        self.state
+    }
+    /// The one state transition: every change of [`Self::state`] goes through here (the
+    /// callers check the transition against the table of allowed calls first).
+    pub fn enter(&mut self, to: State) {
+        self.state = to;
+    }
+    /// The parameters.
+    pub fn parameters(&self) -> &M::Parameters {
+        &self.parameters
+    }
+    /// The input vector.
+    pub fn inputs(&self) -> &M::Inputs {
+        &self.inputs
+    }
+    /// The outputs as last computed.
+    pub fn outputs(&self) -> &M::Record {
+        &self.outputs
+    }
+    /// The running state (criteria), the current point's sample included.
+    pub fn running(&self) -> &M::Running {
+        &self.criteria
+    }
+    /// Current time (the last communication point, or the time of `fmi2SetTime`).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// The stop time of the experiment, if one was given.
+    pub fn stop_time(&self) -> Option<f64> {
+        self.stop_time
+    }
+    /// The time of the last completed step / committed point.
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+    /// True when the outputs are those of the current time and inputs.
+    pub fn outputs_valid(&self) -> bool {
+        self.outputs_valid
+    }
+    /// True when tunable parameters were set since the last step and wait to be applied.
+    pub fn tunables_pending(&self) -> bool {
+        self.tunables_pending
+    }
+
+    /// `fmi2ExitInitializationMode` / `fmi3ExitInitializationMode`: the model cache rebuilt
+    /// from the parameters (validating them), the start sample evaluated, the running state
+    /// started, then `to` entered and the start made the last successful time. On an error
+    /// the state is unchanged (the caller escalates).
+    pub fn exit_initialization(&mut self, to: State) -> Result<Outcome, InvalidParameter> {
+        self.model = None;
+        self.tunables_pending = false;
+        let outcome = self.compute_initial_outputs()?;
+        self.enter(to);
+        self.last_successful_time = self.time;
+        Ok(outcome)
+    }
+
     /// The experiment of `fmi2SetupExperiment` / `fmi3EnterInitializationMode`: checks
     /// `start` (finite), `tolerance` (> 0 when given) and `stop` (≥ start when given), then sets
     /// the start, current and last successful time and the stop time; the outputs are to be

@@ -84,7 +84,7 @@ pub unsafe fn fmi2SetFMUstate<M: Fmu>(c: Fmi2Component, FMUstate: Fmi2FmuState) 
         guard::<M, _>(c, Function::SetFMUstate, |inst| {
             // SAFETY: caller contract.
             let snap = snapshot::<M>(FMUstate)?;
-            let state = snap.data.state;
+            let state = snap.data.state();
             if !state.belongs_to(inst.interface) {
                 return Err(reject(format!(
                     "the FMU state was taken in state {} of the other interface; this instance \

@@ -107,7 +107,7 @@ where
         );
         return Status::Error;
     }
-    let state = instance.data.state;
+    let state = instance.data.state();
     if !is_allowed(f, state) {
         instance.log(
             Status::Error,
@@ -130,15 +130,15 @@ where
         Ok(Err(failure)) => {
             instance.log(failure.status, &format!("{name}: {}", failure.message));
             if failure.status == Status::Fatal {
-                instance.data.state = State::Fatal;
+                instance.data.enter(State::Fatal);
             } else if failure.escalate && failure.status == Status::Error {
-                instance.data.state = State::Error;
+                instance.data.enter(State::Error);
             }
             failure.status
         }
         Err(payload) => {
             let text = panic_text(payload.as_ref());
-            instance.data.state = State::Fatal;
+            instance.data.enter(State::Fatal);
             instance.log(
                 Status::Fatal,
                 &format!("{name}: internal error (panic: {text}); the instance is unusable"),

@@ -230,7 +230,7 @@ pub unsafe fn fmi2EnterInitializationMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterInitializationMode, |inst| {
-            inst.data.state = State::InitializationMode;
+            inst.data.enter(State::InitializationMode);
             Ok(Status::Ok)
         })
     }
@@ -302,19 +302,16 @@ pub unsafe fn fmi2ExitInitializationMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::ExitInitializationMode, |inst| {
-            inst.data.model = None;
-            inst.data.tunables_pending = false;
-            let outcome = inst
-                .data
-                .compute_initial_outputs()
-                .map_err(|e| fail(e.to_string()))?;
             // Model Exchange: event mode (the start sample is the first committed point)
-            inst.data.state = match inst.interface {
+            let to = match inst.interface {
                 Interface::ModelExchange => State::EventMode,
                 _ => State::StepComplete,
             };
-            inst.data.last_successful_time = inst.data.time;
-            let t = inst.data.time;
+            let outcome = inst
+                .data
+                .exit_initialization(to)
+                .map_err(|e| fail(e.to_string()))?;
+            let t = inst.data.time();
             evaluation_outcome(&inst.logger, outcome, t)
         })
     }
@@ -328,7 +325,7 @@ pub unsafe fn fmi2Terminate<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::Terminate, |inst| {
-            inst.data.state = State::Terminated;
+            inst.data.enter(State::Terminated);
             Ok(Status::Ok)
         })
     }
@@ -368,7 +365,7 @@ pub(super) fn step_end<M: Fmu>(data: &InstanceData<M>, tc: f64, h: f64) -> Resul
             "expected communicationStepSize > 0 (finite) but was {h}"
         )));
     }
-    let now = data.time;
+    let now = data.time();
     if !close(tc, now) {
         return Err(reject(format!(
             "expected currentCommunicationPoint = {now} but was {tc}"
@@ -380,7 +377,7 @@ pub(super) fn step_end<M: Fmu>(data: &InstanceData<M>, tc: f64, h: f64) -> Resul
             "expected a finite currentCommunicationPoint + communicationStepSize but was {t_end}"
         )));
     }
-    match data.stop_time {
+    match data.stop_time() {
         Some(stop) if close(t_end, stop) => Ok(stop),
         Some(stop) if t_end > stop => Err(reject(format!(
             "expected currentCommunicationPoint + communicationStepSize <= stopTime = {stop} but was {t_end}"

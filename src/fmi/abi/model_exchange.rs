@@ -52,7 +52,7 @@ fn commit<M: Fmu>(inst: &mut Instance<M>) -> Result<Status, Failure> {
         .map_err(|e| reject(format!("{e} (not committed)")))?;
     match outcome {
         Some(o) => {
-            let t = inst.data.time;
+            let t = inst.data.time();
             super::lifecycle::evaluation_outcome(&inst.logger, o, t)
         }
         None => Ok(Status::Ok),
@@ -78,7 +78,7 @@ pub unsafe fn fmi2EnterEventMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterEventMode, |inst| {
-            inst.data.state = State::EventMode;
+            inst.data.enter(State::EventMode);
             Ok(Status::Ok)
         })
     }
@@ -115,7 +115,7 @@ pub unsafe fn fmi2EnterContinuousTimeMode<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::EnterContinuousTimeMode, |inst| {
-            inst.data.state = State::ContinuousTimeMode;
+            inst.data.enter(State::ContinuousTimeMode);
             Ok(Status::Ok)
         })
     }

@@ -81,7 +81,7 @@ pub unsafe fn fmi2GetRealStatus<M: Fmu>(c: Fmi2Component, s: c_int, value: *mut 
             value,
             "fmi2Real",
             |k, inst| {
-                (k == StatusKind::LastSuccessfulTime).then_some(inst.data.last_successful_time)
+                (k == StatusKind::LastSuccessfulTime).then_some(inst.data.last_successful_time())
             },
         )
     }

@@ -41,7 +41,7 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi2Component) -> bool {
 /// `c` must be NULL or a live instance, not used concurrently.
 pub unsafe fn state(c: Fmi2Component) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance::<CableFmu>(c) }.map(|inst| inst.data.state)
+    unsafe { instance::<CableFmu>(c) }.map(|inst| inst.data.state())
 }
 
 /// Force the state-machine state (to test the call table in states this synchronous FMU
@@ -52,7 +52,7 @@ pub unsafe fn state(c: Fmi2Component) -> Option<State> {
 pub unsafe fn force_state(c: Fmi2Component, state: State) {
     // SAFETY: caller contract.
     if let Some(inst) = unsafe { instance::<CableFmu>(c) } {
-        inst.data.state = state;
+        inst.data.enter(state);
     }
 }
 

@@ -130,10 +130,10 @@ pub(super) fn refresh_outputs<M: Fmu>(
     logger: &Logger,
     wants_output: bool,
 ) -> Result<Status, Failure> {
-    if data.outputs_valid
+    if data.outputs_valid()
         || !wants_output
         || !matches!(
-            data.state,
+            data.state(),
             State::InitializationMode
                 | State::Instantiated
                 | State::StepComplete
@@ -143,10 +143,13 @@ pub(super) fn refresh_outputs<M: Fmu>(
     {
         return Ok(Status::Ok);
     }
-    let initializing = matches!(data.state, State::InitializationMode | State::Instantiated);
+    let initializing = matches!(
+        data.state(),
+        State::InitializationMode | State::Instantiated
+    );
     match data.refresh_outputs() {
         Ok(Some(outcome)) if !initializing => {
-            let t = data.time;
+            let t = data.time();
             super::lifecycle::evaluation_outcome(logger, outcome, t)
         }
         Ok(_) => Ok(Status::Ok),

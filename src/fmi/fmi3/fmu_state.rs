@@ -21,11 +21,11 @@ pub fn decode<M: Fmu>(bytes: &[u8]) -> Result<(State, InstanceData<M>), String> 
     if state == State::Fatal {
         return Err("corrupted state: the fatal state cannot be restored".to_string());
     }
-    if data.state != state.core() {
+    if data.state() != state.core() {
         return Err(format!(
             "corrupted state: FMI 3.0 state {} does not match the core state {}",
             state.name(),
-            data.state.name()
+            data.state().name()
         ));
     }
     Ok((state, data))

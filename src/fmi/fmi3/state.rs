@@ -71,6 +71,18 @@ impl State {
         }
     }
 
+    /// The FMI 3.0 state a core phase implements (the inverse of [`Self::core`]; the core's
+    /// other phases are never entered by an FMI 3.0 instance: a failed call is Terminated).
+    pub fn of_core(core: CoreState) -> Self {
+        match core {
+            CoreState::Instantiated => State::Instantiated,
+            CoreState::InitializationMode => State::InitializationMode,
+            CoreState::StepComplete => State::StepMode,
+            CoreState::Terminated | CoreState::Error => State::Terminated,
+            _ => State::Fatal,
+        }
+    }
+
     const fn bit(self) -> u8 {
         1 << (self as u8)
     }

@@ -81,7 +81,7 @@ pub unsafe fn fmi3GetFMUState<M: Fmu>(
     unsafe {
         guard3::<M, _>(instance, Function::GetFMUState, |inst| {
             // SAFETY: caller contract on `FMUState`.
-            store_state(FMUState, inst.state, inst.data.clone())?;
+            store_state(FMUState, inst.state(), inst.data.clone())?;
             Ok(Status::Ok)
         })
     }

@@ -155,7 +155,6 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu>(
             .then(|| unsafe { CStr::from_ptr(resourcePath) }.to_owned());
         let instance = Box::new(Instance3 {
             tag: instance_tag::<M>(),
-            state: State::Instantiated,
             data: InstanceData::<M>::instantiated(),
             logger,
             resource_path,
@@ -300,15 +299,12 @@ pub unsafe fn fmi3ExitInitializationMode<M: Fmu>(instance: Fmi3Instance) -> Stat
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::ExitInitializationMode, |inst| {
-            inst.data.model = None;
-            inst.data.tunables_pending = false;
             let outcome = inst
                 .data
-                .compute_initial_outputs()
+                .exit_initialization(State::StepMode.core())
                 .map_err(|e| fail(e.to_string()))?;
             inst.set_state(State::StepMode);
-            inst.data.last_successful_time = inst.data.time;
-            let t = inst.data.time;
+            let t = inst.data.time();
             evaluation_outcome(&inst.logger, outcome, t)
         })
     }
@@ -375,7 +371,7 @@ pub unsafe fn fmi3DoStep<M: Fmu>(
             ] {
                 write_out(p, 0, what)?;
             }
-            write_out(lastSuccessfulTime, inst.data.time, "lastSuccessfulTime")?;
+            write_out(lastSuccessfulTime, inst.data.time(), "lastSuccessfulTime")?;
             let t_end = step_end(&inst.data, currentCommunicationPoint, communicationStepSize)?;
             inst.data.apply_tunables().map_err(|e| {
                 reject(format!(
@@ -385,7 +381,7 @@ pub unsafe fn fmi3DoStep<M: Fmu>(
             #[cfg(feature = "test-hooks")]
             super::testing::panic_if_armed(inst);
             let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
-            write_out(lastSuccessfulTime, inst.data.time, "lastSuccessfulTime")?;
+            write_out(lastSuccessfulTime, inst.data.time(), "lastSuccessfulTime")?;
             evaluation_outcome(&inst.logger, outcome, t_end)
         })
     }
@@ -402,7 +398,10 @@ mod tests {
 
     impl MessageSink for Recorder {
         fn deliver(&self, _: &CStr, status: Status, _: &CStr, _: &CStr) {
-            self.0.lock().unwrap_or_else(std::sync::PoisonError::into_inner).push(status);
+            self.0
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner)
+                .push(status);
         }
     }
 
@@ -423,7 +422,9 @@ mod tests {
             logger.log(status, Category::for_status(status), "m");
         }
         logger.log(Status::Ok, Category::Tension, "debug");
-        seen.lock().unwrap_or_else(std::sync::PoisonError::into_inner).clone()
+        seen.lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .clone()
     }
 
     #[test]

@@ -69,8 +69,6 @@ pub const fn instance_tag<M: Fmu>() -> u64 {
 #[repr(C)]
 pub(crate) struct Instance3<M: Fmu> {
     tag: u64,
-    /// The FMI 3.0 state; `data.state` is always `state.core()`.
-    state: State,
     data: InstanceData<M>,
     logger: Logger,
     #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]
@@ -84,9 +82,13 @@ impl<M: Fmu> Instance3<M> {
         self.logger
             .log(status, Category::for_status(status), message);
     }
+    /// The FMI 3.0 state: the one of the core's phase ([`State::of_core`]).
+    fn state(&self) -> State {
+        State::of_core(self.data.state())
+    }
+    /// Enter FMI 3.0 state `s` (the core's transition, [`InstanceData::enter`]).
     fn set_state(&mut self, s: State) {
-        self.state = s;
-        self.data.state = s.core();
+        self.data.enter(s.core());
     }
 }
 
@@ -167,7 +169,7 @@ where
         }
         Kind::Implemented => {}
     }
-    let state = inst.state;
+    let state = inst.state();
     if !is_allowed(f, state) {
         inst.log(
             Status::Error,

@@ -39,7 +39,7 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi3Instance) -> bool {
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
 pub unsafe fn state(c: Fmi3Instance) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance3::<CableFmu>(c) }.map(|inst| inst.state)
+    unsafe { instance3::<CableFmu>(c) }.map(|inst| inst.state())
 }
 
 /// Force the FMI 3.0 state (the core phase follows), to test the call table in every state.
