@@ -9,6 +9,7 @@
 
 use fmi_importer::{Fmu, Instance, Status, packaged_fmu};
 use omega_cable::fmi::cable::MODEL_IDENTIFIER;
+use omega_cable::model::record::{Derivative, OutputKind};
 
 fn load() -> Fmu {
     match Fmu::load(&packaged_fmu(MODEL_IDENTIFIER)) {
@@ -24,16 +25,27 @@ fn ok<T>(r: fmi_importer::Result<T>) -> T {
 /// Variables by (name, value reference).
 type Named = Vec<(String, u32)>;
 
-/// Real outputs (names, vrs) with a derivative — every one but the SPEC §11 margins, which are
-/// refused (`margins_and_other_allocators_are_refused_by_name`) — and the inputs (names,
-/// vrs) of the XML.
+/// The FMI names of the output components whose table entry declares no derivative
+/// ([`Derivative::Refused`]: the SPEC §11 margins, refused by the FMU —
+/// `margins_and_other_allocators_are_refused_by_name`).
+fn refused() -> Vec<String> {
+    omega_cable::model::OUTPUTS
+        .iter()
+        .filter(|s| s.kind == OutputKind::Real && matches!(s.derivative, Derivative::Refused(_)))
+        .flat_map(|s| (0..s.len()).map(move |k| s.fmi_component_name(k)))
+        .collect()
+}
+
+/// Real outputs (names, vrs) that declare a derivative, and the inputs (names, vrs) of the
+/// XML.
 fn variables(fmu: &Fmu) -> (Named, Named) {
+    let refused = refused();
     let outputs = fmu
         .md
         .variables
         .iter()
         .filter(|v| v.causality == "output" && v.var_type.as_str() == "Real")
-        .filter(|v| !v.name.contains("Margin"))
+        .filter(|v| !refused.contains(&v.name))
         .map(|v| (v.name.clone(), v.value_reference))
         .collect();
     let inputs = fmu
@@ -348,11 +360,9 @@ fn margins_and_other_allocators_are_refused_by_name() {
     ok(inst.initialize(0.0, None));
     let force = ok(fmu.vr("externalForce[1]"));
     let tension = ok(fmu.vr("cable[1].tension"));
-    for name in [
-        "capacityMargin",
-        "minSolarPressureMargin",
-        "axisMarginNegative[2]",
-    ] {
+    let refused = refused();
+    assert!(refused.len() >= 16, "{refused:?}");
+    for name in &refused {
         let e = inst
             .directional_derivative(&[tension, ok(fmu.vr(name))], &[force], &[1.0])
             .expect_err(name);

@@ -512,12 +512,33 @@ pub const TEMPERATURE_RANGE: Range = Range {
     max: Bound::Closed(1000.0),
 };
 
+/// The entry of [`PARAMETERS`] named `fmi_name`, found at compile time (a name that is not
+/// in the table does not compile).
+const fn parameter(fmi_name: &str) -> &'static ParameterSpec {
+    let wanted = fmi_name.as_bytes();
+    let mut i = 0;
+    while i < PARAMETERS.len() {
+        let name = PARAMETERS[i].info.fmi_name.as_bytes();
+        let mut same = name.len() == wanted.len();
+        let mut k = 0;
+        while same && k < name.len() {
+            same = name[k] == wanted[k];
+            k += 1;
+        }
+        if same {
+            return &PARAMETERS[i];
+        }
+        i += 1;
+    }
+    panic!("no parameter of that name in PARAMETERS")
+}
+
 /// `tensionMin` (used by the cross-parameter rule).
-pub static TENSION_MIN: &ParameterSpec = &PARAMETERS[17];
+pub static TENSION_MIN: &ParameterSpec = parameter("tensionMin");
 /// `tensionTarget`.
-pub static TENSION_TARGET: &ParameterSpec = &PARAMETERS[16];
+pub static TENSION_TARGET: &ParameterSpec = parameter("tensionTarget");
 /// `tensionMax`.
-pub static TENSION_MAX: &ParameterSpec = &PARAMETERS[18];
+pub static TENSION_MAX: &ParameterSpec = parameter("tensionMax");
 
 /// Check one Real parameter, by Rust field name, against its table entry (for the model's
 /// constructors that take raw values, e.g. `CableGeometry::new`).

@@ -159,11 +159,32 @@ impl DayRecord {
     }
 }
 
+impl DayRecord {
+    /// The start of every directional derivative ([`super::tangent`]): each Real output NaN —
+    /// the FMI layer's "no derivative" — except those that depend on no input
+    /// ([`Influence::Attitude`], [`Influence::Geometry`]) and declare [`Derivative::Exact`],
+    /// whose derivative is 0. Built once from [`OUTPUTS`].
+    pub fn tangent_template() -> &'static DayRecord {
+        static TEMPLATE: std::sync::OnceLock<DayRecord> = std::sync::OnceLock::new();
+        TEMPLATE.get_or_init(|| {
+            let mut r = DayRecord::default();
+            for spec in OUTPUTS.iter().filter(|s| s.kind == OutputKind::Real) {
+                let constant = spec.derivative == Derivative::Exact
+                    && matches!(spec.depends_on, Influence::Attitude | Influence::Geometry);
+                for k in 0..spec.len() {
+                    spec.write(&mut r, k, if constant { 0.0 } else { f64::NAN });
+                }
+            }
+            r
+        })
+    }
+}
+
 /// One entry of [`OUTPUTS`].
 pub type OutputSpec = super::table::OutputSpec<DayRecord>;
 /// One component of an entry of [`OUTPUTS`].
 pub type OutputComponent = super::table::OutputComponent<DayRecord>;
-pub use super::table::{Layout, OutputKind, component_text};
+pub use super::table::{Derivative, Layout, OutputKind, component_text};
 
 /// Every output component in FMI `ModelVariables` order (per-cable blocks cable by cable).
 pub fn fmi_order() -> Vec<OutputComponent> {
@@ -230,6 +251,7 @@ macro_rules! euler_outputs {
             depends_on: Influence::Attitude,
             value_reference: $vr,
             vr_stride: 1,
+            derivative: Derivative::Exact,
             description: concat!($who, $desc),
             read: |r, _| motion(r, $b).$field[$k],
             write: |r, _, x| motion_mut(r, $b).$field[$k] = x,
@@ -241,65 +263,60 @@ const CONCENTRATOR_OUTPUTS: [OutputSpec; 9] =
     euler_outputs!("concentrator", 0, "Concentrator x-y-z", 200);
 const PV_OUTPUTS: [OutputSpec; 9] = euler_outputs!("pv", 1, "PV array z-x-y", 210);
 
-#[allow(clippy::too_many_arguments)]
-const fn real(
-    fmi_name: &'static str,
-    csv_column: &'static str,
-    layout: Layout,
-    unit: Unit,
-    display: Option<DisplayUnit>,
-    min: Option<f64>,
-    discrete: bool,
-    depends_on: Influence,
-    value_reference: u32,
-    vr_stride: u32,
-    description: &'static str,
-    (read, write): Access,
-) -> OutputSpec {
-    OutputSpec {
-        fmi_name,
-        csv_column,
-        layout,
-        kind: OutputKind::Real,
-        unit,
-        display,
-        min,
-        discrete,
-        depends_on,
-        value_reference,
-        vr_stride,
-        description,
-        read,
-        write,
-    }
+/// Why the SPEC §11 margins have no directional derivative (a [`Derivative::Refused`] reason).
+const NO_MARGIN_DERIVATIVE: &str = "the SPEC 11 margins are minima over the facets of the \
+                                    wrench zonotope, not differentiable where the minimising \
+                                    facet changes; not provided";
+
+/// A Real entry of [`OUTPUTS`], every field named.
+macro_rules! real_output {
+    (fmi: $fmi:literal, csv: $csv:literal, layout: $layout:expr, unit: $unit:ident,
+     display: $display:expr, min: $min:expr, discrete: $discrete:literal, depends_on: $dep:ident,
+     vr: $vr:literal, stride: $stride:literal, derivative: $derivative:expr, $description:literal,
+     read: $read:expr, write: $write:expr) => {
+        OutputSpec {
+            fmi_name: $fmi,
+            csv_column: $csv,
+            layout: $layout,
+            kind: OutputKind::Real,
+            unit: Unit::$unit,
+            display: $display,
+            min: $min,
+            discrete: $discrete,
+            depends_on: $dep,
+            value_reference: $vr,
+            vr_stride: $stride,
+            derivative: $derivative,
+            description: $description,
+            read: $read,
+            write: $write,
+        }
+    };
 }
 
-/// How an entry reads and writes its components in a [`DayRecord`].
-type Access = (fn(&DayRecord, usize) -> f64, fn(&mut DayRecord, usize, f64));
-
-const fn boolean(
-    fmi_name: &'static str,
-    csv_column: &'static str,
-    value_reference: u32,
-    description: &'static str,
-    (read, write): Access,
-) -> OutputSpec {
-    OutputSpec {
-        fmi_name,
-        csv_column,
-        layout: Layout::Scalar,
-        kind: OutputKind::Boolean,
-        unit: Unit::One,
-        display: None,
-        min: None,
-        discrete: true,
-        depends_on: Influence::Wrench,
-        value_reference,
-        vr_stride: 1,
-        description,
-        read,
-        write,
-    }
+/// A Boolean entry of [`OUTPUTS`] (scalar, discrete, depends on the external wrench, no
+/// derivative: FMI derivatives are of Reals).
+macro_rules! boolean_output {
+    (fmi: $fmi:literal, csv: $csv:literal, vr: $vr:literal, $description:literal,
+     read: $read:expr, write: $write:expr) => {
+        OutputSpec {
+            fmi_name: $fmi,
+            csv_column: $csv,
+            layout: Layout::Scalar,
+            kind: OutputKind::Boolean,
+            unit: Unit::One,
+            display: None,
+            min: None,
+            discrete: true,
+            depends_on: Influence::Wrench,
+            value_reference: $vr,
+            vr_stride: 1,
+            derivative: Derivative::Refused("a Boolean has no derivative"),
+            description: $description,
+            read: $read,
+            write: $write,
+        }
+    };
 }
 
 use Influence::{Geometry, Temperature, Wrench};
@@ -312,62 +329,143 @@ pub static OUTPUTS: [OutputSpec; 46] = [
     CONCENTRATOR_OUTPUTS[6], CONCENTRATOR_OUTPUTS[7], CONCENTRATOR_OUTPUTS[8],
     PV_OUTPUTS[0], PV_OUTPUTS[1], PV_OUTPUTS[2], PV_OUTPUTS[3], PV_OUTPUTS[4], PV_OUTPUTS[5],
     PV_OUTPUTS[6], PV_OUTPUTS[7], PV_OUTPUTS[8],
-    real("cable[#].length", "cable#_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Geometry, 300, 10,
-        "Length L_# of cable # (Eq. 17)", (|r, j| at(&r.lengths, j), |r, j, x| put(&mut r.lengths, j, x))),
-    real("cable[#].lengthRate", "cable#_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Geometry, 301, 10,
-        "Length rate of cable # (Eq. 23 corrected)", (|r, j| at(&r.length_rates, j), |r, j, x| put(&mut r.length_rates, j, x))),
-    real("cable[#].tension", "cable#_tension", Layout::PerCable, Unit::Newton, None, Some(0.0), false, Wrench, 302, 10,
-        "Tension F_# of cable # (Eq. 29)", (|r, j| at(&r.tensions, j), |r, j, x| put(&mut r.tensions, j, x))),
-    real("cable[#].unstretchedLength", "cable#_unstretched_length", Layout::PerCable, Unit::Metre, None, Some(0.0), false, Temperature, 303, 10,
-        "Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_# - T_ref))) winch # must pay out (SPEC 12)", (|r, j| at(&r.unstretched_lengths, j), |r, j, x| put(&mut r.unstretched_lengths, j, x))),
-    real("cable[#].unstretchedLengthRate", "cable#_unstretched_length_rate", Layout::PerCable, Unit::MetrePerSecond, Some(DisplayUnit::MetrePerHour), None, false, Temperature, 304, 10,
-        "Rate of L0 of cable #: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)", (|r, j| at(&r.unstretched_length_rates, j), |r, j, x| put(&mut r.unstretched_length_rates, j, x))),
-    real("cable[#].winchPower", "cable#_winch_power", Layout::PerCable, Unit::Watt, None, None, false, Wrench, 305, 10,
-        "Mechanical power P = -F dL/dt of winch #: positive when it reels in against the tension (SPEC 12)", (|r, j| at(&r.winch_powers, j), |r, j, x| put(&mut r.winch_powers, j, x))),
-    real("wrench.force[#]", "wrench_f%", Layout::Vector(3), Unit::Newton, None, None, false, Wrench, 400, 1,
-        "Force the cables must supply, @ (external input subtracted)", (|r, k| at(&r.wrench[..3], k), |r, k, x| put(&mut r.wrench[..3], k, x))),
-    real("wrench.torque[#]", "wrench_t%", Layout::Vector(3), Unit::NewtonMetre, None, None, false, Wrench, 403, 1,
-        "Torque about O_b the cables must supply, @", (|r, k| at(&r.wrench[3..], k), |r, k, x| put(&mut r.wrench[3..], k, x))),
-    boolean("tensionFeasible", "feasible", 410,
-        "A tension within the bounds supplies the required wrench", (|r, _| bool_value(r.feasible), |r, _, x| r.feasible = x != 0.0)),
-    real("tensionResidual", "residual", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 411, 1,
-        "Equality residual |J_b F - W|", (|r, _| r.residual, |r, _, x| r.residual = x)),
-    real("maxTensionStep", "max_tension_step", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 412, 1,
-        "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)", (|r, _| r.max_tension_step, |r, _, x| r.max_tension_step = x)),
-    real("maxTensionSecondDifference", "max_tension_second_difference", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 413, 1,
-        "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)", (|r, _| r.max_tension_second_difference, |r, _, x| r.max_tension_second_difference = x)),
-    boolean("tensionContinuous", "tension_continuous", 414,
-        "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)", (|r, _| bool_value(r.tension_continuous), |r, _, x| r.tension_continuous = x != 0.0)),
-    real("reservedCableLength", "reserved_cable_length", Layout::Scalar, Unit::Metre, None, Some(0.0), true, Geometry, 415, 1,
-        "Running sum over cables of max_t L_j (Eq. 33)", (|r, _| r.reserved_cable_length, |r, _, x| r.reserved_cable_length = x)),
-    real("winchPower", "winch_power", Layout::Scalar, Unit::Watt, None, None, false, Wrench, 416, 1,
-        "Total winch power sum_j P_j, P_j = -F_j dL_j/dt (positive: the winches do work on the cables; 0 to round-off when W = 0)", (|r, _| r.winch_power, |r, _, x| r.winch_power = x)),
-    real("winchPowerDrawn", "winch_power_drawn", Layout::Scalar, Unit::Watt, None, Some(0.0), false, Wrench, 417, 1,
-        "Power drawn by winch motors without regeneration, sum_j max(P_j, 0)", (|r, _| r.winch_power_drawn, |r, _, x| r.winch_power_drawn = x)),
-    real("winchEnergy", "winch_energy", Layout::Scalar, Unit::Joule, None, None, true, Wrench, 418, 1,
-        "Running signed winch energy, integral of sum_j P_j dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy, |r, _, x| r.winch_energy = x)),
-    real("winchEnergyDrawn", "winch_energy_drawn", Layout::Scalar, Unit::Joule, None, Some(0.0), true, Wrench, 419, 1,
-        "Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)", (|r, _| r.winch_energy_drawn, |r, _, x| r.winch_energy_drawn = x)),
-    real("capacityMargin", "capacity_margin", Layout::Scalar, Unit::Newton, None, None, false, Wrench, 420, 1,
-        "SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside", (|r, _| r.margins.capacity, |r, _, x| r.margins.capacity = x)),
-    real("solarPressureMargin", "solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), false, Wrench, 421, 1,
-        "Largest additional external force along -s (away from the paper's Sun, SPEC 10) the cables carry", (|r, _| r.margins.solar_pressure, |r, _, x| r.margins.solar_pressure = x)),
-    real("axisMarginPositive[#]", "axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 422, 1,
-        "Largest additional external force along +@ the cables carry", (|r, k| at(&r.margins.axis_plus, k), |r, k, x| put(&mut r.margins.axis_plus, k, x))),
-    real("axisMarginNegative[#]", "axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), false, Wrench, 425, 1,
-        "Largest additional external force along -@ the cables carry", (|r, k| at(&r.margins.axis_minus, k), |r, k, x| put(&mut r.margins.axis_minus, k, x))),
-    real("minCapacityMargin", "min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 430, 1,
-        "Running min of capacityMargin over communication points", (|r, _| r.min_margins.capacity, |r, _, x| r.min_margins.capacity = x)),
-    real("minSolarPressureMargin", "min_solar_pressure_margin", Layout::Scalar, Unit::Newton, None, Some(0.0), true, Wrench, 431, 1,
-        "Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far", (|r, _| r.min_margins.solar_pressure, |r, _, x| r.min_margins.solar_pressure = x)),
-    real("minAxisMarginPositive[#]", "min_axis_margin_positive_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 432, 1,
-        "Running min of axisMarginPositive: largest constant force along +@ carried so far", (|r, k| at(&r.min_margins.axis_plus, k), |r, k, x| put(&mut r.min_margins.axis_plus, k, x))),
-    real("minAxisMarginNegative[#]", "min_axis_margin_negative_%", Layout::Vector(3), Unit::Newton, None, Some(0.0), true, Wrench, 435, 1,
-        "Running min of axisMarginNegative: largest constant force along -@ carried so far", (|r, k| at(&r.min_margins.axis_minus, k), |r, k, x| put(&mut r.min_margins.axis_minus, k, x))),
-    boolean("rateLimitHeld", "rate_limit_held", 438,
-        "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)", (|r, _| bool_value(r.rate_limit_held), |r, _, x| r.rate_limit_held = x != 0.0)),
-    real("intervalMinCapacityMargin", "interval_min_capacity_margin", Layout::Scalar, Unit::Newton, None, None, true, Wrench, 440, 1,
-        "Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a pass below marginWarningForce is reported once, with the status conditionStatus chooses)", (|r, _| r.interval_min_capacity_margin, |r, _, x| r.interval_min_capacity_margin = x)),
+    real_output!(fmi: "cable[#].length", csv: "cable#_length", layout: Layout::PerCable, unit: Metre, display: None,
+        min: Some(0.0), discrete: false, depends_on: Geometry, vr: 300, stride: 10, derivative: Derivative::Exact,
+        "Length L_# of cable # (Eq. 17)",
+        read: |r, j| at(&r.lengths, j),
+        write: |r, j, x| put(&mut r.lengths, j, x)),
+    real_output!(fmi: "cable[#].lengthRate", csv: "cable#_length_rate", layout: Layout::PerCable, unit: MetrePerSecond, display: Some(DisplayUnit::MetrePerHour),
+        min: None, discrete: false, depends_on: Geometry, vr: 301, stride: 10, derivative: Derivative::Exact,
+        "Length rate of cable # (Eq. 23 corrected)",
+        read: |r, j| at(&r.length_rates, j),
+        write: |r, j, x| put(&mut r.length_rates, j, x)),
+    real_output!(fmi: "cable[#].tension", csv: "cable#_tension", layout: Layout::PerCable, unit: Newton, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 302, stride: 10, derivative: Derivative::Exact,
+        "Tension F_# of cable # (Eq. 29)",
+        read: |r, j| at(&r.tensions, j),
+        write: |r, j, x| put(&mut r.tensions, j, x)),
+    real_output!(fmi: "cable[#].unstretchedLength", csv: "cable#_unstretched_length", layout: Layout::PerCable, unit: Metre, display: None,
+        min: Some(0.0), discrete: false, depends_on: Temperature, vr: 303, stride: 10, derivative: Derivative::Exact,
+        "Unstretched length L0 = L/((1 + F/EA)(1 + alpha_T (T_# - T_ref))) winch # must pay out (SPEC 12)",
+        read: |r, j| at(&r.unstretched_lengths, j),
+        write: |r, j, x| put(&mut r.unstretched_lengths, j, x)),
+    real_output!(fmi: "cable[#].unstretchedLengthRate", csv: "cable#_unstretched_length_rate", layout: Layout::PerCable, unit: MetrePerSecond, display: Some(DisplayUnit::MetrePerHour),
+        min: None, discrete: false, depends_on: Temperature, vr: 304, stride: 10, derivative: Derivative::Exact,
+        "Rate of L0 of cable #: analytic dL/dt, backward differences of F and T between communication points (SPEC 12)",
+        read: |r, j| at(&r.unstretched_length_rates, j),
+        write: |r, j, x| put(&mut r.unstretched_length_rates, j, x)),
+    real_output!(fmi: "cable[#].winchPower", csv: "cable#_winch_power", layout: Layout::PerCable, unit: Watt, display: None,
+        min: None, discrete: false, depends_on: Wrench, vr: 305, stride: 10, derivative: Derivative::Exact,
+        "Mechanical power P = -F dL/dt of winch #: positive when it reels in against the tension (SPEC 12)",
+        read: |r, j| at(&r.winch_powers, j),
+        write: |r, j, x| put(&mut r.winch_powers, j, x)),
+    real_output!(fmi: "wrench.force[#]", csv: "wrench_f%", layout: Layout::Vector(3), unit: Newton, display: None,
+        min: None, discrete: false, depends_on: Wrench, vr: 400, stride: 1, derivative: Derivative::Exact,
+        "Force the cables must supply, @ (external input subtracted)",
+        read: |r, k| at(&r.wrench[..3], k),
+        write: |r, k, x| put(&mut r.wrench[..3], k, x)),
+    real_output!(fmi: "wrench.torque[#]", csv: "wrench_t%", layout: Layout::Vector(3), unit: NewtonMetre, display: None,
+        min: None, discrete: false, depends_on: Wrench, vr: 403, stride: 1, derivative: Derivative::Exact,
+        "Torque about O_b the cables must supply, @",
+        read: |r, k| at(&r.wrench[3..], k),
+        write: |r, k, x| put(&mut r.wrench[3..], k, x)),
+    boolean_output!(fmi: "tensionFeasible", csv: "feasible", vr: 410,
+        "A tension within the bounds supplies the required wrench",
+        read: |r, _| bool_value(r.feasible),
+        write: |r, _, x| r.feasible = x != 0.0),
+    real_output!(fmi: "tensionResidual", csv: "residual", layout: Layout::Scalar, unit: Newton, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 411, stride: 1, derivative: Derivative::Exact,
+        "Equality residual |J_b F - W|",
+        read: |r, _| r.residual,
+        write: |r, _, x| r.residual = x),
+    real_output!(fmi: "maxTensionStep", csv: "max_tension_step", layout: Layout::Scalar, unit: Newton, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 412, stride: 1, derivative: Derivative::Exact,
+        "Running max |F_j(t+dt) - F_j(t)| over communication points (Eq. 30)",
+        read: |r, _| r.max_tension_step,
+        write: |r, _, x| r.max_tension_step = x),
+    real_output!(fmi: "maxTensionSecondDifference", csv: "max_tension_second_difference", layout: Layout::Scalar, unit: Newton, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 413, stride: 1, derivative: Derivative::Exact,
+        "Running max |F_j(t+dt) - 2F_j(t) + F_j(t-dt)| (Eq. 31)",
+        read: |r, _| r.max_tension_second_difference,
+        write: |r, _, x| r.max_tension_second_difference = x),
+    boolean_output!(fmi: "tensionContinuous", csv: "tension_continuous", vr: 414,
+        "Eq. 32 holds so far (steps <= delta1, second differences <= delta2)",
+        read: |r, _| bool_value(r.tension_continuous),
+        write: |r, _, x| r.tension_continuous = x != 0.0),
+    real_output!(fmi: "reservedCableLength", csv: "reserved_cable_length", layout: Layout::Scalar, unit: Metre, display: None,
+        min: Some(0.0), discrete: true, depends_on: Geometry, vr: 415, stride: 1, derivative: Derivative::Exact,
+        "Running sum over cables of max_t L_j (Eq. 33)",
+        read: |r, _| r.reserved_cable_length,
+        write: |r, _, x| r.reserved_cable_length = x),
+    real_output!(fmi: "winchPower", csv: "winch_power", layout: Layout::Scalar, unit: Watt, display: None,
+        min: None, discrete: false, depends_on: Wrench, vr: 416, stride: 1, derivative: Derivative::Exact,
+        "Total winch power sum_j P_j, P_j = -F_j dL_j/dt (positive: the winches do work on the cables; 0 to round-off when W = 0)",
+        read: |r, _| r.winch_power,
+        write: |r, _, x| r.winch_power = x),
+    real_output!(fmi: "winchPowerDrawn", csv: "winch_power_drawn", layout: Layout::Scalar, unit: Watt, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 417, stride: 1, derivative: Derivative::Exact,
+        "Power drawn by winch motors without regeneration, sum_j max(P_j, 0)",
+        read: |r, _| r.winch_power_drawn,
+        write: |r, _, x| r.winch_power_drawn = x),
+    real_output!(fmi: "winchEnergy", csv: "winch_energy", layout: Layout::Scalar, unit: Joule, display: None,
+        min: None, discrete: true, depends_on: Wrench, vr: 418, stride: 1, derivative: Derivative::Exact,
+        "Running signed winch energy, integral of sum_j P_j dt since the start (trapezoid rule over communication points)",
+        read: |r, _| r.winch_energy,
+        write: |r, _, x| r.winch_energy = x),
+    real_output!(fmi: "winchEnergyDrawn", csv: "winch_energy_drawn", layout: Layout::Scalar, unit: Joule, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 419, stride: 1, derivative: Derivative::Exact,
+        "Running drawn winch energy, integral of sum_j max(P_j, 0) dt since the start (trapezoid rule over communication points)",
+        read: |r, _| r.winch_energy_drawn,
+        write: |r, _, x| r.winch_energy_drawn = x),
+    real_output!(fmi: "capacityMargin", csv: "capacity_margin", layout: Layout::Scalar, unit: Newton, display: None,
+        min: None, discrete: false, depends_on: Wrench, vr: 420, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "SPEC 11 capacity margin of the required wrench in the norm |(F, T/R_1)|: distance to the boundary of the available wrench set, negative outside",
+        read: |r, _| r.margins.capacity,
+        write: |r, _, x| r.margins.capacity = x),
+    real_output!(fmi: "solarPressureMargin", csv: "solar_pressure_margin", layout: Layout::Scalar, unit: Newton, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 421, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Largest additional external force along -s (away from the paper's Sun, SPEC 10) the cables carry",
+        read: |r, _| r.margins.solar_pressure,
+        write: |r, _, x| r.margins.solar_pressure = x),
+    real_output!(fmi: "axisMarginPositive[#]", csv: "axis_margin_positive_%", layout: Layout::Vector(3), unit: Newton, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 422, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Largest additional external force along +@ the cables carry",
+        read: |r, k| at(&r.margins.axis_plus, k),
+        write: |r, k, x| put(&mut r.margins.axis_plus, k, x)),
+    real_output!(fmi: "axisMarginNegative[#]", csv: "axis_margin_negative_%", layout: Layout::Vector(3), unit: Newton, display: None,
+        min: Some(0.0), discrete: false, depends_on: Wrench, vr: 425, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Largest additional external force along -@ the cables carry",
+        read: |r, k| at(&r.margins.axis_minus, k),
+        write: |r, k, x| put(&mut r.margins.axis_minus, k, x)),
+    real_output!(fmi: "minCapacityMargin", csv: "min_capacity_margin", layout: Layout::Scalar, unit: Newton, display: None,
+        min: None, discrete: true, depends_on: Wrench, vr: 430, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Running min of capacityMargin over communication points",
+        read: |r, _| r.min_margins.capacity,
+        write: |r, _, x| r.min_margins.capacity = x),
+    real_output!(fmi: "minSolarPressureMargin", csv: "min_solar_pressure_margin", layout: Layout::Scalar, unit: Newton, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 431, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Running min of solarPressureMargin: largest constant Sun-following force carried at every communication point so far",
+        read: |r, _| r.min_margins.solar_pressure,
+        write: |r, _, x| r.min_margins.solar_pressure = x),
+    real_output!(fmi: "minAxisMarginPositive[#]", csv: "min_axis_margin_positive_%", layout: Layout::Vector(3), unit: Newton, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 432, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Running min of axisMarginPositive: largest constant force along +@ carried so far",
+        read: |r, k| at(&r.min_margins.axis_plus, k),
+        write: |r, k, x| put(&mut r.min_margins.axis_plus, k, x)),
+    real_output!(fmi: "minAxisMarginNegative[#]", csv: "min_axis_margin_negative_%", layout: Layout::Vector(3), unit: Newton, display: None,
+        min: Some(0.0), discrete: true, depends_on: Wrench, vr: 435, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Running min of axisMarginNegative: largest constant force along -@ carried so far",
+        read: |r, k| at(&r.min_margins.axis_minus, k),
+        write: |r, k, x| put(&mut r.min_margins.axis_minus, k, x)),
+    boolean_output!(fmi: "rateLimitHeld", csv: "rate_limit_held", vr: 438,
+        "Rate-limited allocator: |F_j(t) - F_j(t_prev)| <= delta1 dt/360 s held at this step (always true for the other allocators)",
+        read: |r, _| bool_value(r.rate_limit_held),
+        write: |r, _, x| r.rate_limit_held = x != 0.0),
+    real_output!(fmi: "intervalMinCapacityMargin", csv: "interval_min_capacity_margin", layout: Layout::Scalar, unit: Newton, display: None,
+        min: None, discrete: true, depends_on: Wrench, vr: 440, stride: 1, derivative: Derivative::Refused(NO_MARGIN_DERIVATIVE),
+        "Continuous-time minimum of capacityMargin over the last communication interval (refined between the points to 1e-4 N or 1 ms, inputs held; a pass below marginWarningForce is reported once, with the status conditionStatus chooses)",
+        read: |r, _| r.interval_min_capacity_margin,
+        write: |r, _, x| r.interval_min_capacity_margin = x),
 ];
 
 pub use super::inputs::{INPUTS, InputSpec};

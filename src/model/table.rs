@@ -696,6 +696,16 @@ impl Layout {
     }
 }
 
+/// The directional derivative an output declares ([`OutputSpec::derivative`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Derivative {
+    /// Exact, w.r.t. every known the model provides derivatives for (0 for an output that
+    /// depends on no input).
+    Exact,
+    /// None, for the reason given (an FMI call asking for it is refused with it).
+    Refused(&'static str),
+}
+
 /// One entry of an output table over the record type `R` it reads from and writes to.
 #[derive(Debug, Clone, Copy)]
 pub struct OutputSpec<R: 'static> {
@@ -718,6 +728,9 @@ pub struct OutputSpec<R: 'static> {
     /// First value reference; component k has `value_reference + k · vr_stride`.
     pub value_reference: u32,
     pub vr_stride: u32,
+    /// Whether the output has a directional derivative: declared with the output, so that a
+    /// new output cannot get a silent one (tests/output_derivatives.rs).
+    pub derivative: Derivative,
     /// Description; `#` as above, `@` = body axis (`X_b`, …).
     pub description: &'static str,
     pub read: fn(&R, usize) -> f64,

@@ -32,7 +32,6 @@
 //! depends on the previous point) and are refused ([`NotDifferentiable::Allocator`]).
 
 use super::criteria::CriteriaMonitor;
-use super::margins::DisturbanceMargins;
 use super::pipeline::{Mechanism, tension_bounds};
 use super::record::DayRecord;
 use super::sample::Sample;
@@ -135,13 +134,12 @@ impl Linearization {
             inv_ea
         };
         let alpha = parameters.thermal_expansion;
+        // every Real output starts as "no derivative" (NaN) unless it depends on no input
+        // (0): an output the lines below do not write is refused, never a silent 0
         let mut r = DayRecord {
             tensions: df,
             wrench: dw,
-            margins: DisturbanceMargins::NOT_PROVIDED,
-            min_margins: DisturbanceMargins::NOT_PROVIDED,
-            interval_min_capacity_margin: f64::NAN,
-            ..DayRecord::default()
+            ..*DayRecord::tangent_template()
         };
         let powers = winch::winch_powers(&s.tensions, &s.length_rates);
         for ((p, l), d) in r.winch_powers.iter_mut().zip(&s.length_rates).zip(&df) {
@@ -183,6 +181,9 @@ impl Linearization {
             r.unstretched_length_rates[j] =
                 -s.length_rates[j] / (s_e * s_t) * rel - dl0 * bracket - l0 * d_bracket;
         }
+        // the linearisation exists only where the allocation solves J_b F = W (feasible, on
+        // its active set): the residual stays 0 to first order
+        r.residual = 0.0;
         r.max_tension_step = c.max_step;
         r.max_tension_second_difference = c.max_second_difference;
         r.winch_energy = c.energy;
