@@ -1,5 +1,5 @@
 //! The parameter and output tables are the single source of truth: the record type, the
-//! README's tables, the config template and the unstretched-length output follow from them.
+//! tables of docs/variables.md, the config template and the unstretched-length output follow from them.
 
 use omega_cable::model::parameters::{ParameterKind, Value, markdown_table};
 use omega_cable::model::record::{self, csv_order, fmi_order};
@@ -71,8 +71,8 @@ fn every_record_scalar_is_read_by_exactly_one_output_entry() {
     assert_eq!(csv_order().count(), fmi_order().len());
 }
 
-/// The text between `<!-- name:begin -->` and `<!-- name:end -->` in the README.
-fn readme_section(readme: &str, name: &str) -> Option<(usize, usize)> {
+/// The text between `<!-- name:begin -->` and `<!-- name:end -->` in docs/variables.md.
+fn marked_section(readme: &str, name: &str) -> Option<(usize, usize)> {
     let begin = format!("<!-- {name}:begin -->\n");
     let end = format!("<!-- {name}:end -->");
     let a = readme.find(&begin)? + begin.len();
@@ -81,25 +81,28 @@ fn readme_section(readme: &str, name: &str) -> Option<(usize, usize)> {
 }
 
 #[test]
-fn readme_tables_are_generated_from_the_tables() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
+fn docs_variable_tables_are_generated_from_the_tables() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
     let mut readme = std::fs::read_to_string(path).unwrap();
-    let update = std::env::var_os("OMEGA_UPDATE_README").is_some();
+    // OMEGA_UPDATE_README: the name from when these tables were in the README.
+    let update = std::env::var_os("OMEGA_UPDATE_DOCS").is_some()
+        || std::env::var_os("OMEGA_UPDATE_README").is_some();
     for (name, text) in [
         ("parameters", markdown_table()),
         ("outputs", record::markdown_table()),
         ("inputs", omega_cable::model::inputs::markdown_table()),
     ] {
-        let (a, b) = readme_section(&readme, name)
-            .unwrap_or_else(|| panic!("README.md lacks the <!-- {name}:begin/end --> markers"));
+        let (a, b) = marked_section(&readme, name).unwrap_or_else(|| {
+            panic!("docs/variables.md lacks the <!-- {name}:begin/end --> markers")
+        });
         if update {
             readme.replace_range(a..b, &text);
         } else {
             assert_eq!(
                 &readme[a..b],
                 text,
-                "README's {name} table differs from the table in the code; regenerate with \
-                 OMEGA_UPDATE_README=1 cargo test --test model_tables"
+                "docs/variables.md's {name} table differs from the table in the code; regenerate with \
+                 OMEGA_UPDATE_DOCS=1 cargo test --test model_tables"
             );
         }
     }
@@ -109,7 +112,7 @@ fn readme_tables_are_generated_from_the_tables() {
 }
 
 #[test]
-fn every_parameter_appears_once_in_the_readme_table() {
+fn every_parameter_appears_once_in_the_docs_table() {
     let table = markdown_table();
     for spec in PARAMETERS.iter() {
         let rows = table

@@ -149,22 +149,22 @@ fn table_lists_every_spec_figure_with_reference_and_measured_columns() {
 }
 
 #[test]
-fn readme_reference_table_is_the_data_file() {
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-        .expect("README.md");
+fn docs_reference_table_is_the_data_file() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/figures.md"))
+        .expect("docs/figures.md");
     let (begin, end) = ("<!-- spec8-table:begin -->\n", "<!-- spec8-table:end -->");
     let start = readme
         .find(begin)
-        .expect("README has the spec8-table:begin marker")
+        .expect("docs/figures.md has the spec8-table:begin marker")
         + begin.len();
     let stop = readme[start..]
         .find(end)
-        .expect("README has the spec8-table:end marker")
+        .expect("docs/figures.md has the spec8-table:end marker")
         + start;
     assert_eq!(
         &readme[start..stop],
         reference_markdown_table(),
-        "README's SPEC §8 table differs from reference/spec8.toml: replace the text between the \
+        "docs/figures.md's SPEC §8 table differs from reference/spec8.toml: replace the text between the \
          markers with omega_cable::report::reference_markdown_table()"
     );
 }

@@ -138,18 +138,19 @@ fn min_norm_day_matches_clarabel() {
     }
 }
 
-/// The README's comparison table is the output of the comparison for the default parameters.
+/// The comparison tables of docs/design.md are the output of the comparison for the default
+/// parameters and for F* = 80 N.
 #[test]
-fn readme_comparison_table_is_current() {
+fn docs_comparison_tables_are_current() {
     use omega_cable::analysis::compare::compare_strategies;
     use omega_cable::report::compare::markdown_table;
     let rows = compare_strategies(&Parameters::default(), 360.0, 1.0).unwrap();
     let table = markdown_table(&rows);
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/design.md")).unwrap();
     assert!(
         readme.contains(&table),
-        "README table is stale; expected:\n{table}"
+        "docs/design.md's comparison table is stale; expected:\n{table}"
     );
     let p = Parameters {
         tension_target: 80.0,
@@ -158,7 +159,7 @@ fn readme_comparison_table_is_current() {
     let rows = compare_strategies(&p, 360.0, 1.0).unwrap();
     assert!(
         readme.contains(&markdown_table(&rows)),
-        "README F* = 80 N table is stale"
+        "docs/design.md's F* = 80 N table is stale"
     );
 }
 

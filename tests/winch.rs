@@ -371,9 +371,9 @@ fn fmu_inputs_come_from_the_table_and_temperatures_are_range_checked() {
 }
 
 #[test]
-fn paper_day_winch_figures_quoted_in_the_readme() {
+fn paper_day_winch_figures_quoted_in_the_docs() {
     // φ = 50°, θ = λ = 60°, 360 s steps, uniform gravity, rigid cables at T_ref: the figures
-    // of the README's "Winch commands and power" section (also printed by the main job).
+    // of the "Winch commands and power" section of docs/variables.md (also printed by the main job).
     let records = run(Parameters::default(), &day(360.0), reference);
     let f = omega_cable::analysis::DayFigures::from_records(&records);
     println!(

@@ -83,7 +83,7 @@ def import_omega_cable():
         import omega_cable  # noqa: F401
     except ImportError as e:
         pytest.fail(f"omega_cable not importable ({e}): build and install the wheel as "
-                    "scripts/test.sh's python_wheel does (README, 'Python package: omega_cable', "
+                    "scripts/test.sh's python_wheel does (docs/python.md, "
                     "Install: the FMUs copied into the package, then maturin build --zig "
                     "--compatibility manylinux2014 and pip install target/wheels/omega_cable-*.whl)")
     return omega_cable
