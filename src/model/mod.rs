@@ -50,6 +50,7 @@
 
 pub mod attitude;
 pub mod capacity;
+pub mod choice;
 pub mod criteria;
 pub mod dynamics;
 pub mod geometry;
