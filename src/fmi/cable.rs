@@ -223,3 +223,51 @@ impl FmuModel for CableFmu {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::variables::VariableTable;
+
+    /// OmegaCable's variables with one of them changed by `edit`.
+    fn edited(edit: impl FnOnce(&mut Vec<Variable<CableFmu>>)) -> Vec<Variable<CableFmu>> {
+        let mut v = variables().to_vec();
+        edit(&mut v);
+        v
+    }
+
+    #[test]
+    fn the_table_refuses_a_duplicate_value_reference_naming_both_variables() {
+        let vars = edited(|v| v[2].vr = v[1].vr);
+        let (a, b) = (vars[1].name.clone(), vars[2].name.clone());
+        let e = VariableTable::from_variables(vars)
+            .err()
+            .unwrap_or_default();
+        assert!(
+            e.starts_with("VariableTable::build: value reference"),
+            "{e}"
+        );
+        assert!(e.contains(&a) && e.contains(&b), "{e}");
+    }
+
+    #[test]
+    fn the_table_refuses_a_duplicate_name_naming_both_value_references() {
+        let vars = edited(|v| v[3].name = v[1].name.clone());
+        let (a, b) = (vars[1].vr, vars[3].vr);
+        let e = VariableTable::from_variables(vars)
+            .err()
+            .unwrap_or_default();
+        assert!(e.contains("declared twice"), "{e}");
+        assert!(
+            e.contains(&a.to_string()) && e.contains(&b.to_string()),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_shipped_tables_have_unique_names_and_value_references() {
+        assert!(VariableTable::from_variables(variables().to_vec()).is_ok());
+        let _ = CableFmu::table3();
+        let _ = crate::fmi::environment::EnvironmentFmu::table3();
+    }
+}

@@ -249,7 +249,21 @@ pub struct VariableTable<M: FmuModel> {
 
 impl<M: FmuModel> VariableTable<M> {
     /// Build the table from the model's parameter, input and output tables.
+    ///
+    /// # Panics
+    /// If two variables share a value reference or a name (a mistake in the model's tables,
+    /// [`Self::from_variables`]): the table is built once, at its first use (every test,
+    /// `fmu-build`), so such a table can never be shipped or silently resolve to one of them.
+    #[allow(clippy::panic)] // a broken declaration must stop every use of the table
     pub fn build() -> Self {
+        match Self::from_variables(Self::derived_variables()) {
+            Ok(table) => table,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    /// The variables derived from the model's tables, in `ModelVariables` order.
+    fn derived_variables() -> Vec<Variable<M>> {
         let mut variables = vec![Variable {
             name: "time".to_string(),
             vr: 0,
@@ -272,16 +286,33 @@ impl<M: FmuModel> VariableTable<M> {
                 .into_iter()
                 .map(|c| output_variable::<M>(c.spec, c.index)),
         );
+        variables
+    }
+
+    /// The table of `variables` (in `ModelVariables` order); refused when two of them share a
+    /// value reference or a name (the message names both).
+    pub fn from_variables(variables: Vec<Variable<M>>) -> Result<Self, String> {
+        check_unique(
+            "VariableTable::build",
+            variables.iter().map(|v| (v.name.as_str(), v.vr)),
+        )?;
         let top = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        if variables.len() >= usize::from(u16::MAX) {
+            return Err(format!(
+                "VariableTable::build: expected fewer than {} variables but there are {}",
+                u16::MAX,
+                variables.len()
+            ));
+        }
         let mut by_vr = vec![u16::MAX; top + 1];
         for (i, v) in variables.iter().enumerate() {
             by_vr[v.vr as usize] = i as u16;
         }
-        Self {
+        Ok(Self {
             variables,
             by_vr,
             guid: OnceLock::new(),
-        }
+        })
     }
 
     /// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
@@ -348,6 +379,31 @@ impl<M: FmuModel> VariableTable<M> {
 fn input_reaches<M: FmuModel>(i: usize, level: Influence) -> bool {
     matches!(level, Influence::Wrench | Influence::Temperature)
         && M::input_spec(i).is_some_and(|s| s.influence <= level)
+}
+
+/// Refuse two variables with one value reference or one name: `Err` naming both (`what`
+/// is the function building the table, for the message).
+pub fn check_unique<'a>(
+    what: &str,
+    variables: impl Iterator<Item = (&'a str, u32)>,
+) -> Result<(), String> {
+    let mut by_vr: std::collections::HashMap<u32, &str> = std::collections::HashMap::new();
+    let mut by_name: std::collections::HashMap<&str, u32> = std::collections::HashMap::new();
+    for (name, vr) in variables {
+        if let Some(first) = by_vr.insert(vr, name) {
+            return Err(format!(
+                "{what}: value reference {vr} is declared twice, by {first} and by {name} \
+                 (expected one variable per value reference)"
+            ));
+        }
+        if let Some(first) = by_name.insert(name, vr) {
+            return Err(format!(
+                "{what}: variable name {name} is declared twice, with value references {first} \
+                 and {vr} (expected one variable per name)"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The XML start value text of a parameter or input component, from its value.

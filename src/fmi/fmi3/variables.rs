@@ -19,7 +19,7 @@ use std::sync::OnceLock;
 
 use crate::fmi::model::FmuModel;
 use crate::fmi::variables::{
-    Accessor, Causality, Initial, VarType, Variability, Variable, VariableTable,
+    Accessor, Causality, Initial, VarType, Variability, Variable, VariableTable, check_unique,
 };
 use crate::model::parameters::ParameterKind;
 use crate::model::table::Choice;
@@ -126,6 +126,11 @@ fn array_text(description: &str, parameter: bool) -> String {
 
 impl<M: FmuModel> Table3<M> {
     /// Group the FMI 2.0 variables of `t2` (the table of `M`) by table entry.
+    ///
+    /// # Panics
+    /// If two FMI 3.0 variables share a name or a value reference (an array name equal to
+    /// another entry's, see `variables::check_unique`): built once, at the first use.
+    #[allow(clippy::panic)] // a broken declaration must stop every use of the table
     pub fn build(t2: &'static VariableTable<M>) -> Self {
         let mut groups: Vec<(String, String, bool, Vec<u32>)> = Vec::new();
         groups.push(("time".into(), String::new(), false, vec![0]));
@@ -207,6 +212,14 @@ impl<M: FmuModel> Table3<M> {
                 array,
                 elements,
             });
+        }
+        if let Err(e) = check_unique(
+            "Table3::build",
+            variables
+                .iter()
+                .map(|v: &Variable3<M>| (v.name.as_str(), v.vr)),
+        ) {
+            panic!("{e}");
         }
         let top3 = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
         let top2 = t2.variables().iter().map(|v| v.vr).max().unwrap_or(0) as usize;
