@@ -1,14 +1,20 @@
 //! Parameters whose value is one of a fixed set: [`ChoiceEnum`], the one declaration of a
 //! choice (code, label, description) from which the parameter tables
 //! ([`super::table::ParameterKind::Choice`]), the FMI XML, the CLI's value lists and the docs
-//! follow; [`choice_enum!`] declares such an enum and [`choice_parameter!`] its table entry.
+//! follow; [`choice_enum!`] declares such an enum and [`super::table`]'s `choice_parameter!` its table entry.
 
-use super::table::Choice;
+/// One named value of an Integer parameter (FMI Integer code, config label).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Choice {
+    pub code: i32,
+    pub label: &'static str,
+    pub description: &'static str,
+}
 
 /// A parameter whose value is one of a fixed set ([`choice_enum!`] implements it): **the one
 /// declaration** of its variants — FMI Integer/Enumeration code, label (CLI value, config
 /// string, serde name, FMI 3 enumeration item), description — from which the parameter
-/// table's [`ParameterKind::Choice`], the FMI XML, the CLI's value lists and the docs follow.
+/// table's [`super::table::ParameterKind::Choice`], the FMI XML, the CLI's value lists and the docs follow.
 pub trait ChoiceEnum: Copy + PartialEq + std::fmt::Debug + 'static {
     /// Every variant, in the order of [`Self::CHOICES`].
     const VARIANTS: &'static [Self];
@@ -78,58 +84,18 @@ macro_rules! choice_enum {
                 $variant = $code,
             )+
         }
-        impl $crate::model::table::ChoiceEnum for $name {
+        impl $crate::model::choice::ChoiceEnum for $name {
             const VARIANTS: &'static [Self] = &[$(Self::$variant),+];
-            const CHOICES: &'static [$crate::model::table::Choice] = &[$(
-                $crate::model::table::Choice { code: $code, label: $label, description: $description }
+            const CHOICES: &'static [$crate::model::choice::Choice] = &[$(
+                $crate::model::choice::Choice { code: $code, label: $label, description: $description }
             ),+];
             const DEFAULT: Self = Self::$default;
         }
         impl Default for $name {
             fn default() -> Self {
-                <Self as $crate::model::table::ChoiceEnum>::DEFAULT
+                <Self as $crate::model::choice::ChoiceEnum>::DEFAULT
             }
         }
     };
 }
 pub(crate) use choice_enum;
-
-/// Declares the [`ParameterSpec`] of a [`ChoiceEnum`] field: kind, default and get/set follow
-/// from the enum's declaration.
-macro_rules! choice_parameter {
-    (fmi: $fmi:literal, field: $field:ident, choice: $ty:ty, config: $config:literal,
-     exposure: $exposure:expr, influence: $influence:expr, vr: $vr:literal, $description:literal) => {
-        $crate::model::table::ParameterSpec {
-            info: $crate::model::table::ParameterInfo {
-                fmi_name: $fmi,
-                fields: &[stringify!($field)],
-                config_key: $config,
-                symbol: "",
-                kind: $crate::model::table::ParameterKind::Choice(
-                    <$ty as $crate::model::table::ChoiceEnum>::CHOICES,
-                ),
-                defaults: &[$crate::model::table::Value::Integer(
-                    <$ty as $crate::model::table::ChoiceEnum>::DEFAULT as i32,
-                )],
-                tunable: false,
-                exposure: $exposure,
-                influence: $influence,
-                value_reference: $vr,
-                description: $description,
-            },
-            get: |p, _| {
-                $crate::model::table::Value::Integer($crate::model::table::ChoiceEnum::code(
-                    p.$field,
-                ))
-            },
-            set: |p, _, v| {
-                if let $crate::model::table::Value::Integer(code) = v
-                    && let Some(c) = <$ty as $crate::model::table::ChoiceEnum>::from_code(code)
-                {
-                    p.$field = c;
-                }
-            },
-        }
-    };
-}
-pub(crate) use choice_parameter;

@@ -106,16 +106,48 @@ impl Range {
     }
 }
 
-/// One named value of an Integer parameter (FMI Integer code, config label).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Choice {
-    pub code: i32,
-    pub label: &'static str,
-    pub description: &'static str,
-}
+pub(crate) use super::choice::choice_enum;
+pub use super::choice::{Choice, ChoiceEnum};
 
-pub use super::choice::ChoiceEnum;
-pub(crate) use super::choice::{choice_enum, choice_parameter};
+/// Declares the [`ParameterSpec`] of a [`ChoiceEnum`] field: kind, default and get/set follow
+/// from the enum's declaration.
+macro_rules! choice_parameter {
+    (fmi: $fmi:literal, field: $field:ident, choice: $ty:ty, config: $config:literal,
+     exposure: $exposure:expr, influence: $influence:expr, vr: $vr:literal, $description:literal) => {
+        $crate::model::table::ParameterSpec {
+            info: $crate::model::table::ParameterInfo {
+                fmi_name: $fmi,
+                fields: &[stringify!($field)],
+                config_key: $config,
+                symbol: "",
+                kind: $crate::model::table::ParameterKind::Choice(
+                    <$ty as $crate::model::choice::ChoiceEnum>::CHOICES,
+                ),
+                defaults: &[$crate::model::table::Value::Integer(
+                    <$ty as $crate::model::choice::ChoiceEnum>::DEFAULT as i32,
+                )],
+                tunable: false,
+                exposure: $exposure,
+                influence: $influence,
+                value_reference: $vr,
+                description: $description,
+            },
+            get: |p, _| {
+                $crate::model::table::Value::Integer($crate::model::choice::ChoiceEnum::code(
+                    p.$field,
+                ))
+            },
+            set: |p, _, v| {
+                if let $crate::model::table::Value::Integer(code) = v
+                    && let Some(c) = <$ty as $crate::model::choice::ChoiceEnum>::from_code(code)
+                {
+                    p.$field = c;
+                }
+            },
+        }
+    };
+}
+pub(crate) use choice_parameter;
 
 /// What kind of value a parameter holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
