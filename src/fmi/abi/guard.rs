@@ -10,7 +10,7 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::{Fmi2Component, Fmi2ValueReference, Instance};
-use crate::fmi::logging::Category;
+use crate::fmi::logging::{Category, Logger};
 use crate::fmi::state::{Function, State, is_allowed, is_available};
 use crate::fmi::status::Status;
 use crate::fmi::tables::Fmu;
@@ -62,28 +62,108 @@ pub(super) fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// What the one guard ([`run`]) needs from an instance of either standard.
+pub(super) trait Guarded {
+    /// The instance's logger.
+    fn logger(&self) -> &Logger;
+    /// The state after a call that ended with `status`: `fatal` after a fatal status,
+    /// the standard's state after failed work (`escalate`: FMI 2.0 error, FMI 3.0
+    /// Terminated), unchanged after a rejected call.
+    fn escalate(&mut self, status: Status, escalate: bool);
+}
+
+/// The value of type `T` behind `c`, if `c` is non-NULL and starts with `tag` (every
+/// instance and FMU state of this crate is `#[repr(C)]` with its tag as first field).
+///
+/// # Safety
+/// `c` must be NULL or a pointer this crate handed out for a value whose first field is a
+/// `u64` tag (a live one of type `T` when the tag is `tag`), not freed, not used
+/// concurrently from another thread (instance functions need not be thread-safe).
+pub(super) unsafe fn tagged<'a, T>(c: *mut std::ffi::c_void, tag: u64) -> Option<&'a mut T> {
+    if c.is_null() {
+        return None;
+    }
+    // SAFETY: per the contract `c` points to a live value whose first field is the tag
+    // (same offset for every model and standard, read before the type-specific part), so
+    // another model's or standard's instance is refused here.
+    let found = unsafe { *c.cast::<u64>() };
+    if found != tag {
+        return None;
+    }
+    // SAFETY: as above; the tag says it is a `T`, exclusively accessed during this call.
+    Some(unsafe { &mut *c.cast::<T>() })
+}
+
 /// The instance behind `c`, if `c` is non-NULL and carries the live-instance tag.
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by `fmi2Instantiate` and not yet freed, not used
 /// concurrently from another thread (FMI 2.0: instance functions need not be thread-safe).
 pub(super) unsafe fn instance<'a, M: Fmu>(c: Fmi2Component) -> Option<&'a mut Instance<M>> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: per this function's contract `c` points to a live `Instance` created by
-    // `Box::into_raw` in fmi2Instantiate, exclusively accessed during this call.
-    // The tag is the first field of every `Instance<M>` (same offset for every model, it is
-    // read before the model-specific part), so another model's instance is refused here.
-    let tag = unsafe { *c.cast::<u64>() };
-    if tag != M::INSTANCE_TAG {
-        return None;
-    }
-    // SAFETY: as above; the tag says it is an `Instance<M>`.
-    Some(unsafe { &mut *c.cast::<Instance<M>>() })
+    // SAFETY: forwarded caller contract.
+    unsafe { tagged::<Instance<M>>(c, M::INSTANCE_TAG) }
 }
 
-/// The single entry-point guard (see the module docs).
+/// The one guard of both standards, after the standard's own refusals (interface, unsupported
+/// kinds): the state check (`allowed`, `state` its name), the `logFmiCalls` trace,
+/// `catch_unwind` (a panic is logged and becomes Fatal; no panic crosses the C boundary) and
+/// the escalation of failures ([`Guarded::escalate`]).
+pub(super) fn run<I: Guarded, F>(
+    inst: &mut I,
+    name: &str,
+    allowed: bool,
+    state: &str,
+    body: F,
+) -> Status
+where
+    F: FnOnce(&mut I) -> Result<Status, Failure>,
+{
+    if !allowed {
+        log(
+            inst,
+            Status::Error,
+            &format!("{name}: illegal call sequence: not allowed in state {state}"),
+        );
+        return Status::Error;
+    }
+    if inst.logger().enabled(Category::FmiCalls) {
+        inst.logger().log(
+            Status::Ok,
+            Category::FmiCalls,
+            &format!("{name} (state {state})"),
+        );
+    }
+    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
+        Ok(Ok(status)) => status,
+        Ok(Err(failure)) => {
+            log(
+                inst,
+                failure.status,
+                &format!("{name}: {}", failure.message),
+            );
+            inst.escalate(failure.status, failure.escalate);
+            failure.status
+        }
+        Err(payload) => {
+            let text = panic_text(payload.as_ref());
+            inst.escalate(Status::Fatal, true);
+            log(
+                inst,
+                Status::Fatal,
+                &format!("{name}: internal error (panic: {text}); the instance is unusable"),
+            );
+            Status::Fatal
+        }
+    }
+}
+
+/// Log `message` in the category of `status`.
+pub(super) fn log<I: Guarded>(inst: &I, status: Status, message: &str) {
+    inst.logger()
+        .log(status, Category::for_status(status), message);
+}
+
+/// The FMI 2.0 guard (see the module docs): the interface check, then [`run`].
 ///
 /// # Safety
 /// As [`instance`]: `c` NULL or a live instance, not used concurrently.
@@ -108,42 +188,18 @@ where
         return Status::Error;
     }
     let state = instance.data.state();
-    if !is_allowed(f, state) {
-        instance.log(
-            Status::Error,
-            &format!(
-                "{name}: illegal call sequence: not allowed in state {}",
-                state.name()
-            ),
-        );
-        return Status::Error;
+    run(instance, name, is_allowed(f, state), state.name(), body)
+}
+
+impl<M: Fmu> Guarded for Instance<M> {
+    fn logger(&self) -> &Logger {
+        &self.logger
     }
-    if instance.logger.enabled(Category::FmiCalls) {
-        instance.logger.log(
-            Status::Ok,
-            Category::FmiCalls,
-            &format!("{name} (state {})", state.name()),
-        );
-    }
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *instance))) {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => {
-            instance.log(failure.status, &format!("{name}: {}", failure.message));
-            if failure.status == Status::Fatal {
-                instance.data.enter(State::Fatal);
-            } else if failure.escalate && failure.status == Status::Error {
-                instance.data.enter(State::Error);
-            }
-            failure.status
-        }
-        Err(payload) => {
-            let text = panic_text(payload.as_ref());
-            instance.data.enter(State::Fatal);
-            instance.log(
-                Status::Fatal,
-                &format!("{name}: internal error (panic: {text}); the instance is unusable"),
-            );
-            Status::Fatal
+    fn escalate(&mut self, status: Status, escalate: bool) {
+        if status == Status::Fatal {
+            self.data.enter(State::Fatal);
+        } else if escalate && status == Status::Error {
+            self.data.enter(State::Error);
         }
     }
 }

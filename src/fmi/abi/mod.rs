@@ -45,6 +45,7 @@ mod fmu_state;
 mod guard;
 mod lifecycle;
 mod model_exchange;
+mod snapshot;
 mod status;
 #[cfg(feature = "test-hooks")]
 pub mod testing;

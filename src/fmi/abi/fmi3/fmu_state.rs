@@ -1,11 +1,9 @@
-//! `fmi3GetFMUState`, `fmi3SetFMUState`, `fmi3FreeFMUState` and (de)serialization. A state
-//! pointer is a boxed [`Snapshot3`] (FMI 3.0 state + instance data) recognised by its tag;
-//! the serialized form is [`crate::fmi::fmi3::fmu_state`].
-
-use std::ffi::c_void;
+//! `fmi3GetFMUState`, `fmi3SetFMUState`, `fmi3FreeFMUState` and (de)serialization: the
+//! FMI 3.0 names over the one implementation in `abi::snapshot`; the serialized form is
+//! [`crate::fmi::fmi3::fmu_state`] (the FMI 3.0 state, derived from the core's, in the payload).
 
 use super::{Fmi3FmuState, Fmi3Instance, guard3, instance_tag};
-use crate::fmi::abi::guard::{Failure, c_slice, c_slice_mut, reject, write_out};
+use crate::fmi::abi::snapshot::States;
 use crate::fmi::fmi3::fmu_state::{decode, encode};
 use crate::fmi::fmi3::state::{Function, State};
 use crate::fmi::fmu_state::SNAPSHOT_TAG;
@@ -13,60 +11,15 @@ use crate::fmi::instance::InstanceData;
 use crate::fmi::status::Status;
 use crate::fmi::tables::Fmu;
 
-/// What `fmi3FMUState` points to.
-#[repr(C)]
-struct Snapshot3<M: Fmu> {
-    tag: u64,
-    state: State,
-    data: InstanceData<M>,
-}
-
-fn snapshot_tag<M: Fmu>() -> u64 {
-    SNAPSHOT_TAG ^ instance_tag::<M>()
-}
-
-/// # Safety
-/// `s` NULL or a pointer from fmi3GetFMUState/fmi3DeserializeFMUState not yet freed.
-unsafe fn snapshot<'a, M: Fmu>(s: Fmi3FmuState) -> Result<&'a mut Snapshot3<M>, Failure> {
-    if s.is_null() {
-        return Err(reject("FMUState is NULL"));
+/// The FMI 3.0 FMU states of `M`.
+fn states<M: Fmu>() -> States<M> {
+    States {
+        tag: SNAPSHOT_TAG ^ instance_tag::<M>(),
+        arg: "FMUState",
+        size_function: "fmi3SerializedFMUStateSize",
+        encode: |data: &InstanceData<M>| encode(State::of_core(data.state()), data),
+        decode: |bytes: &[u8]| decode::<M>(bytes).map(|(_, data)| data),
     }
-    // SAFETY: caller contract: a live snapshot whose first field is the tag.
-    let tag = unsafe { *s.cast::<u64>() };
-    if tag != snapshot_tag::<M>() {
-        return Err(reject("FMUState is not a state of this FMU (or was freed)"));
-    }
-    // SAFETY: as above; the tag says it is a `Snapshot3<M>`.
-    Ok(unsafe { &mut *s.cast::<Snapshot3<M>>() })
-}
-
-/// # Safety
-/// `out` NULL or valid; `*out` NULL or a live state of this FMU.
-unsafe fn store_state<M: Fmu>(
-    out: *mut Fmi3FmuState,
-    state: State,
-    data: InstanceData<M>,
-) -> Result<(), Failure> {
-    if out.is_null() {
-        return Err(reject("FMUState is NULL"));
-    }
-    // SAFETY: non-NULL and valid for reads (caller contract).
-    let existing = unsafe { *out };
-    if existing.is_null() {
-        let snap = Box::new(Snapshot3 {
-            tag: snapshot_tag::<M>(),
-            state,
-            data,
-        });
-        // SAFETY: non-NULL and valid for writes (caller contract).
-        unsafe { *out = Box::into_raw(snap).cast::<c_void>() };
-    } else {
-        // SAFETY: a live state (caller contract), checked by tag.
-        let snap = unsafe { snapshot::<M>(existing)? };
-        snap.state = state;
-        snap.data = data;
-    }
-    Ok(())
 }
 
 /// `fmi3GetFMUState`: a deep copy; `*FMUState` non-NULL is reused.
@@ -81,7 +34,7 @@ pub unsafe fn fmi3GetFMUState<M: Fmu>(
     unsafe {
         guard3::<M, _>(instance, Function::GetFMUState, |inst| {
             // SAFETY: caller contract on `FMUState`.
-            store_state(FMUState, inst.state(), inst.data.clone())?;
+            states::<M>().store(FMUState, inst.data.clone())?;
             Ok(Status::Ok)
         })
     }
@@ -96,9 +49,8 @@ pub unsafe fn fmi3SetFMUState<M: Fmu>(instance: Fmi3Instance, FMUState: Fmi3FmuS
     unsafe {
         guard3::<M, _>(instance, Function::SetFMUState, |inst| {
             // SAFETY: caller contract.
-            let snap = snapshot::<M>(FMUState)?;
+            let snap = states::<M>().snapshot(FMUState)?;
             inst.data = snap.data.clone();
-            inst.set_state(snap.state);
             Ok(Status::Ok)
         })
     }
@@ -115,15 +67,8 @@ pub unsafe fn fmi3FreeFMUState<M: Fmu>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::FreeFMUState, |_inst| {
-            if FMUState.is_null() || (*FMUState).is_null() {
-                return Ok(Status::Ok);
-            }
-            // SAFETY: caller contract: a live state.
-            let snap = snapshot::<M>(*FMUState)?;
-            snap.tag = 0;
-            // SAFETY: allocated by Box::into_raw in store_state; not used after this.
-            drop(Box::from_raw((*FMUState).cast::<Snapshot3<M>>()));
-            *FMUState = std::ptr::null_mut();
+            // SAFETY: caller contract.
+            states::<M>().free(FMUState)?;
             Ok(Status::Ok)
         })
     }
@@ -141,9 +86,8 @@ pub unsafe fn fmi3SerializedFMUStateSize<M: Fmu>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::SerializedFMUStateSize, |_inst| {
-            let snap = snapshot::<M>(FMUState)?;
-            let bytes = encode(snap.state, &snap.data).map_err(reject)?;
-            write_out(size, bytes.len(), "size")?;
+            // SAFETY: caller contract.
+            states::<M>().size(FMUState, size)?;
             Ok(Status::Ok)
         })
     }
@@ -163,16 +107,8 @@ pub unsafe fn fmi3SerializeFMUState<M: Fmu>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::SerializeFMUState, |_inst| {
-            let snap = snapshot::<M>(FMUState)?;
-            let bytes = encode(snap.state, &snap.data).map_err(reject)?;
-            if size != bytes.len() {
-                return Err(reject(format!(
-                    "expected size = {} (fmi3SerializedFMUStateSize) but was {size}",
-                    bytes.len()
-                )));
-            }
-            let out = c_slice_mut(serializedState, size, "serializedState")?;
-            out.copy_from_slice(&bytes);
+            // SAFETY: caller contract.
+            states::<M>().serialize(FMUState, serializedState, size)?;
             Ok(Status::Ok)
         })
     }
@@ -192,15 +128,8 @@ pub unsafe fn fmi3DeserializeFMUState<M: Fmu>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::DeserializeFMUState, |_inst| {
-            if FMUState.is_null() {
-                return Err(reject("FMUState is NULL"));
-            }
-            if serializedState.is_null() {
-                return Err(reject("serializedState is NULL"));
-            }
-            let bytes = c_slice(serializedState, size, "serializedState")?;
-            let (state, data) = decode::<M>(bytes).map_err(reject)?;
-            store_state(FMUState, state, data)?;
+            // SAFETY: caller contract.
+            states::<M>().deserialize(serializedState, size, FMUState)?;
             Ok(Status::Ok)
         })
     }

@@ -11,9 +11,8 @@
 //! FMI 3.0 instance (or the reverse) refuses it.
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use super::guard::{Failure, panic_text};
+use super::guard::{Failure, Guarded, run, tagged};
 use crate::fmi::fmi3::state::{Function, Kind, State, is_allowed};
 use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger, MessageSink};
@@ -127,19 +126,12 @@ impl MessageSink for Discard {
 /// `c` must be NULL or a pointer returned by `fmi3InstantiateCoSimulation` and not yet freed,
 /// not used concurrently.
 pub(super) unsafe fn instance3<'a, M: Fmu>(c: Fmi3Instance) -> Option<&'a mut Instance3<M>> {
-    if c.is_null() {
-        return None;
-    }
-    // SAFETY: per the contract `c` points to a live instance whose first field is the tag.
-    let tag = unsafe { *c.cast::<u64>() };
-    if tag != instance_tag::<M>() {
-        return None;
-    }
-    // SAFETY: as above; the tag says it is an `Instance3<M>`.
-    Some(unsafe { &mut *c.cast::<Instance3<M>>() })
+    // SAFETY: forwarded caller contract.
+    unsafe { tagged::<Instance3<M>>(c, instance_tag::<M>()) }
 }
 
-/// The single FMI 3.0 entry-point guard (see the module docs).
+/// The FMI 3.0 guard: the refusal of the interfaces this FMU does not implement, then the
+/// one guard [`run`].
 ///
 /// # Safety
 /// As [`instance3`].
@@ -170,42 +162,18 @@ where
         Kind::Implemented => {}
     }
     let state = inst.state();
-    if !is_allowed(f, state) {
-        inst.log(
-            Status::Error,
-            &format!(
-                "{name}: illegal call sequence: not allowed in state {}",
-                state.name()
-            ),
-        );
-        return Status::Error;
+    run(inst, name, is_allowed(f, state), state.name(), body)
+}
+
+impl<M: Fmu> Guarded for Instance3<M> {
+    fn logger(&self) -> &Logger {
+        &self.logger
     }
-    if inst.logger.enabled(Category::FmiCalls) {
-        inst.logger.log(
-            Status::Ok,
-            Category::FmiCalls,
-            &format!("{name} (state {})", state.name()),
-        );
-    }
-    match catch_unwind(AssertUnwindSafe(|| body(&mut *inst))) {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => {
-            inst.log(failure.status, &format!("{name}: {}", failure.message));
-            if failure.status == Status::Fatal {
-                inst.set_state(State::Fatal);
-            } else if failure.escalate && failure.status == Status::Error {
-                inst.set_state(State::Terminated);
-            }
-            failure.status
-        }
-        Err(payload) => {
-            let text = panic_text(payload.as_ref());
-            inst.set_state(State::Fatal);
-            inst.log(
-                Status::Fatal,
-                &format!("{name}: internal error (panic: {text}); the instance is unusable"),
-            );
-            Status::Fatal
+    fn escalate(&mut self, status: Status, escalate: bool) {
+        if status == Status::Fatal {
+            self.set_state(State::Fatal);
+        } else if escalate && status == Status::Error {
+            self.set_state(State::Terminated);
         }
     }
 }
