@@ -88,12 +88,16 @@ impl State {
 pub struct StateMask(u16);
 
 impl StateMask {
+    /// No state.
+    pub const EMPTY: StateMask = StateMask(0);
+    /// Is `s` in the set?
     pub const fn contains(self, s: State) -> bool {
         self.0 & s.bit() != 0
     }
 }
 
-const fn mask(states: &[State]) -> StateMask {
+/// The set of `states`.
+pub const fn mask(states: &[State]) -> StateMask {
     let mut m = 0;
     let mut i = 0;
     while i < states.len() {

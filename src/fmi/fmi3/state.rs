@@ -26,7 +26,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::fmi::state::State as CoreState;
+use crate::fmi::state::{State as CoreState, StateMask, mask};
 
 /// The FMI 3.0 states an instance of this FMU can be in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -61,7 +61,7 @@ impl State {
 
     /// The phase of the shared instance core ([`crate::fmi::instance::InstanceData::state`])
     /// that implements this state: Step Mode is the core's communication point.
-    pub fn core(self) -> CoreState {
+    pub const fn core(self) -> CoreState {
         match self {
             State::Instantiated => CoreState::Instantiated,
             State::InitializationMode => CoreState::InitializationMode,
@@ -82,35 +82,12 @@ impl State {
             _ => State::Fatal,
         }
     }
-
-    const fn bit(self) -> u8 {
-        1 << (self as u8)
-    }
 }
 
-/// A set of states.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct StateMask(u8);
+// The masks are sets of core phases ([`State::core`]): Step Mode is the core's stepComplete.
+use CoreState::{InitializationMode, Instantiated, StepComplete as StepMode, Terminated};
 
-impl StateMask {
-    pub const fn contains(self, s: State) -> bool {
-        self.0 & s.bit() != 0
-    }
-}
-
-const fn mask(states: &[State]) -> StateMask {
-    let mut m = 0;
-    let mut i = 0;
-    while i < states.len() {
-        m |= states[i].bit();
-        i += 1;
-    }
-    StateMask(m)
-}
-
-use State::*;
-
-const NONE: StateMask = StateMask(0);
+const NONE: StateMask = StateMask::EMPTY;
 /// The super state FMU State Setable (every state but fatal).
 const SETABLE: StateMask = mask(&[Instantiated, InitializationMode, StepMode, Terminated]);
 /// `fmi3Get{VariableType}`.
@@ -270,7 +247,7 @@ impl Function {
 
 /// Is `f` callable in state `s`?
 pub fn is_allowed(f: Function, s: State) -> bool {
-    f.spec().allowed.contains(s)
+    f.spec().allowed.contains(s.core())
 }
 
 #[cfg(test)]
