@@ -8,6 +8,7 @@
 //! `OMEGA_UPDATE_MODEL_DESCRIPTION=1 cargo test --test fmi_model_description`.
 
 use std::io;
+use std::sync::OnceLock;
 
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
@@ -15,7 +16,7 @@ use sha2::{Digest, Sha256};
 
 use super::instance::InstanceData;
 use super::tables::Fmu;
-use super::variables::{Causality, Variable, VariableTable, format_real};
+use super::variables::{Causality, Initial, Variability, Variable, VariableTable, format_real};
 
 /// Log categories (standard names first, then project ones) with descriptions.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -66,10 +67,72 @@ pub(crate) fn write_default_experiment(w: &mut Writer<Vec<u8>>) -> io::Result<()
 /// The GUID of model `M`, derived from its variable table (content hash of the XML without
 /// the GUID).
 pub fn guid_of<M: Fmu>() -> &'static str {
-    M::table().guid.get_or_init(|| {
-        let canonical = render_with_guid::<M>("").unwrap_or_default();
-        uuid_of_text(&canonical)
-    })
+    content_id(&M::table().guid, render_with_guid::<M>)
+}
+
+/// The identity of a model description (FMI 2.0 GUID, FMI 3.0 instantiation token), cached
+/// in `cell`: the UUID of the XML `render`ed with an empty identity.
+pub(crate) fn content_id(
+    cell: &'static OnceLock<String>,
+    render: fn(&str) -> io::Result<String>,
+) -> &'static str {
+    cell.get_or_init(|| uuid_of_text(&render("").unwrap_or_default()))
+}
+
+/// A whole modelDescription.xml: the declaration, the `fmiModelDescription` root of
+/// `fmi_version` with the identity attribute `id` and `extra` attributes, `content` inside it.
+pub(crate) fn render_document<M: Fmu>(
+    fmi_version: &str,
+    id: (&str, &str),
+    extra: &[(&str, &str)],
+    content: impl FnOnce(&mut Writer<Vec<u8>>) -> io::Result<()>,
+) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    model_description_root::<M>(&mut w, fmi_version, id)
+        .with_attributes(extra.iter().copied())
+        .write_inner_content(|w| content(w))?;
+    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
+    text.push('\n');
+    Ok(text)
+}
+
+/// The attributes of a variable element both versions write, in order: `name`,
+/// `valueReference`, `description` (when not empty), `declaredType` (FMI 3.0 enumerations),
+/// `causality`, `variability` (explicit everywhere, M7), `initial`.
+pub(crate) fn variable_attributes<'a>(
+    name: &'a str,
+    vr: &'a str,
+    description: &'a str,
+    declared_type: Option<&'a str>,
+    causality: Causality,
+    variability: Variability,
+    initial: Option<Initial>,
+) -> Vec<(&'a str, &'a str)> {
+    let mut a = vec![("name", name), ("valueReference", vr)];
+    if !description.is_empty() {
+        a.push(("description", description));
+    }
+    a.extend(declared_type.map(|t| ("declaredType", t)));
+    a.push(("causality", causality.xml_name()));
+    a.push(("variability", variability.xml_name()));
+    a.extend(initial.map(|i| ("initial", i.xml_name())));
+    a
+}
+
+/// The type attributes both versions write, in order and when present: `unit`,
+/// `displayUnit`, `min`, `max`, `start`.
+pub(crate) fn type_attributes<'a>(
+    unit: Option<&'a str>,
+    display_unit: Option<&'a str>,
+    min: Option<&'a str>,
+    max: Option<&'a str>,
+    start: Option<&'a str>,
+) -> impl Iterator<Item = (&'a str, &'a str)> {
+    let keys: [&'a str; 5] = ["unit", "displayUnit", "min", "max", "start"];
+    keys.into_iter()
+        .zip([unit, display_unit, min, max, start])
+        .filter_map(|(k, v)| v.map(|v| (k, v)))
 }
 
 /// A UUID-formatted content hash of `text`: SHA-256, first 16 bytes, version nibble 8
@@ -133,42 +196,31 @@ fn write_variable<M: Fmu>(
     defaults: &InstanceData<M>,
 ) -> io::Result<()> {
     let vr = v.vr.to_string();
-    let mut sv = w
-        .create_element("ScalarVariable")
-        .with_attribute(("name", v.name.as_str()))
-        .with_attribute(("valueReference", vr.as_str()));
-    if !v.description.is_empty() {
-        sv = sv.with_attribute(("description", v.description.as_str()));
-    }
-    sv = sv.with_attribute(("causality", v.causality.xml_name()));
-    // explicit variability everywhere (M7); the independent variable is continuous
-    sv = sv.with_attribute(("variability", v.variability.xml_name()));
-    if let Some(initial) = v.initial {
-        sv = sv.with_attribute(("initial", initial.xml_name()));
-    }
-    sv.write_inner_content(|w| {
-        let start = defaults.start_value_text(v);
-        let min = v.min.map(format_real);
-        let max = v.max.map(format_real);
-        let mut t = w.create_element(v.var_type.xml_name());
-        if let Some(u) = v.unit {
-            t = t.with_attribute(("unit", u));
-        }
-        if let Some(d) = v.display_unit {
-            t = t.with_attribute(("displayUnit", d));
-        }
-        if let Some(min) = min.as_deref() {
-            t = t.with_attribute(("min", min));
-        }
-        if let Some(max) = max.as_deref() {
-            t = t.with_attribute(("max", max));
-        }
-        if let Some(s) = start.as_deref() {
-            t = t.with_attribute(("start", s));
-        }
-        t.write_empty()?;
-        Ok(())
-    })?;
+    let attributes = variable_attributes(
+        &v.name,
+        &vr,
+        &v.description,
+        None,
+        v.causality,
+        v.variability,
+        v.initial,
+    );
+    let start = defaults.start_value_text(v);
+    let (min, max) = (v.min.map(format_real), v.max.map(format_real));
+    w.create_element("ScalarVariable")
+        .with_attributes(attributes)
+        .write_inner_content(|w| {
+            w.create_element(v.var_type.xml_name())
+                .with_attributes(type_attributes(
+                    v.unit,
+                    v.display_unit,
+                    min.as_deref(),
+                    max.as_deref(),
+                    start.as_deref(),
+                ))
+                .write_empty()?;
+            Ok(())
+        })?;
     Ok(())
 }
 
@@ -253,16 +305,13 @@ pub(crate) fn model_description_root<'w, M: Fmu>(
 fn render_with_guid<M: Fmu>(guid: &str) -> io::Result<String> {
     let defaults = InstanceData::<M>::instantiated();
     let table = M::table();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let root = model_description_root::<M>(&mut w, "2.0", ("guid", guid))
-        .with_attribute(("numberOfEventIndicators", "0"));
     let derivatives = if M::PROVIDES_DIRECTIONAL_DERIVATIVE {
         "true"
     } else {
         "false"
     };
-    root.write_inner_content(|w| {
+    let extra = [("numberOfEventIndicators", "0")];
+    render_document::<M>("2.0", ("guid", guid), &extra, |w| {
         // Model Exchange and co-simulation from the same binary and instance core (zero
         // continuous states, zero event indicators: numberOfEventIndicators="0", no Derivatives)
         w.create_element("ModelExchange")
@@ -334,8 +383,5 @@ fn render_with_guid<M: Fmu>(guid: &str) -> io::Result<String> {
                 Ok(())
             })?;
         Ok(())
-    })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
+    })
 }

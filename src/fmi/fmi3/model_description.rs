@@ -11,23 +11,20 @@
 use std::io;
 
 use quick_xml::Writer;
-use quick_xml::events::{BytesDecl, BytesText, Event};
+use quick_xml::events::{BytesText, Event};
 
 use super::variables::Variable3;
 use crate::fmi::instance::InstanceData;
 use crate::fmi::model_description::{
-    model_description_root, uuid_of_text, write_default_experiment, write_log_categories,
-    write_unit_definitions,
+    content_id, render_document, type_attributes, variable_attributes, write_default_experiment,
+    write_log_categories, write_unit_definitions,
 };
 use crate::fmi::tables::Fmu;
 use crate::fmi::variables::{Causality, Initial, format_real};
 
 /// The instantiation token of model `M` (content hash of its FMI 3.0 XML without the token).
 pub fn token_of<M: Fmu>() -> &'static str {
-    M::table3().token.get_or_init(|| {
-        let canonical = render_with_token::<M>("").unwrap_or_default();
-        uuid_of_text(&canonical)
-    })
+    content_id(&M::table3().token, render_with_token::<M>)
 }
 
 /// The complete FMI 3.0 modelDescription.xml text of model `M`.
@@ -58,39 +55,26 @@ fn write_variable<M: Fmu>(
     defaults: &InstanceData<M>,
 ) -> io::Result<()> {
     let vr = v.vr.to_string();
-    let mut e = w
-        .create_element(v.type_name())
-        .with_attribute(("name", v.name.as_str()))
-        .with_attribute(("valueReference", vr.as_str()));
-    if !v.description.is_empty() {
-        e = e.with_attribute(("description", v.description.as_str()));
-    }
-    if let Some(t) = v.enumeration {
-        e = e.with_attribute(("declaredType", t.name));
-    }
-    e = e
-        .with_attribute(("causality", v.causality.xml_name()))
-        .with_attribute(("variability", v.variability.xml_name()));
-    if let Some(initial) = v.initial {
-        e = e.with_attribute(("initial", initial.xml_name()));
-    }
-    if let Some(u) = v.unit {
-        e = e.with_attribute(("unit", u));
-    }
-    if let Some(d) = v.display_unit {
-        e = e.with_attribute(("displayUnit", d));
-    }
     let (min, max) = (v.min.map(format_real), v.max.map(format_real));
-    if let Some(min) = min.as_deref() {
-        e = e.with_attribute(("min", min));
-    }
-    if let Some(max) = max.as_deref() {
-        e = e.with_attribute(("max", max));
-    }
     let start = start_text(v, defaults);
-    if let Some(s) = start.as_deref() {
-        e = e.with_attribute(("start", s));
-    }
+    let e = w
+        .create_element(v.type_name())
+        .with_attributes(variable_attributes(
+            &v.name,
+            &vr,
+            &v.description,
+            v.enumeration.map(|t| t.name),
+            v.causality,
+            v.variability,
+            v.initial,
+        ))
+        .with_attributes(type_attributes(
+            v.unit,
+            v.display_unit,
+            min.as_deref(),
+            max.as_deref(),
+            start.as_deref(),
+        ));
     if v.array {
         let n = v.len().to_string();
         e.write_inner_content(|w| {
@@ -117,10 +101,7 @@ fn write_unknown(w: &mut Writer<Vec<u8>>, element: &str, vr: u32, deps: &[u32]) 
 fn render_with_token<M: Fmu>(token: &str) -> io::Result<String> {
     let defaults = InstanceData::<M>::instantiated();
     let table = M::table3();
-    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let root = model_description_root::<M>(&mut w, "3.0", ("instantiationToken", token));
-    root.write_inner_content(|w| {
+    render_document::<M>("3.0", ("instantiationToken", token), &[], |w| {
         w.create_element("CoSimulation")
             .with_attribute(("modelIdentifier", M::MODEL_IDENTIFIER))
             .with_attribute(("needsExecutionTool", "false"))
@@ -201,8 +182,5 @@ fn render_with_token<M: Fmu>(token: &str) -> io::Result<String> {
                 Ok(())
             })?;
         Ok(())
-    })?;
-    let mut text = String::from_utf8(w.into_inner()).map_err(io::Error::other)?;
-    text.push('\n');
-    Ok(text)
+    })
 }
