@@ -199,7 +199,7 @@ impl<M: Fmu> Guarded for Instance<M> {
         if status == Status::Fatal {
             self.data.enter(State::Fatal);
         } else if escalate && status == Status::Error {
-            self.data.enter(State::Error);
+            self.data.enter(self.failed);
         }
     }
 }

@@ -8,7 +8,7 @@
 
 use crate::fmi::tables::Fmu;
 use std::ffi::{CStr, c_char, c_int, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::panic::catch_unwind;
 
 use super::callbacks::{CLogger, CallbackFunctions};
 use super::guard::{Failure, c_slice, fail, guard, reject};
@@ -164,15 +164,13 @@ pub unsafe fn fmi2Instantiate<M: Fmu>(
         let resource_location = (!fmuResourceLocation.is_null())
             // SAFETY: non-NULL, NUL-terminated per the caller contract.
             .then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_owned());
-        let instance = Box::new(Instance {
-            tag: M::INSTANCE_TAG,
-            data: InstanceData::<M>::instantiated(),
+        let instance = Instance::<M>::new(
+            M::INSTANCE_TAG,
             interface,
+            State::Error,
             logger,
             resource_location,
-            #[cfg(feature = "test-hooks")]
-            panic_in_next_step: false,
-        });
+        );
         Box::into_raw(instance).cast::<c_void>()
     });
     result.unwrap_or(std::ptr::null_mut())
@@ -183,16 +181,8 @@ pub unsafe fn fmi2Instantiate<M: Fmu>(
 /// # Safety
 /// `c` NULL or a live instance; it must not be used afterwards.
 pub unsafe fn fmi2FreeInstance<M: Fmu>(c: Fmi2Component) {
-    // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
-    let Some(instance) = (unsafe { super::guard::instance::<M>(c) }) else {
-        return;
-    };
-    instance.tag = 0;
-    // SAFETY: a live instance allocated by Box::into_raw in fmi2Instantiate; we own it from
-    // here (tag cleared) and nobody uses it afterwards (caller contract).
-    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
-        drop(Box::from_raw(c.cast::<Instance<M>>()));
-    }));
+    // SAFETY: forwarded caller contract.
+    unsafe { super::free_instance::<M>(c, M::INSTANCE_TAG) }
 }
 
 /// `fmi2SetupExperiment` (instantiated only).
@@ -339,11 +329,7 @@ pub unsafe fn fmi2Reset<M: Fmu>(c: Fmi2Component) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::Reset, |inst| {
-            inst.data = InstanceData::<M>::instantiated();
-            #[cfg(feature = "test-hooks")]
-            {
-                inst.panic_in_next_step = false;
-            }
+            inst.reset();
             Ok(Status::Ok)
         })
     }
@@ -401,15 +387,7 @@ pub unsafe fn fmi2DoStep<M: Fmu>(
     // SAFETY: forwarded caller contract.
     unsafe {
         guard::<M, _>(c, Function::DoStep, |inst| {
-            let t_end = step_end(&inst.data, currentCommunicationPoint, communicationStepSize)?;
-            inst.data.apply_tunables().map_err(|e| {
-                reject(format!(
-                    "{e} (tunable parameters not applied, step not taken)"
-                ))
-            })?;
-            #[cfg(feature = "test-hooks")]
-            super::testing::panic_if_armed(inst);
-            let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+            let (outcome, t_end) = inst.step(currentCommunicationPoint, communicationStepSize)?;
             evaluation_outcome(&inst.logger, outcome, t_end)
         })
     }

@@ -35,8 +35,10 @@ use std::ffi::{CString, c_void};
 
 use super::instance::InstanceData;
 use super::logging::{Category, Logger};
-use super::state::Interface;
+use super::model::Outcome;
+use super::state::{Interface, State};
 use super::tables::Fmu;
+use guard::{Failure, fail, reject};
 
 mod callbacks;
 mod derivatives;
@@ -85,16 +87,22 @@ pub const TEST_HOOKS_MARKER: &str = "omega-cable test-hooks: panic requested in 
 /// Absolute and relative tolerance of the communication-point check.
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
-/// One FMU instance (what `fmi2Component` points to); `tag` is [`FmuModel::INSTANCE_TAG`]
-/// while it lives (best-effort detection of foreign or freed pointers).
+/// One FMU instance of either standard (what `fmi2Component` and `fmi3Instance` point to);
+/// `tag` is the standard's live-instance tag of the model while it lives (`M::INSTANCE_TAG`,
+/// `fmi3::instance_tag`: best-effort detection of foreign or freed pointers, and an FMI 2.0
+/// function refuses an FMI 3.0 instance and the reverse).
 #[repr(C)]
 struct Instance<M: Fmu> {
     tag: u64,
     data: InstanceData<M>,
-    /// Co-simulation or Model Exchange (`fmuType` of `fmi2Instantiate`), fixed for its life.
+    /// Co-simulation or Model Exchange (`fmuType` of `fmi2Instantiate`; FMI 3.0:
+    /// co-simulation), fixed for its life.
     interface: Interface,
+    /// The state after failed work (FMI 2.0: error; FMI 3.0: Terminated, §2.3).
+    failed: State,
     logger: Logger,
-    /// The copied `fmuResourceLocation` (fmi2-rules I2); this FMU ships no resources.
+    /// The copied resource location (`fmuResourceLocation`, fmi2-rules I2; FMI 3.0
+    /// `resourcePath`); this FMU ships no resources.
     #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]
     resource_location: Option<CString>,
     /// Test hook: panic in the next `fmi2DoStep` (see `testing`).
@@ -103,10 +111,72 @@ struct Instance<M: Fmu> {
 }
 
 impl<M: Fmu> Instance<M> {
+    /// A freshly instantiated instance (boxed: its address is the C handle).
+    fn new(
+        tag: u64,
+        interface: Interface,
+        failed: State,
+        logger: Logger,
+        resource_location: Option<CString>,
+    ) -> Box<Self> {
+        Box::new(Self {
+            tag,
+            data: InstanceData::<M>::instantiated(),
+            interface,
+            failed,
+            logger,
+            resource_location,
+            #[cfg(feature = "test-hooks")]
+            panic_in_next_step: false,
+        })
+    }
+
     fn log(&self, status: Status, message: &str) {
         self.logger
             .log(status, Category::for_status(status), message);
     }
+
+    /// `fmi2Reset` / `fmi3Reset`: back to the data right after instantiation.
+    fn reset(&mut self) {
+        self.data = InstanceData::<M>::instantiated();
+        #[cfg(feature = "test-hooks")]
+        {
+            self.panic_in_next_step = false;
+        }
+    }
+
+    /// The work of `fmi2DoStep` / `fmi3DoStep`: the step's end checked (rejected: nothing
+    /// changes), pending tunables applied, the model advanced to it. The outcome and the end.
+    fn step(&mut self, tc: f64, h: f64) -> Result<(Outcome, f64), Failure> {
+        let t_end = lifecycle::step_end(&self.data, tc, h)?;
+        self.data.apply_tunables().map_err(|e| {
+            reject(format!(
+                "{e} (tunable parameters not applied, step not taken)"
+            ))
+        })?;
+        #[cfg(feature = "test-hooks")]
+        testing::panic_if_armed(self);
+        let outcome = self.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+        Ok((outcome, t_end))
+    }
+}
+
+/// Release the instance at `c` if it carries `tag` (the tag is cleared first); NULL and
+/// foreign pointers are no-ops.
+///
+/// # Safety
+/// `c` NULL or a live instance handed out by this crate; it must not be used afterwards.
+unsafe fn free_instance<M: Fmu>(c: *mut c_void, tag: u64) {
+    // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
+    let Some(instance) = (unsafe { guard::tagged::<Instance<M>>(c, tag) }) else {
+        return;
+    };
+    instance.tag = 0;
+    // SAFETY: a live instance allocated by Box::into_raw at instantiation; we own it from
+    // here (tag cleared) and nobody uses it afterwards (caller contract).
+    let _ = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| unsafe {
+        drop(Box::from_raw(c.cast::<Instance<M>>()));
+    }));
 }
 
 /// The FMI 3.0 C ABI over the same instance core (see [`crate::fmi::fmi3`]).

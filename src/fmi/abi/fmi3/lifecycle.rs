@@ -4,18 +4,18 @@
 //! early; time bookkeeping as `fmi2DoStep`, see `abi::lifecycle`).
 
 use std::ffi::{CStr, CString, c_char, c_void};
-use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::panic::catch_unwind;
 
 use super::{
     CLogger3, Discard, Fmi3Boolean, Fmi3Instance, Fmi3ValueReference, Instance3, LogMessageFn,
-    guard3, instance_tag, instance3,
+    guard3, instance_tag,
 };
 use crate::fmi::abi::guard::{fail, reject, write_out};
-use crate::fmi::abi::lifecycle::{evaluation_outcome, set_debug_logging, step_end};
+use crate::fmi::abi::lifecycle::{evaluation_outcome, set_debug_logging};
 use crate::fmi::fmi3::model_description::token_of;
 use crate::fmi::fmi3::state::{Function, State};
-use crate::fmi::instance::InstanceData;
 use crate::fmi::logging::{Category, Logger, MessageSink};
+use crate::fmi::state::Interface;
 use crate::fmi::status::Status;
 use crate::fmi::tables::Fmu;
 
@@ -153,14 +153,13 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu>(
         let resource_path = (!resourcePath.is_null())
             // SAFETY: non-NULL, NUL-terminated per the caller contract.
             .then(|| unsafe { CStr::from_ptr(resourcePath) }.to_owned());
-        let instance = Box::new(Instance3 {
-            tag: instance_tag::<M>(),
-            data: InstanceData::<M>::instantiated(),
+        let instance = Instance3::<M>::new(
+            instance_tag::<M>(),
+            Interface::CoSimulation,
+            State::Terminated.core(),
             logger,
             resource_path,
-            #[cfg(feature = "test-hooks")]
-            panic_in_next_step: false,
-        });
+        );
         Box::into_raw(instance).cast::<c_void>()
     });
     result.unwrap_or(std::ptr::null_mut())
@@ -250,16 +249,8 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Fmu>(
 /// # Safety
 /// `instance` NULL or live; not used afterwards.
 pub unsafe fn fmi3FreeInstance<M: Fmu>(instance: Fmi3Instance) {
-    // SAFETY: forwarded caller contract (NULL and foreign pointers give None).
-    let Some(inst) = (unsafe { instance3::<M>(instance) }) else {
-        return;
-    };
-    inst.tag = 0;
-    // SAFETY: a live instance allocated by Box::into_raw in fmi3InstantiateCoSimulation; we
-    // own it from here (tag cleared) and nobody uses it afterwards (caller contract).
-    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
-        drop(Box::from_raw(instance.cast::<Instance3<M>>()));
-    }));
+    // SAFETY: forwarded caller contract.
+    unsafe { crate::fmi::abi::free_instance::<M>(instance, instance_tag::<M>()) }
 }
 
 /// `fmi3EnterInitializationMode`: the experiment (start, stop, tolerance) and the state change.
@@ -284,7 +275,7 @@ pub unsafe fn fmi3EnterInitializationMode<M: Fmu>(
                     (stopTimeDefined != 0).then_some(stopTime),
                 )
                 .map_err(reject)?;
-            inst.set_state(State::InitializationMode);
+            inst.set_state3(State::InitializationMode);
             Ok(Status::Ok)
         })
     }
@@ -303,7 +294,7 @@ pub unsafe fn fmi3ExitInitializationMode<M: Fmu>(instance: Fmi3Instance) -> Stat
                 .data
                 .exit_initialization(State::StepMode.core())
                 .map_err(|e| fail(e.to_string()))?;
-            inst.set_state(State::StepMode);
+            inst.set_state3(State::StepMode);
             let t = inst.data.time();
             evaluation_outcome(&inst.logger, outcome, t)
         })
@@ -318,7 +309,7 @@ pub unsafe fn fmi3Terminate<M: Fmu>(instance: Fmi3Instance) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::Terminate, |inst| {
-            inst.set_state(State::Terminated);
+            inst.set_state3(State::Terminated);
             Ok(Status::Ok)
         })
     }
@@ -332,12 +323,7 @@ pub unsafe fn fmi3Reset<M: Fmu>(instance: Fmi3Instance) -> Status {
     // SAFETY: forwarded caller contract.
     unsafe {
         guard3::<M, _>(instance, Function::Reset, |inst| {
-            inst.data = InstanceData::<M>::instantiated();
-            inst.set_state(State::Instantiated);
-            #[cfg(feature = "test-hooks")]
-            {
-                inst.panic_in_next_step = false;
-            }
+            inst.reset();
             Ok(Status::Ok)
         })
     }
@@ -372,15 +358,7 @@ pub unsafe fn fmi3DoStep<M: Fmu>(
                 write_out(p, 0, what)?;
             }
             write_out(lastSuccessfulTime, inst.data.time(), "lastSuccessfulTime")?;
-            let t_end = step_end(&inst.data, currentCommunicationPoint, communicationStepSize)?;
-            inst.data.apply_tunables().map_err(|e| {
-                reject(format!(
-                    "{e} (tunable parameters not applied, step not taken)"
-                ))
-            })?;
-            #[cfg(feature = "test-hooks")]
-            super::testing::panic_if_armed(inst);
-            let outcome = inst.data.advance(t_end).map_err(|e| fail(e.to_string()))?;
+            let (outcome, t_end) = inst.step(currentCommunicationPoint, communicationStepSize)?;
             write_out(lastSuccessfulTime, inst.data.time(), "lastSuccessfulTime")?;
             evaluation_outcome(&inst.logger, outcome, t_end)
         })

@@ -10,12 +10,11 @@
 //! An FMI 3.0 instance carries its own tag (`instance_tag`), so an FMI 2.0 function given an
 //! FMI 3.0 instance (or the reverse) refuses it.
 
-use std::ffi::{CStr, CString, c_char, c_int, c_void};
+use std::ffi::{CStr, c_char, c_int, c_void};
 
-use super::guard::{Failure, Guarded, run, tagged};
+use super::guard::{Failure, run, tagged};
 use crate::fmi::fmi3::state::{Function, Kind, State, is_allowed};
-use crate::fmi::instance::InstanceData;
-use crate::fmi::logging::{Category, Logger, MessageSink};
+use crate::fmi::logging::MessageSink;
 use crate::fmi::status::Status;
 use crate::fmi::tables::Fmu;
 
@@ -64,29 +63,17 @@ pub const fn instance_tag<M: Fmu>() -> u64 {
     M::INSTANCE_TAG ^ 0x0000_0003_0000_0003
 }
 
-/// One FMI 3.0 instance (what `fmi3Instance` points to).
-#[repr(C)]
-pub(crate) struct Instance3<M: Fmu> {
-    tag: u64,
-    data: InstanceData<M>,
-    logger: Logger,
-    #[cfg_attr(not(feature = "test-hooks"), allow(dead_code))]
-    resource_path: Option<CString>,
-    #[cfg(feature = "test-hooks")]
-    panic_in_next_step: bool,
-}
+/// One FMI 3.0 instance: the one instance type of both standards ([`super::Instance`]),
+/// tagged with [`instance_tag`], co-simulation, Terminated after failed work.
+type Instance3<M> = super::Instance<M>;
 
 impl<M: Fmu> Instance3<M> {
-    fn log(&self, status: Status, message: &str) {
-        self.logger
-            .log(status, Category::for_status(status), message);
-    }
     /// The FMI 3.0 state: the one of the core's phase ([`State::of_core`]).
-    fn state(&self) -> State {
+    fn state3(&self) -> State {
         State::of_core(self.data.state())
     }
     /// Enter FMI 3.0 state `s` (the core's transition, [`InstanceData::enter`]).
-    fn set_state(&mut self, s: State) {
+    fn set_state3(&mut self, s: State) {
         self.data.enter(s.core());
     }
 }
@@ -161,19 +148,6 @@ where
         }
         Kind::Implemented => {}
     }
-    let state = inst.state();
+    let state = inst.state3();
     run(inst, name, is_allowed(f, state), state.name(), body)
-}
-
-impl<M: Fmu> Guarded for Instance3<M> {
-    fn logger(&self) -> &Logger {
-        &self.logger
-    }
-    fn escalate(&mut self, status: Status, escalate: bool) {
-        if status == Status::Fatal {
-            self.set_state(State::Fatal);
-        } else if escalate && status == Status::Error {
-            self.set_state(State::Terminated);
-        }
-    }
 }

@@ -1,22 +1,9 @@
 //! Rust-only hooks for the FMI 3.0 tests (cargo feature `test-hooks`, never in a shipped
 //! binary): panic injection in `fmi3DoStep`, the state of an instance, forced states.
 
-use super::{Fmi3Instance, Instance3, instance3};
-use crate::fmi::abi::TEST_HOOKS_MARKER;
+use super::{Fmi3Instance, instance3};
 use crate::fmi::cable::CableFmu;
 use crate::fmi::fmi3::state::State;
-use crate::fmi::tables::Fmu;
-
-/// Panic if [`arm_panic_in_next_step`] was called (inside the guard of `fmi3DoStep`).
-pub(super) fn panic_if_armed<M: Fmu>(inst: &mut Instance3<M>) {
-    if inst.panic_in_next_step {
-        inst.panic_in_next_step = false;
-        #[allow(clippy::panic)]
-        {
-            panic!("{TEST_HOOKS_MARKER}");
-        }
-    }
-}
 
 /// Make the next `fmi3DoStep` of an OmegaCable instance panic inside the guard.
 ///
@@ -39,7 +26,7 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi3Instance) -> bool {
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
 pub unsafe fn state(c: Fmi3Instance) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance3::<CableFmu>(c) }.map(|inst| inst.state())
+    unsafe { instance3::<CableFmu>(c) }.map(|inst| inst.state3())
 }
 
 /// Force the FMI 3.0 state (the core phase follows), to test the call table in every state.
@@ -49,7 +36,7 @@ pub unsafe fn state(c: Fmi3Instance) -> Option<State> {
 pub unsafe fn force_state(c: Fmi3Instance, state: State) {
     // SAFETY: caller contract.
     if let Some(inst) = unsafe { instance3::<CableFmu>(c) } {
-        inst.set_state(state);
+        inst.set_state3(state);
     }
 }
 
@@ -60,7 +47,7 @@ pub unsafe fn force_state(c: Fmi3Instance, state: State) {
 pub unsafe fn resource_path(c: Fmi3Instance) -> Option<String> {
     // SAFETY: caller contract.
     unsafe { instance3::<CableFmu>(c) }.and_then(|inst| {
-        inst.resource_path
+        inst.resource_location
             .as_ref()
             .map(|s| s.to_string_lossy().into_owned())
     })
