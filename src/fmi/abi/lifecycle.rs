@@ -7,7 +7,7 @@
 //! within the same tolerance of it.
 
 use crate::fmi::tables::Fmu;
-use std::ffi::{CStr, c_char, c_int, c_void};
+use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::panic::catch_unwind;
 
 use super::callbacks::{CLogger, CallbackFunctions};
@@ -86,8 +86,48 @@ pub(super) unsafe fn set_debug_logging(
     Ok(Status::Ok)
 }
 
-fn is_blank(s: &CStr) -> bool {
-    s.to_bytes().iter().all(|b| b.is_ascii_whitespace())
+/// The instance name of an instantiation (both standards): non-NULL and not blank.
+pub(super) fn check_instance_name(name: Option<&CStr>) -> Result<(), String> {
+    match name {
+        None => Err("instanceName is NULL".to_string()),
+        Some(n) if n.to_bytes().iter().all(|b| b.is_ascii_whitespace()) => {
+            Err("expected a non-empty instanceName but was empty".to_string())
+        }
+        Some(_) => Ok(()),
+    }
+}
+
+/// The identity argument of an instantiation (`fmuGUID`, `instantiationToken`, named `arg`):
+/// non-NULL and equal to `expected`.
+///
+/// # Safety
+/// `given` NULL or NUL-terminated.
+pub(super) unsafe fn check_identity(
+    given: *const c_char,
+    arg: &str,
+    expected: &str,
+) -> Result<(), String> {
+    if given.is_null() {
+        return Err(format!("{arg} is NULL"));
+    }
+    // SAFETY: non-NULL, NUL-terminated per the caller contract.
+    let given = unsafe { CStr::from_ptr(given) };
+    if given.to_bytes() != expected.as_bytes() {
+        return Err(format!(
+            "expected {arg} = {expected} but was {}",
+            given.to_string_lossy()
+        ));
+    }
+    Ok(())
+}
+
+/// A copy of the C string `p` (NULL: none).
+///
+/// # Safety
+/// `p` NULL or NUL-terminated.
+pub(super) unsafe fn copy_c_string(p: *const c_char) -> Option<CString> {
+    // SAFETY: non-NULL, NUL-terminated per the caller contract.
+    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_owned())
 }
 
 /// `fmi2Instantiate`: returns NULL (after logging when a logger exists) for a NULL/empty
@@ -133,12 +173,8 @@ pub unsafe fn fmi2Instantiate<M: Fmu>(
             );
             std::ptr::null_mut()
         };
-        match name {
-            None => return refuse("instanceName is NULL".to_string()),
-            Some(n) if is_blank(n) => {
-                return refuse("expected a non-empty instanceName but was empty".to_string());
-            }
-            Some(_) => {}
+        if let Err(message) = check_instance_name(name) {
+            return refuse(message);
         }
         let interface = match FmuType::from_raw(fmuType) {
             Some(FmuType::CoSimulation) => Interface::CoSimulation,
@@ -149,21 +185,12 @@ pub unsafe fn fmi2Instantiate<M: Fmu>(
                 ));
             }
         };
-        if fmuGUID.is_null() {
-            return refuse("fmuGUID is NULL".to_string());
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        if let Err(message) = unsafe { check_identity(fmuGUID, "fmuGUID", guid_of::<M>()) } {
+            return refuse(message);
         }
-        // SAFETY: non-NULL, NUL-terminated per the caller contract.
-        let given = unsafe { CStr::from_ptr(fmuGUID) };
-        if given.to_bytes() != guid_of::<M>().as_bytes() {
-            return refuse(format!(
-                "expected fmuGUID = {} but was {}",
-                guid_of::<M>(),
-                given.to_string_lossy()
-            ));
-        }
-        let resource_location = (!fmuResourceLocation.is_null())
-            // SAFETY: non-NULL, NUL-terminated per the caller contract.
-            .then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_owned());
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        let resource_location = unsafe { copy_c_string(fmuResourceLocation) };
         let instance = Instance::<M>::new(
             M::INSTANCE_TAG,
             interface,

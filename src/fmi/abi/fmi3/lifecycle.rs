@@ -11,7 +11,9 @@ use super::{
     guard3, instance_tag,
 };
 use crate::fmi::abi::guard::{fail, reject, write_out};
-use crate::fmi::abi::lifecycle::{evaluation_outcome, set_debug_logging};
+use crate::fmi::abi::lifecycle::{
+    check_identity, check_instance_name, copy_c_string, evaluation_outcome, set_debug_logging,
+};
 use crate::fmi::fmi3::model_description::token_of;
 use crate::fmi::fmi3::state::{Function, State};
 use crate::fmi::logging::{Category, Logger, MessageSink};
@@ -40,10 +42,6 @@ pub unsafe fn fmi3SetDebugLogging<M: Fmu>(
             set_debug_logging(&mut inst.logger, loggingOn != 0, nCategories, categories)
         })
     }
-}
-
-fn is_blank(s: &CStr) -> bool {
-    s.to_bytes().iter().all(|b| b.is_ascii_whitespace())
 }
 
 fn logger_for(
@@ -121,12 +119,8 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu>(
             );
             std::ptr::null_mut()
         };
-        match name {
-            None => return refuse("instanceName is NULL".to_string()),
-            Some(n) if is_blank(n) => {
-                return refuse("expected a non-empty instanceName but was empty".to_string());
-            }
-            Some(_) => {}
+        if let Err(message) = check_instance_name(name) {
+            return refuse(message);
         }
         if eventModeUsed != 0 {
             return refuse(
@@ -138,21 +132,14 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Fmu>(
                 "expected nRequiredIntermediateVariables = 0 (providesIntermediateUpdate = false) but was {nRequiredIntermediateVariables}"
             ));
         }
-        if instantiationToken.is_null() {
-            return refuse("instantiationToken is NULL".to_string());
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        let token =
+            unsafe { check_identity(instantiationToken, "instantiationToken", token_of::<M>()) };
+        if let Err(message) = token {
+            return refuse(message);
         }
-        // SAFETY: non-NULL, NUL-terminated per the caller contract.
-        let given = unsafe { CStr::from_ptr(instantiationToken) };
-        if given.to_bytes() != token_of::<M>().as_bytes() {
-            return refuse(format!(
-                "expected instantiationToken = {} but was {}",
-                token_of::<M>(),
-                given.to_string_lossy()
-            ));
-        }
-        let resource_path = (!resourcePath.is_null())
-            // SAFETY: non-NULL, NUL-terminated per the caller contract.
-            .then(|| unsafe { CStr::from_ptr(resourcePath) }.to_owned());
+        // SAFETY: NULL or NUL-terminated per the caller contract.
+        let resource_path = unsafe { copy_c_string(resourcePath) };
         let instance = Instance3::<M>::new(
             instance_tag::<M>(),
             Interface::CoSimulation,
