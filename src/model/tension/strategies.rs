@@ -29,9 +29,6 @@
 //!
 //! No heap allocation: the polygon has at most 2M + 4 vertices in a stack array.
 //!
-//! Longer than 600 lines because the six strategies share one polygon (clipping, area,
-//! vertices) and one fallback rule; a strategy's own code is a function of it.
-//!
 //! Longer than 600 lines because the five strategies are short solvers on the one polygon
 //! type and share its private helpers (clipping, vertex enumeration, clamping, assembly);
 //! split per strategy when one grows.
