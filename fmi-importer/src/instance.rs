@@ -45,22 +45,7 @@ impl Instance<'_> {
     /// `Ok(status)` for fmi2OK/fmi2Warning, else an [`Error`] naming the call, the status and
     /// the last log messages.
     pub fn check(&self, what: &str, raw: c_int) -> Result<Status> {
-        match Status::from_raw(raw) {
-            Some(s @ (Status::Ok | Status::Warning)) => Ok(s),
-            status => {
-                let log = self.log();
-                let last: Vec<&str> = log
-                    .iter()
-                    .rev()
-                    .take(3)
-                    .map(|r| r.message.as_str())
-                    .collect();
-                Err(Error {
-                    status,
-                    message: format!("{what} returned status {raw}; last log messages: {last:?}"),
-                })
-            }
-        }
+        crate::states::check(&self.sink, what, raw)
     }
 
     /// The value reference of a variable by name (from the model description).
@@ -390,11 +375,11 @@ impl Instance<'_> {
 
     /// `fmi2GetFMUstate` into a new state.
     pub fn get_state(&self) -> Result<FmuState> {
-        let mut state: *mut c_void = std::ptr::null_mut();
-        // SAFETY: state is a valid out pointer (NULL → the FMU allocates).
-        let s = unsafe { (self.f.get_fmu_state)(self.component, &mut state) };
-        self.check("fmi2GetFMUstate", s)?;
-        Ok(FmuState(state))
+        // SAFETY: a valid out pointer (NULL → the FMU allocates).
+        crate::states::get(&self.sink, "fmi2GetFMUstate", |out| unsafe {
+            (self.f.get_fmu_state)(self.component, out)
+        })
+        .map(FmuState)
     }
 
     /// `fmi2SetFMUstate`.
@@ -415,32 +400,29 @@ impl Instance<'_> {
 
     /// `fmi2SerializedFMUstateSize` + `fmi2SerializeFMUstate`.
     pub fn serialize(&self, state: &FmuState) -> Result<Vec<u8>> {
-        let mut size = 0usize;
-        // SAFETY: as in set_state; `size` is a valid out pointer.
-        let s = unsafe { (self.f.serialized_fmu_state_size)(self.component, state.0, &mut size) };
-        self.check("fmi2SerializedFMUstateSize", s)?;
-        let mut bytes = vec![0u8; size];
-        // SAFETY: as in set_state; the buffer has `size` bytes.
-        let s = unsafe {
-            (self.f.serialize_fmu_state)(self.component, state.0, bytes.as_mut_ptr().cast(), size)
-        };
-        self.check("fmi2SerializeFMUstate", s)?;
-        Ok(bytes)
+        crate::states::serialize(
+            &self.sink,
+            ("fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate"),
+            // SAFETY: a live state of this binary; a valid out pointer.
+            |n| unsafe { (self.f.serialized_fmu_state_size)(self.component, state.0, n) },
+            // SAFETY: as above; the buffer has its length.
+            |b| unsafe {
+                (self.f.serialize_fmu_state)(
+                    self.component,
+                    state.0,
+                    b.as_mut_ptr().cast(),
+                    b.len(),
+                )
+            },
+        )
     }
 
     /// `fmi2DeSerializeFMUstate` into a new state.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState> {
-        let mut state: *mut c_void = std::ptr::null_mut();
-        // SAFETY: the buffer has bytes.len() bytes; state is a valid out pointer.
-        let s = unsafe {
-            (self.f.deserialize_fmu_state)(
-                self.component,
-                bytes.as_ptr().cast(),
-                bytes.len(),
-                &mut state,
-            )
-        };
-        self.check("fmi2DeSerializeFMUstate", s)?;
-        Ok(FmuState(state))
+        // SAFETY: the buffer has bytes.len() bytes; a valid out pointer.
+        crate::states::get(&self.sink, "fmi2DeSerializeFMUstate", |out| unsafe {
+            (self.f.deserialize_fmu_state)(self.component, bytes.as_ptr().cast(), bytes.len(), out)
+        })
+        .map(FmuState)
     }
 }

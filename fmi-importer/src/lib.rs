@@ -46,6 +46,7 @@ mod instance;
 mod log;
 pub mod model_description;
 mod outputs;
+mod states;
 pub mod strict;
 
 use std::ffi::{c_char, c_int, c_void};

@@ -281,19 +281,12 @@ pub struct StrictMaster<'a> {
 fn ok(what: String, raw: c_int, instance: &Instance<'_>) -> Result<()> {
     match Status::from_raw(raw) {
         Some(Status::Ok) => Ok(()),
-        status => {
-            let last: Vec<String> = instance
-                .log()
-                .iter()
-                .rev()
-                .take(3)
-                .map(|r| r.message.clone())
-                .collect();
-            Err(Error {
-                status,
-                message: format!("{what} returned {raw} (not fmi2OK); last log messages: {last:?}"),
-            })
-        }
+        _ => Err(crate::states::failure(
+            &instance.sink,
+            &what,
+            raw,
+            &format!("{raw} (not fmi2OK)"),
+        )),
     }
 }
 

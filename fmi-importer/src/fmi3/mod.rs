@@ -235,22 +235,7 @@ impl Instance3<'_> {
 
     /// `Ok(status)` for OK/Warning, else an [`Error`] with the last log messages.
     pub fn check(&self, what: &str, raw: c_int) -> Result<Status> {
-        match Status::from_raw(raw) {
-            Some(s @ (Status::Ok | Status::Warning)) => Ok(s),
-            status => {
-                let last: Vec<String> = self
-                    .log()
-                    .iter()
-                    .rev()
-                    .take(3)
-                    .map(|r| r.message.clone())
-                    .collect();
-                Err(Error {
-                    status,
-                    message: format!("{what} returned status {raw}; last log messages: {last:?}"),
-                })
-            }
-        }
+        crate::states::check(&self.sink, what, raw)
     }
 
     /// The value reference and element count of a variable by name.
@@ -449,11 +434,11 @@ impl Instance3<'_> {
 
     /// `fmi3GetFMUState` into a new state.
     pub fn get_state(&self) -> Result<FmuState3> {
-        let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: a valid out pointer (NULL → the FMU allocates).
-        let s = unsafe { (self.f.get_fmu_state)(self.instance, &mut state) };
-        self.check("fmi3GetFMUState", s)?;
-        Ok(FmuState3(state))
+        crate::states::get(&self.sink, "fmi3GetFMUState", |out| unsafe {
+            (self.f.get_fmu_state)(self.instance, out)
+        })
+        .map(FmuState3)
     }
 
     /// `fmi3SetFMUState`.
@@ -473,27 +458,24 @@ impl Instance3<'_> {
 
     /// `fmi3SerializedFMUStateSize` + `fmi3SerializeFMUState`.
     pub fn serialize(&self, state: &FmuState3) -> Result<Vec<u8>> {
-        let mut size = 0usize;
-        // SAFETY: a live state; valid out pointer.
-        let s = unsafe { (self.f.serialized_fmu_state_size)(self.instance, state.0, &mut size) };
-        self.check("fmi3SerializedFMUStateSize", s)?;
-        let mut bytes = vec![0u8; size];
-        // SAFETY: a buffer of `size` bytes.
-        let s = unsafe {
-            (self.f.serialize_fmu_state)(self.instance, state.0, bytes.as_mut_ptr(), size)
-        };
-        self.check("fmi3SerializeFMUState", s)?;
-        Ok(bytes)
+        crate::states::serialize(
+            &self.sink,
+            ("fmi3SerializedFMUStateSize", "fmi3SerializeFMUState"),
+            // SAFETY: a live state of this binary; a valid out pointer.
+            |n| unsafe { (self.f.serialized_fmu_state_size)(self.instance, state.0, n) },
+            // SAFETY: as above; the buffer has its length.
+            |b| unsafe {
+                (self.f.serialize_fmu_state)(self.instance, state.0, b.as_mut_ptr(), b.len())
+            },
+        )
     }
 
     /// `fmi3DeserializeFMUState` into a new state.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<FmuState3> {
-        let mut state: *mut c_void = std::ptr::null_mut();
         // SAFETY: a buffer of bytes.len() bytes; a valid out pointer.
-        let s = unsafe {
-            (self.f.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), &mut state)
-        };
-        self.check("fmi3DeserializeFMUState", s)?;
-        Ok(FmuState3(state))
+        crate::states::get(&self.sink, "fmi3DeserializeFMUState", |out| unsafe {
+            (self.f.deserialize_fmu_state)(self.instance, bytes.as_ptr(), bytes.len(), out)
+        })
+        .map(FmuState3)
     }
 }
