@@ -239,7 +239,9 @@ fn instance_less_functions() {
 fn a_panic_in_do_step_is_contained_and_fatal() {
     let f = Fmu3::initialized("panic");
     // SAFETY: live instance.
-    assert!(unsafe { fmi3::testing::arm_panic_in_next_step(f.c) });
+    assert!(unsafe {
+        fmi3::testing::arm_panic_in_next_step::<omega_cable::fmi::cable::CableFmu>(f.c)
+    });
     let (s, _, _) = f.do_step(0.0, 360.0);
     assert_eq!(s, 4, "fmi3Fatal");
     assert_eq!(f.state(), State::Fatal);

@@ -150,7 +150,9 @@ fn me_instance_in(state: State) -> Fmu {
                 },
                 State::Terminated => assert_eq!(f.terminate(), Status::Ok),
                 // no ME entry point can panic on request: force the state
-                State::Fatal => unsafe { testing::force_state(f.c, State::Fatal) },
+                State::Fatal => unsafe {
+                    testing::force_state::<omega_cable::fmi::cable::CableFmu>(f.c, State::Fatal)
+                },
                 _ => {}
             }
         }
@@ -181,7 +183,7 @@ fn instance_in(state: State) -> Fmu {
             assert_eq!(f.do_step(0.0, 360.0), Status::Ok);
             if state != State::StepComplete {
                 // never entered by this synchronous FMU on its own
-                unsafe { testing::force_state(f.c, state) };
+                unsafe { testing::force_state::<omega_cable::fmi::cable::CableFmu>(f.c, state) };
             }
         }
         State::Terminated => {
@@ -197,7 +199,7 @@ fn instance_in(state: State) -> Fmu {
         State::Fatal => {
             init(&f);
             assert_eq!(f.exit_init(), Status::Ok);
-            unsafe { testing::arm_panic_in_next_step(f.c) };
+            unsafe { testing::arm_panic_in_next_step::<omega_cable::fmi::cable::CableFmu>(f.c) };
             assert_eq!(f.do_step(0.0, 360.0), Status::Fatal);
         }
         other => panic!("{} is not a co-simulation state", other.name()),

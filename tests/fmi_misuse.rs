@@ -669,7 +669,7 @@ fn start_values_after_instantiate_equal_the_xml_start_values() {
 #[test]
 fn a_panic_inside_a_call_becomes_fmi2fatal_and_the_process_lives() {
     let f = Fmu::initialized("panic");
-    assert!(unsafe { testing::arm_panic_in_next_step(f.c) });
+    assert!(unsafe { testing::arm_panic_in_next_step::<omega_cable::fmi::cable::CableFmu>(f.c) });
     assert_eq!(f.do_step(0.0, 360.0), Status::Fatal);
     let r = f.sink.last().unwrap();
     assert_eq!(r.status, Status::Fatal as c_int);
@@ -708,7 +708,7 @@ fn status_queries() {
 
 #[test]
 fn instances_are_bounded_in_size() {
-    let size = testing::instance_size();
+    let size = testing::instance_size::<omega_cable::fmi::cable::CableFmu>();
     assert!(size < 16 * 1024, "instance size {size} bytes");
 }
 

@@ -35,8 +35,6 @@ pub const FORMAT_VERSION: u32 = 7;
 /// Header length in bytes.
 pub const HEADER_LEN: usize = 40;
 
-pub use super::cable::MAX_SAMPLES;
-
 /// Tag marking a live [`Snapshot`] (detects foreign or freed pointers on a best-effort basis).
 pub const SNAPSHOT_TAG: u64 = 0x4f4d_4547_4153_5441; // "OMEGASTA"
 

@@ -79,11 +79,11 @@ impl Fmu3 {
     }
     pub fn state(&self) -> State {
         // SAFETY: live instance.
-        unsafe { testing::state(self.c) }.unwrap()
+        unsafe { testing::state::<omega_cable::fmi::cable::CableFmu>(self.c) }.unwrap()
     }
     pub fn force(&self, s: State) {
         // SAFETY: live instance.
-        unsafe { testing::force_state(self.c, s) }
+        unsafe { testing::force_state::<omega_cable::fmi::cable::CableFmu>(self.c, s) }
     }
     pub fn enter_init(&self) -> i32 {
         // SAFETY: live instance.

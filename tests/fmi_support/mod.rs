@@ -161,7 +161,10 @@ impl Fmu {
         v.into_iter().map(f64::to_bits).collect()
     }
     pub fn state(&self) -> omega_cable::fmi::state::State {
-        unsafe { omega_cable::fmi::abi::testing::state(self.c) }.expect("live instance")
+        unsafe {
+            omega_cable::fmi::abi::testing::state::<omega_cable::fmi::cable::CableFmu>(self.c)
+        }
+        .expect("live instance")
     }
     pub fn serialize(&self) -> Vec<u8> {
         unsafe {

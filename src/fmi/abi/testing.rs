@@ -4,7 +4,6 @@
 
 use super::guard::instance;
 use super::{Fmi2Component, Instance, TEST_HOOKS_MARKER};
-use crate::fmi::cable::CableFmu;
 use crate::fmi::state::State;
 use crate::fmi::tables::Fmu;
 
@@ -24,9 +23,9 @@ pub(super) fn panic_if_armed<M: Fmu>(inst: &mut Instance<M>) {
 ///
 /// # Safety
 /// `c` must be NULL or a live instance from `fmi2Instantiate`, not used concurrently.
-pub unsafe fn arm_panic_in_next_step(c: Fmi2Component) -> bool {
+pub unsafe fn arm_panic_in_next_step<M: Fmu>(c: Fmi2Component) -> bool {
     // SAFETY: caller contract.
-    match unsafe { instance::<CableFmu>(c) } {
+    match unsafe { instance::<M>(c) } {
         Some(inst) => {
             inst.panic_in_next_step = true;
             true
@@ -39,9 +38,9 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi2Component) -> bool {
 ///
 /// # Safety
 /// `c` must be NULL or a live instance, not used concurrently.
-pub unsafe fn state(c: Fmi2Component) -> Option<State> {
+pub unsafe fn state<M: Fmu>(c: Fmi2Component) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance::<CableFmu>(c) }.map(|inst| inst.data.state())
+    unsafe { instance::<M>(c) }.map(|inst| inst.data.state())
 }
 
 /// Force the state-machine state (to test the call table in states this synchronous FMU
@@ -49,25 +48,25 @@ pub unsafe fn state(c: Fmi2Component) -> Option<State> {
 ///
 /// # Safety
 /// `c` must be NULL or a live instance, not used concurrently.
-pub unsafe fn force_state(c: Fmi2Component, state: State) {
+pub unsafe fn force_state<M: Fmu>(c: Fmi2Component, state: State) {
     // SAFETY: caller contract.
-    if let Some(inst) = unsafe { instance::<CableFmu>(c) } {
+    if let Some(inst) = unsafe { instance::<M>(c) } {
         inst.data.enter(state);
     }
 }
 
 /// Size in bytes of one instance (bounded, no growth with simulated time).
-pub fn instance_size() -> usize {
-    std::mem::size_of::<Instance<CableFmu>>()
+pub fn instance_size<M: Fmu>() -> usize {
+    std::mem::size_of::<Instance<M>>()
 }
 
 /// The resource location copied at instantiation.
 ///
 /// # Safety
 /// `c` must be NULL or a live instance, not used concurrently.
-pub unsafe fn resource_location(c: Fmi2Component) -> Option<String> {
+pub unsafe fn resource_location<M: Fmu>(c: Fmi2Component) -> Option<String> {
     // SAFETY: caller contract.
-    unsafe { instance::<CableFmu>(c) }.and_then(|inst| {
+    unsafe { instance::<M>(c) }.and_then(|inst| {
         inst.resource_location
             .as_ref()
             .map(|s| s.to_string_lossy().into_owned())

@@ -2,16 +2,16 @@
 //! binary): panic injection in `fmi3DoStep`, the state of an instance, forced states.
 
 use super::{Fmi3Instance, instance3};
-use crate::fmi::cable::CableFmu;
 use crate::fmi::fmi3::state::State;
+use crate::fmi::tables::Fmu;
 
-/// Make the next `fmi3DoStep` of an OmegaCable instance panic inside the guard.
+/// Make the next `fmi3DoStep` of an instance of `M` panic inside the guard.
 ///
 /// # Safety
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
-pub unsafe fn arm_panic_in_next_step(c: Fmi3Instance) -> bool {
+pub unsafe fn arm_panic_in_next_step<M: Fmu>(c: Fmi3Instance) -> bool {
     // SAFETY: caller contract.
-    match unsafe { instance3::<CableFmu>(c) } {
+    match unsafe { instance3::<M>(c) } {
         Some(inst) => {
             inst.panic_in_next_step = true;
             true
@@ -20,22 +20,22 @@ pub unsafe fn arm_panic_in_next_step(c: Fmi3Instance) -> bool {
     }
 }
 
-/// The FMI 3.0 state of an OmegaCable instance (`None` for NULL / foreign pointers).
+/// The FMI 3.0 state of an instance of `M` (`None` for NULL / foreign pointers).
 ///
 /// # Safety
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
-pub unsafe fn state(c: Fmi3Instance) -> Option<State> {
+pub unsafe fn state<M: Fmu>(c: Fmi3Instance) -> Option<State> {
     // SAFETY: caller contract.
-    unsafe { instance3::<CableFmu>(c) }.map(|inst| inst.state3())
+    unsafe { instance3::<M>(c) }.map(|inst| inst.state3())
 }
 
 /// Force the FMI 3.0 state (the core phase follows), to test the call table in every state.
 ///
 /// # Safety
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
-pub unsafe fn force_state(c: Fmi3Instance, state: State) {
+pub unsafe fn force_state<M: Fmu>(c: Fmi3Instance, state: State) {
     // SAFETY: caller contract.
-    if let Some(inst) = unsafe { instance3::<CableFmu>(c) } {
+    if let Some(inst) = unsafe { instance3::<M>(c) } {
         inst.set_state3(state);
     }
 }
@@ -44,9 +44,9 @@ pub unsafe fn force_state(c: Fmi3Instance, state: State) {
 ///
 /// # Safety
 /// `c` NULL or a live FMI 3.0 instance, not used concurrently.
-pub unsafe fn resource_path(c: Fmi3Instance) -> Option<String> {
+pub unsafe fn resource_path<M: Fmu>(c: Fmi3Instance) -> Option<String> {
     // SAFETY: caller contract.
-    unsafe { instance3::<CableFmu>(c) }.and_then(|inst| {
+    unsafe { instance3::<M>(c) }.and_then(|inst| {
         inst.resource_location
             .as_ref()
             .map(|s| s.to_string_lossy().into_owned())
