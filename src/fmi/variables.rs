@@ -241,9 +241,7 @@ fn output_variable<M: FmuModel>(spec: &'static OutputSpec<M::Record>, k: usize) 
 /// The variable table of a model (built once per process, see `tables::Fmu::table`) and its
 /// GUID cache.
 pub struct VariableTable<M: FmuModel> {
-    variables: Vec<Variable<M>>,
-    /// Position in `variables` by value reference (dense; `u16::MAX` = none).
-    by_vr: Vec<u16>,
+    variables: Indexed<Variable<M>>,
     pub(crate) guid: OnceLock<String>,
 }
 
@@ -292,50 +290,30 @@ impl<M: FmuModel> VariableTable<M> {
     /// The table of `variables` (in `ModelVariables` order); refused when two of them share a
     /// value reference or a name (the message names both).
     pub fn from_variables(variables: Vec<Variable<M>>) -> Result<Self, String> {
-        check_unique(
-            "VariableTable::build",
-            variables.iter().map(|v| (v.name.as_str(), v.vr)),
-        )?;
-        let top = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
-        if variables.len() >= usize::from(u16::MAX) {
-            return Err(format!(
-                "VariableTable::build: expected fewer than {} variables but there are {}",
-                u16::MAX,
-                variables.len()
-            ));
-        }
-        let mut by_vr = vec![u16::MAX; top + 1];
-        for (i, v) in variables.iter().enumerate() {
-            by_vr[v.vr as usize] = i as u16;
-        }
         Ok(Self {
-            variables,
-            by_vr,
+            variables: Indexed::new("VariableTable::build", variables)?,
             guid: OnceLock::new(),
         })
     }
 
     /// All variables in `ModelVariables` order (the XML index of `variables()[i]` is `i + 1`).
     pub fn variables(&self) -> &[Variable<M>] {
-        &self.variables
+        self.variables.all()
     }
 
     /// Look a variable up by value reference (all VRs are globally unique). O(1).
     pub fn by_vr(&self, vr: u32) -> Option<&Variable<M>> {
-        let i = *self.by_vr.get(vr as usize)?;
-        self.variables.get(usize::from(i))
+        self.variables.by_vr(vr)
     }
 
     /// Look a variable up by name.
     pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
-        self.variables.iter().find(|v| v.name == name)
+        self.variables.by_name(name)
     }
 
     /// 1-based `ModelVariables` index of a variable.
     pub fn index_of(&self, v: &Variable<M>) -> usize {
-        self.by_vr
-            .get(v.vr as usize)
-            .map_or(0, |&i| usize::from(i) + 1)
+        self.variables.position(v.vr).map_or(0, |i| i + 1)
     }
 
     /// 1-based indices of the knowns an output depends on, at communication points
@@ -365,6 +343,7 @@ impl<M: FmuModel> VariableTable<M> {
 
     fn indices(&self, keep: impl Fn(&Variable<M>) -> bool) -> Vec<usize> {
         self.variables
+            .all()
             .iter()
             .enumerate()
             .filter(|(_, w)| keep(w))
@@ -379,6 +358,70 @@ impl<M: FmuModel> VariableTable<M> {
 fn input_reaches<M: FmuModel>(i: usize, level: Influence) -> bool {
     matches!(level, Influence::Wrench | Influence::Temperature)
         && M::input_spec(i).is_some_and(|s| s.influence <= level)
+}
+
+/// A variable as [`Indexed`] sees it: its name and value reference.
+pub trait Keyed {
+    /// The variable's name and value reference.
+    fn key(&self) -> (&str, u32);
+}
+
+impl<M: FmuModel> Keyed for Variable<M> {
+    fn key(&self) -> (&str, u32) {
+        (&self.name, self.vr)
+    }
+}
+
+/// Variables in `ModelVariables` order with an O(1) index by value reference, built only
+/// when their names and value references are unique ([`check_unique`]): the storage of both
+/// variable tables (FMI 2.0 scalars, FMI 3.0 arrays).
+#[derive(Debug)]
+pub struct Indexed<V> {
+    variables: Vec<V>,
+    /// Position in `variables` by value reference (dense; `u16::MAX` = none).
+    by_vr: Vec<u16>,
+}
+
+impl<V: Keyed> Indexed<V> {
+    /// Index `variables`; refused (`what` names the builder in the message) when two share a
+    /// value reference or a name, or when there are too many for the index.
+    pub fn new(what: &str, variables: Vec<V>) -> Result<Self, String> {
+        check_unique(what, variables.iter().map(Keyed::key))?;
+        if variables.len() >= usize::from(u16::MAX) {
+            return Err(format!(
+                "{what}: expected fewer than {} variables but there are {}",
+                u16::MAX,
+                variables.len()
+            ));
+        }
+        let top = variables.iter().map(|v| v.key().1).max().unwrap_or(0) as usize;
+        let mut by_vr = vec![u16::MAX; top + 1];
+        for (i, v) in variables.iter().enumerate() {
+            by_vr[v.key().1 as usize] = i as u16;
+        }
+        Ok(Self { variables, by_vr })
+    }
+
+    /// All variables, in order.
+    pub fn all(&self) -> &[V] {
+        &self.variables
+    }
+
+    /// The position of the variable of value reference `vr`. O(1).
+    pub fn position(&self, vr: u32) -> Option<usize> {
+        let i = *self.by_vr.get(vr as usize)?;
+        (usize::from(i) < self.variables.len()).then_some(usize::from(i))
+    }
+
+    /// The variable of value reference `vr`. O(1).
+    pub fn by_vr(&self, vr: u32) -> Option<&V> {
+        self.variables.get(self.position(vr)?)
+    }
+
+    /// The variable named `name`.
+    pub fn by_name(&self, name: &str) -> Option<&V> {
+        self.variables.iter().find(|v| v.key().0 == name)
+    }
 }
 
 /// Refuse two variables with one value reference or one name: `Err` naming both (`what`

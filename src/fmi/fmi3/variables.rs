@@ -19,7 +19,7 @@ use std::sync::OnceLock;
 
 use crate::fmi::model::FmuModel;
 use crate::fmi::variables::{
-    Accessor, Causality, Initial, VarType, Variability, Variable, VariableTable, check_unique,
+    Accessor, Causality, Indexed, Initial, Keyed, VarType, Variability, Variable, VariableTable,
 };
 use crate::model::parameters::ParameterKind;
 use crate::model::table::Choice;
@@ -78,6 +78,12 @@ pub struct Variable3<M: FmuModel + 'static> {
     pub elements: Vec<&'static Variable<M>>,
 }
 
+impl<M: FmuModel> Keyed for Variable3<M> {
+    fn key(&self) -> (&str, u32) {
+        (&self.name, self.vr)
+    }
+}
+
 impl<M: FmuModel> Variable3<M> {
     /// Number of scalar values (1 for a scalar).
     pub fn len(&self) -> usize {
@@ -106,9 +112,7 @@ fn type_name_of(fmi_name: &'static str) -> &'static str {
 
 /// The FMI 3.0 variables of a model (built once per process, see `tables::Fmu::table3`).
 pub struct Table3<M: FmuModel + 'static> {
-    variables: Vec<Variable3<M>>,
-    /// Position in `variables` by FMI 3.0 value reference (`u16::MAX` = none).
-    by_vr: Vec<u16>,
+    variables: Indexed<Variable3<M>>,
     /// Position in `variables` of the variable holding an FMI 2.0 value reference.
     owner: Vec<u16>,
     /// The FMI 2.0 table the variables are grouped from.
@@ -213,27 +217,19 @@ impl<M: FmuModel> Table3<M> {
                 elements,
             });
         }
-        if let Err(e) = check_unique(
-            "Table3::build",
-            variables
-                .iter()
-                .map(|v: &Variable3<M>| (v.name.as_str(), v.vr)),
-        ) {
-            panic!("{e}");
-        }
-        let top3 = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        let variables = match Indexed::new("Table3::build", variables) {
+            Ok(v) => v,
+            Err(e) => panic!("{e}"),
+        };
         let top2 = t2.variables().iter().map(|v| v.vr).max().unwrap_or(0) as usize;
-        let mut by_vr = vec![u16::MAX; top3 + 1];
         let mut owner = vec![u16::MAX; top2 + 1];
-        for (i, v) in variables.iter().enumerate() {
-            by_vr[v.vr as usize] = i as u16;
+        for (i, v) in variables.all().iter().enumerate() {
             for e in &v.elements {
                 owner[e.vr as usize] = i as u16;
             }
         }
         Self {
             variables,
-            by_vr,
             owner,
             table2: t2,
             token: OnceLock::new(),
@@ -242,19 +238,18 @@ impl<M: FmuModel> Table3<M> {
 
     /// All variables in `ModelVariables` order.
     pub fn variables(&self) -> &[Variable3<M>] {
-        &self.variables
+        self.variables.all()
     }
 
     /// The variable of an FMI 3.0 value reference. O(1).
     pub fn by_vr(&self, vr: u32) -> Option<&Variable3<M>> {
-        let i = *self.by_vr.get(vr as usize)?;
-        self.variables.get(usize::from(i))
+        self.variables.by_vr(vr)
     }
 
     /// The enumeration types of the variables (`<TypeDefinitions>`), each once, in order.
     pub fn enumeration_types(&self) -> Vec<EnumerationType> {
         let mut out: Vec<EnumerationType> = Vec::new();
-        for e in self.variables.iter().filter_map(|v| v.enumeration) {
+        for e in self.variables.all().iter().filter_map(|v| v.enumeration) {
             if !out.iter().any(|x| x.name == e.name) {
                 out.push(e);
             }
@@ -264,13 +259,13 @@ impl<M: FmuModel> Table3<M> {
 
     /// The variable of a name.
     pub fn by_name(&self, name: &str) -> Option<&Variable3<M>> {
-        self.variables.iter().find(|v| v.name == name)
+        self.variables.by_name(name)
     }
 
     /// The FMI 3.0 variable holding the FMI 2.0 variable `v`.
     fn owner_of(&self, v: &Variable<M>) -> Option<&Variable3<M>> {
         let i = *self.owner.get(v.vr as usize)?;
-        self.variables.get(usize::from(i))
+        self.variables.all().get(usize::from(i))
     }
 
     fn map_dependencies(
@@ -293,7 +288,7 @@ impl<M: FmuModel> Table3<M> {
             }
         }
         // ModelVariables order (the FMI 2.0 order of the first elements)
-        out.sort_by_key(|vr| self.by_vr.get(*vr as usize).copied().unwrap_or(u16::MAX));
+        out.sort_by_key(|vr| self.variables.position(*vr).unwrap_or(usize::MAX));
         out
     }
 
