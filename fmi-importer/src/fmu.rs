@@ -48,22 +48,29 @@ pub(crate) fn unpack(path: &Path) -> Result<(tempfile::TempDir, String)> {
     Ok((dir, xml))
 }
 
+/// The co-simulation binary of an unpacked FMU in `dir`: `binaries/<platform>/<id>.so`, `id`
+/// the XML's `CoSimulation/@modelIdentifier` (both standards).
+pub(crate) fn binary_path(
+    dir: &Path,
+    id: Option<&str>,
+    platform: &str,
+) -> Result<std::path::PathBuf> {
+    let id = id.ok_or_else(|| {
+        Error::new("modelDescription.xml: expected CoSimulation/@modelIdentifier but found none")
+    })?;
+    Ok(dir
+        .join("binaries")
+        .join(platform)
+        .join(format!("{id}{}", std::env::consts::DLL_SUFFIX)))
+}
+
 impl Fmu {
     /// Unzip `path`, read its `modelDescription.xml` and load the co-simulation binary named by
     /// `CoSimulation/@modelIdentifier`.
     pub fn load(path: &Path) -> Result<Fmu> {
         let (dir, xml) = unpack(path)?;
         let md = ModelDescription::parse(&xml).map_err(|e| Error::new(e.to_string()))?;
-        let id = md.model_identifier().ok_or_else(|| {
-            Error::new(
-                "modelDescription.xml: expected CoSimulation/@modelIdentifier but found none",
-            )
-        })?;
-        let so = dir
-            .path()
-            .join("binaries")
-            .join(platform())
-            .join(format!("{id}{}", std::env::consts::DLL_SUFFIX));
+        let so = binary_path(dir.path(), md.model_identifier(), platform())?;
         let binary = Binary::load(&so)?;
         Ok(Fmu {
             dir,

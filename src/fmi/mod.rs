@@ -1,26 +1,42 @@
-//! FMI 2.0 co-simulation and Model Exchange through our own C ABI, one binary and one
-//! instance core for both. Translates between C and [`crate::model`]; dependencies point
-//! fmi → model only.
+//! FMI 2.0 co-simulation and Model Exchange and FMI 3.0 co-simulation through our own C ABI:
+//! one version-neutral instance core, with thin FMI 2.0 and FMI 3.0 layers that translate
+//! names, types, status codes and array shapes. Translates between C and [`crate::model`];
+//! dependencies point fmi → model only, and inside `fmi` one way:
+//! `model` ← `variables` ← `fmi3::variables` ← `tables` ← everything generic ← the models.
 //!
-//! - [`model`]: [`model::FmuModel`], what the layer needs from a model (depends on nothing
-//!   else in `fmi`); [`tables`]: [`tables::Fmu`], a model with its FMI 2.0 and 3.0 variable
-//!   tables, what everything below is generic over.
-//! - [`variables`]: the variable table, single source of truth for value references, the XML
-//!   and get/set dispatch.
-//! - [`model_description`]: `modelDescription.xml` and the GUID generated from the table.
-//! - [`state`]: both state machines (co-simulation, Model Exchange) and the one table of
-//!   allowed calls, with the interface each function belongs to.
-//! - [`instance`]: instance data (what an FMU state captures) and co-simulation semantics.
-//! - [`abi`]: the exported `fmi2*` functions, split by concern, and the one guard every call
-//!   goes through; the only module with `unsafe` (every other one is `#[forbid(unsafe_code)]`).
-//! - [`status`]: `fmi2Status` ([`status::Status`], the one status type), `fmi2StatusKind`,
-//!   `fmi2Type`.
+//! Version-neutral core (safe code):
+//! - [`model`]: [`model::FmuModel`], what the layer needs from a model, and
+//!   [`model::InvalidParameter`]; depends on nothing else in `fmi`.
+//! - [`variables`]: the variable table derived from the model's tables (value references,
+//!   get/set dispatch through [`variables::Accessor`]); [`variables::Indexed`], the storage
+//!   of both tables, refuses a duplicate value reference or name where a table is built.
+//! - [`tables`]: [`tables::Fmu`], a model with its FMI 2.0 and 3.0 tables (what everything
+//!   below is generic over), implemented per model by [`crate::fmu_tables!`].
+//! - [`instance`]: the instance data (what an FMU state captures), with private fields and
+//!   one state transition ([`instance::InstanceData::enter`]); co-simulation and Model
+//!   Exchange semantics, plausibility of restored states.
+//! - [`state`]: the state machine (the union of both standards' states) and the FMI 2.0 table
+//!   of allowed calls; [`state::StateMask`] is also the FMI 3.0 table's mask type.
 //! - [`fmu_state`]: FMU state snapshots and their versioned, checksummed serialization.
-//! - [`logging`]: categories, message escaping and the per-instance logger (the C callback
-//!   itself is called in `abi`).
-//! - [`fmi3`]: FMI 3.0 co-simulation over the same instance core (state table, array
-//!   variables derived from [`variables`], its XML and FMU state); its C ABI is `abi::fmi3`,
-//!   exported by [`crate::export_fmi3!`] from the cdylib `omega-cable-fmu3`.
+//! - [`model_description`]: `modelDescription.xml` (FMI 2.0) and the writers both versions
+//!   share (document frame, identity hash, variable and type attributes, units, categories).
+//! - [`logging`], [`status`]: categories, escaping, the per-instance logger; the one status
+//!   type.
+//!
+//! FMI 3.0 specifics: [`fmi3`] (state table over the core states, array variables grouped
+//! from [`variables`], its XML and FMU-state payload).
+//!
+//! C ABI: [`abi`], the only module with `unsafe` (every other one is
+//! `#[forbid(unsafe_code)]`): one instance type and one guard for both standards
+//! (`abi::guard::run`: state check, trace, `catch_unwind`, escalation), one FMU-state
+//! implementation (`abi::snapshot`), and the `fmi2*` / `fmi3*` functions as thin layers
+//! (`abi::*`, `abi::fmi3::*`), exported per cdylib by [`crate::export_fmi2!`] /
+//! [`crate::export_fmi3!`].
+//!
+//! The models: [`cable::CableFmu`] (`OmegaCable`, with the OmegaCable helpers `cable::guid`,
+//! `cable::render`, `cable::variables`, …) and [`environment::EnvironmentFmu`]. Nothing else
+//! in `fmi` names a model, except the two `fmi2_functions!` / `fmi3_functions!`
+//! instantiations in `abi` that give the tests OmegaCable's functions in-process.
 //!
 //! The cargo feature `test-hooks` adds `abi::testing` (panic injection, forced states) for the
 //! tests; `fmu-build` never enables it and refuses a binary built with it.

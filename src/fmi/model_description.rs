@@ -1,4 +1,4 @@
-//! modelDescription.xml generated from the variable table ([`super::variables::variables`]).
+//! modelDescription.xml generated from the variable table ([`super::variables::VariableTable`]).
 //!
 //! Written with quick-xml's `Writer` (no string concatenation of markup). The GUID is derived
 //! from the content: SHA-256 of the canonical XML rendered with an empty `guid`, formatted as a

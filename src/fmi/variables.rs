@@ -2,7 +2,7 @@
 //! [`INPUTS`](crate::model::INPUTS) and [`OUTPUTS`](crate::model::OUTPUTS). Nothing about a variable is declared here; this module only
 //! maps each table entry to FMI attributes (causality, variability, initial, value reference,
 //! type, unit, range). Value references, get/set dispatch and `modelDescription.xml` all
-//! follow from [`variables`].
+//! follow from [`VariableTable`].
 //!
 //! Value references are globally unique and stable (not only per base type, FMI 2.0 §2.2.7),
 //! taken from the tables: `0` time, `1..` parameters, `100..105` inputs, `200..` outputs.

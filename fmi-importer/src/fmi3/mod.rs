@@ -166,16 +166,7 @@ impl Fmu3 {
     pub fn load(path: &Path) -> Result<Fmu3> {
         let (dir, xml) = crate::fmu::unpack(path)?;
         let md = ModelDescription3::parse(&xml)?;
-        let id = md.model_identifier().ok_or_else(|| {
-            Error::new(
-                "modelDescription.xml: expected CoSimulation/@modelIdentifier but found none",
-            )
-        })?;
-        let so = dir
-            .path()
-            .join("binaries")
-            .join(platform3())
-            .join(format!("{id}{}", std::env::consts::DLL_SUFFIX));
+        let so = crate::fmu::binary_path(dir.path(), md.model_identifier(), &platform3())?;
         let binary = Binary3::load(&so)?;
         Ok(Fmu3 {
             dir,

@@ -10,7 +10,7 @@ impl<M: Fmu> InstanceData<M> {
     /// Directional derivatives of the outputs at the current point (FMI 2.0
     /// `fmi2GetDirectionalDerivative`; FMI 3.0 `fmi3GetDirectionalDerivative` can call the same):
     /// `sensitivity[i] = Σ_k ∂unknown_i/∂known_k · seed[k]`. Unknowns are Real outputs, knowns
-    /// inputs (or the parameters the model accepts, [`FmuModel::tangent`]); the outputs must be
+    /// inputs (or the parameters the model accepts, [`crate::fmi::model::FmuModel::tangent`]); the outputs must be
     /// current ([`Self::refresh_outputs`] first). Nothing changes but the model cache; every
     /// argument is checked before the model is asked. Errors name the variable.
     pub fn directional_derivative(
