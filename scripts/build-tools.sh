@@ -3,7 +3,7 @@
 # into a git-ignored, project-local venv: ${CARGO_TARGET_DIR:-target}/tools/venv/. Both come from
 # PyPI as binary wheels (no compilation, ~10 s cold). fmu-build finds them there and links the
 # FMU binaries against the glibc 2.17 baseline. Idempotent: a second run only checks the pins.
-# Called by scripts/paper-day.sh and scripts/test.sh before `cargo run --release -p fmu-build`.
+# Called by scripts/build-fmus.sh (the main job and scripts/test.sh) before fmu-build runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 venv="${CARGO_TARGET_DIR:-target}/tools/venv"

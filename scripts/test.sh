@@ -108,7 +108,9 @@ step tools need valgrind "apt-get install valgrind"
 # zig + cargo-zigbuild (pinned wheels, target/tools/venv/): fmu-build links the FMU binaries
 # against the glibc 2.17 baseline with them.
 step build-tools bash scripts/build-tools.sh
-step fmu-build cargo run --release -p fmu-build
+# The FMUs and the .ssp, built as the main job builds them (fmu-build and paper_day for the
+# FMUs' own target, so no dependency is compiled a second time for the host).
+step fmu-build bash scripts/build-fmus.sh
 step cargo-test cargo test --workspace
 step python-env python_env
 step python-wheel python_wheel

@@ -1,6 +1,6 @@
-//! The main job (`scripts/paper-day.sh`) compiles each dependency once: it builds fmu-build and
-//! paper_day for the FMUs' target into the same directory as the FMU cdylibs, so cargo reuses a
-//! dependency between the two builds only when both give it the same features. This test fails
+//! The main job (`scripts/paper-day.sh`, through `scripts/build-fmus.sh`) compiles each
+//! dependency once: it builds fmu-build and paper_day for the FMUs' target into the same
+//! directory as the FMU cdylibs, so cargo reuses a dependency between the two builds only when both give it the same features. This test fails
 //! when a crate the FMUs link (or a proc-macro they use) gets other features in the main job's
 //! build, e.g. after a new dependency of paper-day or fmu-build; declare the missing features in
 //! `omega-cable-fmu/Cargo.toml` (no new crate is linked by that). See docs/performance.md,
@@ -67,7 +67,7 @@ fn the_fmu_build_and_the_main_job_build_give_each_shared_crate_the_same_features
         .collect();
     assert!(
         differ.is_empty(),
-        "compiled twice by scripts/paper-day.sh (features differ):\n{}",
+        "compiled twice by scripts/build-fmus.sh (features differ):\n{}",
         differ.join("\n")
     );
 }
