@@ -1,7 +1,7 @@
 //! The SPEC §8 reference figures, read from the one data file `reference/spec8.toml` (compiled
 //! in): the paper's printed value, SPEC's exact and 360 s forward-difference values, the test
 //! tolerance and the unit of every figure. Used by the figure table of a day run
-//! (`DayFigures::table` in the report module), the tests and the README table check.
+//! (`DayFigures::table` in the report module), the tests and the docs/figures.md table check.
 
 use std::sync::OnceLock;
 

@@ -4,7 +4,7 @@
 //!
 //! TOML (`.toml`) or JSON (`.json`), one flat table; every key optional (missing keys keep the
 //! table's defaults); unknown keys are errors. `omega-cable config` prints a complete file with
-//! the defaults; the README lists every key (generated from the same table). Vectors (inertias)
+//! the defaults; docs/variables.md lists every key (generated from the same table). Vectors (inertias)
 //! are arrays, choices (`gravity`, `allocator`) strings, flags booleans. Values are
 //! range-checked by [`Parameters::validate`]; every error names the config key (and the
 //! command-line flag where there is one).

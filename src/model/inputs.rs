@@ -141,8 +141,8 @@ impl Inputs {
     }
 }
 
-/// The input table as Markdown (README): FMI name, unit, start, range, description.
-/// Generated; a test compares the README's copy.
+/// The input table as Markdown (docs/variables.md): FMI name, unit, start, range, description.
+/// Generated; a test compares docs/variables.md's copy.
 pub fn markdown_table() -> String {
     let mut out =
         String::from("| FMI name | unit | start | range | description |\n|---|---|---|---|---|\n");

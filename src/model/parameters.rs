@@ -8,7 +8,7 @@
 //! - the FMU's parameter variables, their `min`/`max`/`start` in `modelDescription.xml`
 //!   (`crate::fmi::variables`);
 //! - the keys of the command line's config file (`crate::cli::config`);
-//! - the parameter tables of the README and the FMU documentation ([`markdown_table`]).
+//! - the parameter tables of docs/variables.md and the FMU documentation ([`markdown_table`]).
 //!
 //! Longer than 600 lines only because the table is: about 350 lines are the declarations of
 //! the 25 parameters themselves.
@@ -551,9 +551,9 @@ pub fn check_field(field: &str, value: f64) -> Result<(), ParameterError> {
     Ok(())
 }
 
-/// The parameter table as Markdown (README and FMU documentation): FMI name, config key,
+/// The parameter table as Markdown (docs/variables.md and the FMU documentation): FMI name, config key,
 /// symbol, unit (display), range, default, fixed/tunable, description. Generated, never edited
-/// by hand: a test compares the README's copy with this text.
+/// by hand: a test compares docs/variables.md's copy with this text.
 pub fn markdown_table() -> String {
     let mut out = String::from(
         "| FMI name | config key | symbol | unit (display) | range (display) | default (display) | variability | description |\n\

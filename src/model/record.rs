@@ -470,8 +470,8 @@ pub static OUTPUTS: [OutputSpec; 46] = [
 
 pub use super::inputs::{INPUTS, InputSpec};
 
-/// The output table as Markdown (README and documentation): FMI name, CSV column, unit
-/// (display), depends on, description. Generated; a test compares the README's copy.
+/// The output table as Markdown (docs/variables.md and the FMU documentation): FMI name, CSV column, unit
+/// (display), depends on, description. Generated; a test compares docs/variables.md's copy.
 pub fn markdown_table() -> String {
     let mut out = String::from(
         "| FMI name | CSV column | unit (display) | depends on inputs | description |\n\

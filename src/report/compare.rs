@@ -1,10 +1,10 @@
 //! The tension-strategy comparison of [`crate::analysis::compare`] as text: the Markdown
-//! tables of the README's design section and `omega-cable compare`, the per-instant tension
+//! tables of docs/design.md and `omega-cable compare`, the per-instant tension
 //! CSV.
 
 use crate::analysis::compare::{StrategyFigures, StrategySweep};
 
-/// The comparison as a Markdown table (the README's design section).
+/// The comparison as a Markdown table (docs/design.md).
 pub fn markdown_table(rows: &[StrategyFigures]) -> String {
     let mut s = String::from(
         "| strategy | max \\|ΔF\\| (N) | max 2nd diff. (N) | tension range (N) | max \\|F − F*\\| (N) | RMS F − F* (N) | min headroom (N) | worst capacity margin (N) | all feasible | Eq. 32 | rate limit not held |\n|---|---|---|---|---|---|---|---|---|---|---|\n",

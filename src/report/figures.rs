@@ -183,8 +183,8 @@ fn format_figure(v: f64) -> String {
     }
 }
 
-/// The SPEC §8 figures of `reference/spec8.toml` as the Markdown table of the README's
-/// "Reference figures" section (a test checks the README holds exactly this text).
+/// The SPEC §8 figures of `reference/spec8.toml` as the Markdown table of docs/figures.md's
+/// "Reference figures" section (a test checks docs/figures.md holds exactly this text).
 pub fn reference_markdown_table() -> String {
     let escape = |s: &str| s.replace('|', "\\|");
     let mut out = String::from(

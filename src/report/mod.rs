@@ -8,8 +8,8 @@
 //!
 //! - [`write_csv`] / [`csv_header`]: a day as CSV ([`DayRecord`] per row).
 //! - [`DayFigures::table`]: the SPEC §8 figures of a run next to the paper's and SPEC's values
-//!   (from `reference/spec8.toml`); [`reference_markdown_table`]: those values as the README
-//!   table.
+//!   (from `reference/spec8.toml`); [`reference_markdown_table`]: those values as the table of
+//!   docs/figures.md.
 //! - [`plot_day`]: PNGs reproducing the paper's Figs. 7–11; [`plot_heat_map`]: one criterion
 //!   over a (φ, θ) grid.
 //! - [`sweep`]: a finished sweep as `sweep.csv`, heat maps and the printed summary.
