@@ -26,6 +26,19 @@ pub fn packaged_fmu(model_identifier: &str) -> PathBuf {
     target.join("fmu").join(format!("{model_identifier}.fmu"))
 }
 
+/// Unzip the ZIP archive at `path` (an FMU, an SSP) into a new temporary directory.
+pub(crate) fn extract(path: &Path) -> Result<tempfile::TempDir> {
+    let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
+    let file =
+        std::fs::File::open(path).map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
+    let mut archive = zip::ZipArchive::new(file)
+        .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
+    archive
+        .extract(dir.path())
+        .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
+    Ok(dir)
+}
+
 /// Unzip the FMU archive at `path` into a temporary directory and read its
 /// `modelDescription.xml` (any FMI version).
 pub(crate) fn unpack(path: &Path) -> Result<(tempfile::TempDir, String)> {
@@ -35,14 +48,7 @@ pub(crate) fn unpack(path: &Path) -> Result<(tempfile::TempDir, String)> {
             path.display()
         )));
     }
-    let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
-    let file =
-        std::fs::File::open(path).map_err(|e| Error::new(format!("{}: {e}", path.display())))?;
-    let mut archive = zip::ZipArchive::new(file)
-        .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
-    archive
-        .extract(dir.path())
-        .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
+    let dir = extract(path)?;
     let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
         .map_err(|e| Error::new(format!("{}: modelDescription.xml: {e}", path.display())))?;
     Ok((dir, xml))

@@ -438,33 +438,26 @@ impl<'a> StrictMaster<'a> {
                 }
                 s.reals.insert(name.clone(), x);
             }
-            for (name, &vr) in c.integers.names.iter().zip(&c.integers.vrs) {
-                let mut x: c_int = 0;
-                // SAFETY: one element each.
-                let raw = unsafe { (i.f.get_integer)(i.component, &vr, 1, &mut x) };
-                ok(
-                    format!(
+            // Integer (and Enumeration) and Boolean signals: both are a C int per value
+            for (typed, get, is_bool) in [
+                (&c.integers, i.f.get_integer, false),
+                (&c.booleans, i.f.get_boolean, true),
+            ] {
+                for (name, &vr) in typed.names.iter().zip(&typed.vrs) {
+                    let mut x: c_int = 0;
+                    // SAFETY: a live component of this binary; one element each.
+                    let raw = unsafe { get(i.component, &vr, 1, &mut x) };
+                    let what = format!(
                         "t = {t}: [updateSignals] failed to fetch variable {name} of {}",
                         c.name
-                    ),
-                    raw,
-                    i,
-                )?;
-                s.integers.insert(name.clone(), x);
-            }
-            for (name, &vr) in c.booleans.names.iter().zip(&c.booleans.vrs) {
-                let mut x: c_int = 0;
-                // SAFETY: one element each.
-                let raw = unsafe { (i.f.get_boolean)(i.component, &vr, 1, &mut x) };
-                ok(
-                    format!(
-                        "t = {t}: [updateSignals] failed to fetch variable {name} of {}",
-                        c.name
-                    ),
-                    raw,
-                    i,
-                )?;
-                s.booleans.insert(name.clone(), x != 0);
+                    );
+                    ok(what, raw, i)?;
+                    if is_bool {
+                        s.booleans.insert(name.clone(), x != 0);
+                    } else {
+                        s.integers.insert(name.clone(), x);
+                    }
+                }
             }
             signals.insert(c.name.clone(), s);
         }
@@ -526,18 +519,13 @@ pub struct SspSystem {
 impl SspSystem {
     /// Unzip `path` and parse its `SystemStructure.ssd`.
     pub fn open(path: &Path) -> Result<SspSystem> {
-        let dir = tempfile::tempdir().map_err(|e| Error::new(format!("tempdir: {e}")))?;
-        let file = std::fs::File::open(path).map_err(|e| {
-            Error::new(format!(
-                "{}: {e} (run `cargo run --release -p fmu-build` first)",
+        if !path.exists() {
+            return Err(Error::new(format!(
+                "{} not found: run `cargo run --release -p fmu-build` first",
                 path.display()
-            ))
-        })?;
-        let mut archive = zip::ZipArchive::new(file)
-            .map_err(|e| Error::new(format!("{}: not a ZIP archive: {e}", path.display())))?;
-        archive
-            .extract(dir.path())
-            .map_err(|e| Error::new(format!("cannot extract {}: {e}", path.display())))?;
+            )));
+        }
+        let dir = crate::fmu::extract(path)?;
         let xml = std::fs::read_to_string(dir.path().join("SystemStructure.ssd"))
             .map_err(|e| Error::new(format!("{}: SystemStructure.ssd: {e}", path.display())))?;
         let ssd = Ssd::parse(&xml, dir.path())?;
