@@ -373,7 +373,7 @@ fn margins_and_other_allocators_are_refused_by_name() {
             .map(|r| r.message.clone())
             .unwrap_or_default();
         assert!(
-            last.contains(&format!("no derivative of {name}")),
+            last.contains(&format!("no derivative of {name}")) && last.contains("facets"),
             "{name}: {last}"
         );
     }

@@ -5,6 +5,7 @@ use super::super::model::{DerivativeError, Known};
 use super::super::tables::Fmu;
 use super::super::variables::{Accessor, Causality, VarType, Variable};
 use super::InstanceData;
+use crate::model::table::Derivative;
 
 impl<M: Fmu> InstanceData<M> {
     /// Directional derivatives of the outputs at the current point (FMI 2.0
@@ -114,10 +115,11 @@ impl<M: Fmu> InstanceData<M> {
                 Accessor::Output(spec, k) => {
                     let x = spec.read(&tangent, k);
                     if x.is_nan() {
-                        Err(format!(
-                            "no derivative of {} (vr = {vr}): not provided for this output",
-                            v.name
-                        ))
+                        let why = match spec.derivative {
+                            Derivative::Refused(reason) => reason,
+                            Derivative::Exact => "not provided at this point",
+                        };
+                        Err(format!("no derivative of {} (vr = {vr}): {why}", v.name))
                     } else {
                         Ok(x)
                     }
