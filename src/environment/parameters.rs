@@ -254,16 +254,7 @@ impl EnvironmentParameterError {
     /// The FMI variable name(s) of the offending parameter(s).
     pub fn fmi_variables(&self) -> String {
         match self {
-            Self::Parameter(e) => match e {
-                ParameterError::NonFinite { spec, index, .. }
-                | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
-                _ => e
-                    .parameters()
-                    .iter()
-                    .map(|s| s.fmi_name)
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            },
+            Self::Parameter(e) => e.fmi_variables(),
             Self::OpticsSum { names, .. } => names.join(", "),
             Self::EarthRadiusAboveOrbit { .. } => "earthRadius".to_string(),
         }

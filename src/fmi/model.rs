@@ -35,16 +35,7 @@ impl std::fmt::Display for InvalidParameter {
 
 /// Translate a [`ParameterError`] into FMI terms.
 pub fn invalid_parameter(e: &ParameterError) -> InvalidParameter {
-    let variable = match e {
-        ParameterError::NonFinite { spec, index, .. }
-        | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
-        _ => e
-            .parameters()
-            .iter()
-            .map(|s| s.fmi_name)
-            .collect::<Vec<_>>()
-            .join(", "),
-    };
+    let variable = e.fmi_variables();
     InvalidParameter {
         variable,
         message: e.describe(Vocabulary::Fmi),

@@ -516,6 +516,21 @@ impl ParameterError {
         }
     }
 
+    /// The FMI variable name(s) of the offending parameter(s): the component for a range
+    /// error, every parameter of a cross-parameter rule.
+    pub fn fmi_variables(&self) -> String {
+        match self {
+            ParameterError::NonFinite { spec, index, .. }
+            | ParameterError::OutOfRange { spec, index, .. } => spec.fmi_component_name(*index),
+            _ => self
+                .parameters()
+                .iter()
+                .map(|s| s.fmi_name)
+                .collect::<Vec<_>>()
+                .join(", "),
+        }
+    }
+
     /// The table entries of the parameters involved.
     pub fn parameters(&self) -> Vec<&'static ParameterInfo> {
         match self {
